@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.21) # Vulkan::glslangValidator needs 3.21
+project(btfx VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BTFX_CI "CI build: warnings as errors, ASan + UBSan" OFF)
+option(BTFX_WERROR "Treat warnings as errors" ${BTFX_CI})
+option(BTFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" ${BTFX_CI})
+option(BTFX_TESTS "Build the test suites" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(BtfxWarnings)
+include(BtfxShaders)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+
+# Dependency arrows point one way: compress <- capture, compress <- engine; the btfx command links all three.
+add_subdirectory(shaders)
+add_subdirectory(compress)
+add_subdirectory(capture)
+add_subdirectory(engine)
+
+if(BTFX_TESTS)
+  enable_testing()
+  find_package(doctest CONFIG REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,92 @@
+#pragma once
+// The Vulkan instance, physical device, logical device, one queue and a command pool.
+// Headless by default: no surface extension, no window system. With validation on, every message the
+// layer reports is printed to stderr and counted; tests fail on a non-zero count.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "compress/base/error.h"
+
+namespace btfx::engine {
+
+#ifdef NDEBUG
+inline constexpr bool kValidationByDefault = false;
+#else
+inline constexpr bool kValidationByDefault = true;
+#endif
+
+struct DeviceOptions {
+  bool validation = kValidationByDefault;
+  // Instance extensions a window system needs (from glfwGetRequiredInstanceExtensions); when non-empty the
+  // device also enables VK_KHR_swapchain.
+  std::vector<const char*> windowExtensions;
+};
+
+class Device {
+public:
+  // No Vulkan loader, no device, or a device without the features btfx needs: a Runtime Error that says
+  // what is missing and how to get it.
+  static Result<std::unique_ptr<Device>> create(const DeviceOptions& options = {});
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical() const { return physical_; }
+  VkDevice handle() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queueFamily() const { return queueFamily_; }
+  VkCommandPool commandPool() const { return commandPool_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  std::string name() const { return properties_.deviceName; }
+  bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+  bool presentable() const { return presentable_; }
+
+  // Memory type index with all `required` flags (and `preferred` ones if any type has them).
+  uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0) const;
+
+  // Records with `record`, submits, and waits for the queue: for uploads, readbacks and tests.
+  template <typename Record>
+  void submitAndWait(Record&& record);
+
+  // Validation messages so far (errors, warnings, and performance warnings).
+  uint32_t validationMessageCount() const { return messageCount_.load(); }
+  std::vector<std::string> validationMessages() const;
+
+  // Called by the layer's callback; public for that reason only.
+  void onValidationMessage(const char* message);
+
+private:
+  Device() = default;
+  VkCommandBuffer beginOneShot();
+  void endOneShot(VkCommandBuffer cmd);
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queueFamily_ = 0;
+  VkCommandPool commandPool_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  bool presentable_ = false;
+
+  std::atomic<uint32_t> messageCount_{0};
+  mutable std::mutex messageMutex_;
+  std::vector<std::string> messages_;
+};
+
+template <typename Record>
+void Device::submitAndWait(Record&& record) {
+  VkCommandBuffer cmd = beginOneShot();
+  record(cmd);
+  endOneShot(cmd);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages btfx builds and tests with; skips what is present.
+# Idempotent: `apt-get update` runs only when something is missing; a held dpkg lock is waited for.
+set -euo pipefail
+
+packages=(
+  cmake g++ pkg-config
+  libvulkan-dev mesa-vulkan-drivers vulkan-tools vulkan-validationlayers
+  glslang-tools spirv-tools
+  libglfw3-dev libglm-dev libopenmesh-dev libopencv-dev libopenexr-dev
+  doctest-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+  xvfb
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get -o DPkg::Lock::Timeout=300 update -q
+$sudo apt-get -o DPkg::Lock::Timeout=300 install -y -q --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,16 @@
+# GLSL only. Each shader becomes build/spirv/<name>.<stage>.spv; engine code finds the folder through
+# the BTFX_SPIRV_DIR compile definition of btfx_spirv_dir.
+set(BTFX_SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv CACHE INTERNAL "")
+file(MAKE_DIRECTORY ${BTFX_SPIRV_DIR})
+btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
+  lit_mesh.vert.glsl
+  lit_mesh.frag.glsl
+  decode_terms.comp.glsl
+)
+
+# The layout header shared by GLSL and C++ (shaders/layout.h).
+add_library(btfx_shader_layout INTERFACE)
+target_include_directories(btfx_shader_layout INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(btfx_shader_layout INTERFACE BTFX_SPIRV_DIR="${BTFX_SPIRV_DIR}")
+target_link_libraries(btfx_shader_layout INTERFACE glm::glm)
+add_dependencies(btfx_shader_layout btfx_spirv)

@@ -1,0 +1,55 @@
+// Storage-buffer and push-constant layouts shared by GLSL and C++. Included by shaders (GLSL 4.50 with
+// GL_EXT_scalar_block_layout not required: every member is a 4-byte scalar, vec4, uvec4 or mat4) and by
+// engine/ C++, where the static_asserts below pin sizes and offsets to what std430 gives.
+// Rules: never vec3 (std430 aligns it to 16, glm::vec3 is 12); pad structs to 16 bytes.
+#ifndef BTFX_SHADERS_LAYOUT_H
+#define BTFX_SHADERS_LAYOUT_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace btfx::gpu {
+using uint = uint32_t;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#define BTFX_STRUCT(name) struct name
+#else
+#define BTFX_STRUCT(name) struct name
+#endif
+
+// Workgroup size of decode_terms.comp.glsl; lavapipe's subgroup is 8 lanes, so a multiple of 8.
+#define BTFX_DECODE_GROUP 64
+
+// One vertex of a mesh drawn by vertex pulling: position.w = 1, normal.w = 0.
+BTFX_STRUCT(MeshVertex) {
+  vec4 position;
+  vec4 normal;
+};
+
+// Push constants of lit_mesh.*.glsl (128 bytes is lavapipe's and the spec's minimum limit).
+BTFX_STRUCT(LitMeshConstants) {
+  mat4 viewProjection; // world to clip, Vulkan clip space (y down, depth 0..1)
+  vec4 lightDirection; // unit vector toward the light, world frame; w unused
+  vec4 albedo;         // linear RGB; a = ambient fraction
+};
+
+// Push constants of decode_terms.comp.glsl: out[c][t] = dc[c] + sum_k coefficients[c][k] * basis[k][t].
+BTFX_STRUCT(DecodeConstants) {
+  uint texelCount;
+  uint termCount;
+  uint conditionCount;
+  uint pad0;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(MeshVertex) == 32 && offsetof(MeshVertex, normal) == 16);
+static_assert(sizeof(LitMeshConstants) == 96 && offsetof(LitMeshConstants, lightDirection) == 64 &&
+              offsetof(LitMeshConstants, albedo) == 80);
+static_assert(sizeof(LitMeshConstants) <= 128, "push constants beyond the guaranteed 128 bytes");
+static_assert(sizeof(DecodeConstants) == 16);
+} // namespace btfx::gpu
+#endif
+
+#endif
