@@ -1,1 +1,3 @@
-
+btfx_add_test_suite(btfx_capture_tests LABELS cpu SOURCES
+  format_tests.cpp
+  LIBS btfx_capture)

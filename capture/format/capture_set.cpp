@@ -1,0 +1,143 @@
+#include "capture/format/capture_set.h"
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "capture/format/capture_writer.h" // slotIndex
+#include "capture/format/image_header.h"
+#include "capture/format/rig_json.h"
+#include "compress/base/json.h"
+
+namespace btfx::capture {
+namespace fs = std::filesystem;
+namespace {
+
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+Result<Ok> checkSize(const fs::path& path, const Rig& rig) {
+  Result<ImageHeader> h = readImageHeader(path);
+  if (!h) return h.error();
+  if (h.value().width != rig.width || h.value().height != rig.height)
+    return inputError(path.string(), {}, "image is " + sizeText(h.value().width, h.value().height) +
+                                             ", rig.json image_size is " + sizeText(rig.width, rig.height));
+  return Ok{};
+}
+
+// Parses "aAA_bBB_gGG_dDD.ext"; false for any other name.
+bool parseSlotName(const std::string& name, Slot& s, std::string& ext) {
+  int a, b, g, d, n = 0;
+  if (name.size() < 16 || std::sscanf(name.c_str(), "a%2d_b%2d_g%2d_d%2d.%n", &a, &b, &g, &d, &n) != 4 || n != 16)
+    return false;
+  s = {a, b, g, d};
+  ext = name.substr(16);
+  // Exactly two digits per index: the canonical name must reproduce the file name.
+  return a >= 0 && b >= 0 && g >= 0 && d >= 0 && slotFileName(s, ext) == "images/" + name;
+}
+
+} // namespace
+
+const fs::path& CaptureSet::image(const Slot& s) const { return images[slotIndex(rig, s)]; }
+
+Result<CaptureSet> readCaptureSet(const fs::path& dir, bool checkImageHeaders) {
+  try {
+    CaptureSet set;
+    set.dir = dir;
+    const fs::path rigPath = dir / "rig.json";
+    if (!fs::is_directory(dir)) return inputError(dir.string(), {}, "not a folder");
+    set.rig = rigFromJson(readJsonFile(rigPath), rigPath.string());
+    set.lattice = validateRigLattice(set.rig, rigPath.string());
+    const Rig& rig = set.rig;
+
+    for (size_t b = 0; b < rig.cameras.size(); ++b) {
+      const fs::path bg = dir / rig.cameras[b].background;
+      if (!fs::is_regular_file(bg))
+        return inputError(rigPath.string(), "cameras[" + std::to_string(b) + "].background",
+                          "the file " + bg.string() + " does not exist");
+      if (Result<Ok> r = checkSize(bg, rig); !r) return r.error();
+    }
+
+    // One directory listing, then every slot is looked up in it.
+    std::set<std::string> present;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / "images", ec)) {
+      Slot s;
+      std::string ext;
+      const std::string name = e.path().filename().string();
+      if (!parseSlotName(name, s, ext)) continue; // not an image of the set (a note, a thumbnail)
+      if (ext != "png" && ext != "exr")
+        return inputError(e.path().string(), {}, "capture images must be .png or .exr");
+      if (s.a >= rig.turntableCount || s.b >= int(rig.cameras.size()) || s.g >= rig.lampCircleCount ||
+          s.d >= int(rig.lamps.size()))
+        return inputError(e.path().string(), {}, "slot index beyond the counts in rig.json");
+      present.insert(name);
+    }
+
+    set.images.resize(rig.slotCount());
+    for (const Slot& s : rig.allSlots()) {
+      const std::string png = slotFileName(s, "png").substr(7), exr = slotFileName(s, "exr").substr(7);
+      const bool hasPng = present.count(png) > 0, hasExr = present.count(exr) > 0;
+      const fs::path path = dir / "images" / (hasExr ? exr : png);
+      if (hasPng && hasExr) return inputError(path.string(), {}, "both a .png and an .exr image for one slot");
+      const bool listed = rig.isMissing(s);
+      if (!hasPng && !hasExr && !listed)
+        return inputError(path.string(), {}, "image is neither present nor listed in rig.json \"missing\"");
+      if ((hasPng || hasExr) && listed)
+        return inputError(path.string(), {}, "image is present but rig.json lists it in \"missing\"");
+      if (listed) continue;
+      if (checkImageHeaders)
+        if (Result<Ok> r = checkSize(path, rig); !r) return r.error();
+      set.images[slotIndex(rig, s)] = path;
+    }
+    if (fs::is_regular_file(dir / "scan.ply")) set.scan = dir / "scan.ply";
+    return set;
+  } catch (const Failure& f) {
+    return f.error();
+  }
+}
+
+Result<cv::Mat> loadLinearImage(const fs::path& path, int width, int height) {
+  cv::Mat raw;
+  try {
+    raw = cv::imread(path.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  } catch (const cv::Exception& e) {
+    return inputError(path.string(), {}, std::string("cannot decode the image: ") + e.what());
+  }
+  if (raw.empty()) return inputError(path.string(), {}, "cannot decode the image");
+  if (raw.cols != width || raw.rows != height)
+    return inputError(path.string(), {}, "image is " + sizeText(raw.cols, raw.rows) + ", expected " + sizeText(width, height));
+  if (raw.channels() == 1) cv::merge(std::vector<cv::Mat>{raw, raw, raw}, raw);
+  if (raw.channels() == 4) {
+    std::vector<cv::Mat> ch;
+    cv::split(raw, ch);
+    ch.resize(3);
+    cv::merge(ch, raw);
+  }
+  if (raw.channels() != 3) return inputError(path.string(), {}, "expected 1, 3 or 4 channels");
+  cv::Mat out(raw.size(), CV_32FC3);
+  if (raw.depth() == CV_32F) return raw;
+  if (raw.depth() != CV_8U && raw.depth() != CV_16U) return inputError(path.string(), {}, "unsupported pixel type");
+  const double scale = raw.depth() == CV_8U ? 1.0 / 255.0 : 1.0 / 65535.0;
+  raw.convertTo(out, CV_32FC3, scale);
+  out.forEach<cv::Vec3f>([](cv::Vec3f& p, const int*) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = p[c];
+      p[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+    }
+  });
+  return out;
+}
+
+Result<cv::Mat> loadCaptureImage(const CaptureSet& set, const Slot& slot) {
+  assert(!set.image(slot).empty());
+  return loadLinearImage(set.image(slot), set.rig.width, set.rig.height);
+}
+
+Result<cv::Mat> loadBackgroundImage(const CaptureSet& set, int b) {
+  return loadLinearImage(set.dir / set.rig.cameras[size_t(b)].background, set.rig.width, set.rig.height);
+}
+
+} // namespace btfx::capture

@@ -1,0 +1,96 @@
+#include "capture/format/image_header.h"
+
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace btfx::capture {
+namespace {
+
+// An EXR header with its channel list rarely passes a few kilobytes; 64 KiB bounds the read.
+constexpr size_t kMaxHeaderBytes = 64 * 1024;
+
+uint32_t bigEndian32(const std::byte* p) {
+  return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
+}
+
+int32_t littleEndian32(const std::byte* p) {
+  return int32_t(uint32_t(p[0]) | (uint32_t(p[1]) << 8) | (uint32_t(p[2]) << 16) | (uint32_t(p[3]) << 24));
+}
+
+Result<ImageHeader> parsePng(std::span<const std::byte> b, const std::string& file) {
+  // 8-byte signature, then the IHDR chunk: length 13, "IHDR", width, height, depth, colour type.
+  if (b.size() < 8 + 8 + 13) return inputError(file, "PNG header", "truncated");
+  if (bigEndian32(&b[8]) != 13 || std::memcmp(&b[12], "IHDR", 4) != 0)
+    return inputError(file, "PNG header", "first chunk is not IHDR");
+  ImageHeader h;
+  const uint32_t w = bigEndian32(&b[16]), hh = bigEndian32(&b[20]);
+  if (w == 0 || hh == 0 || w > 65535 || hh > 65535)
+    return inputError(file, "PNG header", "image size " + std::to_string(w) + "x" + std::to_string(hh) + " is out of range");
+  h.width = int(w);
+  h.height = int(hh);
+  h.bitDepth = int(b[24]);
+  const int colourType = int(b[25]);
+  if (h.bitDepth != 8 && h.bitDepth != 16)
+    return inputError(file, "PNG header", "bit depth " + std::to_string(h.bitDepth) + " (expected 8 or 16)");
+  if (colourType != 0 && colourType != 2 && colourType != 4 && colourType != 6 && !(colourType == 3 && h.bitDepth == 8))
+    return inputError(file, "PNG header", "unknown colour type " + std::to_string(colourType));
+  return h;
+}
+
+Result<ImageHeader> parseExr(std::span<const std::byte> b, const std::string& file) {
+  // magic (4), version and flags (4), then attributes: name\0 type\0 int32 size, value; an empty name ends them.
+  size_t at = 8;
+  auto readString = [&](std::string& out) -> bool {
+    out.clear();
+    while (at < b.size() && b[at] != std::byte{0}) {
+      out.push_back(char(b[at++]));
+      if (out.size() > 255) return false;
+    }
+    if (at >= b.size()) return false;
+    ++at; // the terminating zero
+    return true;
+  };
+  std::string name, type;
+  while (true) {
+    if (!readString(name)) return inputError(file, "EXR header", "truncated or malformed attribute name");
+    if (name.empty()) break;
+    if (!readString(type)) return inputError(file, "EXR header", "truncated attribute " + name);
+    if (at + 4 > b.size()) return inputError(file, "EXR header", "truncated attribute " + name);
+    const int32_t size = littleEndian32(&b[at]);
+    at += 4;
+    if (size < 0 || size_t(size) > b.size() - at) return inputError(file, "EXR header", "truncated attribute " + name);
+    if (name == "dataWindow") {
+      if (type != "box2i" || size != 16) return inputError(file, "EXR header", "dataWindow is not a box2i");
+      const int64_t x0 = littleEndian32(&b[at]), y0 = littleEndian32(&b[at + 4]);
+      const int64_t x1 = littleEndian32(&b[at + 8]), y1 = littleEndian32(&b[at + 12]);
+      const int64_t w = x1 - x0 + 1, h = y1 - y0 + 1;
+      if (w < 1 || h < 1 || w > 65535 || h > 65535) return inputError(file, "EXR header", "dataWindow out of range");
+      return ImageHeader{int(w), int(h), 32};
+    }
+    at += size_t(size);
+  }
+  return inputError(file, "EXR header", "no dataWindow attribute");
+}
+
+} // namespace
+
+Result<ImageHeader> parseImageHeader(std::span<const std::byte> bytes, const std::string& file) {
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  static const unsigned char kExr[4] = {0x76, 0x2F, 0x31, 0x01};
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return parsePng(bytes, file);
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kExr, 4) == 0) return parseExr(bytes, file);
+  return inputError(file, {}, "not a PNG or OpenEXR image (or truncated)");
+}
+
+Result<ImageHeader> readImageHeader(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return inputError(path.string(), {}, "cannot open the image");
+  std::vector<std::byte> bytes(kMaxHeaderBytes);
+  in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+  bytes.resize(size_t(in.gcount()));
+  return parseImageHeader(bytes, path.string());
+}
+
+} // namespace btfx::capture
