@@ -2,7 +2,21 @@
 add_library(btfx_engine STATIC
   vk_check.cpp
   device.cpp
+  buffer.cpp
+  image.cpp
+  shader.cpp
+  pipeline.cpp
+  render_target.cpp
+  image_data.cpp
+  image_diff.cpp
+  mesh.cpp
+  camera.cpp
+  lit_mesh_pass.cpp
+  decode_pass.cpp
 )
 target_include_directories(btfx_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_engine PUBLIC btfx_compress btfx_shader_layout Vulkan::Vulkan)
+target_link_libraries(btfx_engine PUBLIC btfx_compress btfx_shader_layout Vulkan::Vulkan
+                                  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR)
 btfx_target_defaults(btfx_engine)
+
+add_subdirectory(cli)

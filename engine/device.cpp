@@ -64,19 +64,15 @@ std::string missingFeatures(const FeatureChain& have, FeatureChain& wanted) {
 } // namespace
 
 void Device::onValidationMessage(const char* message) {
-  messageCount_.fetch_add(1);
+  log_->count.fetch_add(1);
   std::fprintf(stderr, "[vulkan validation] %s\n", message);
-  std::lock_guard lock(messageMutex_);
-  messages_.emplace_back(message);
-}
-
-std::vector<std::string> Device::validationMessages() const {
-  std::lock_guard lock(messageMutex_);
-  return messages_;
+  std::lock_guard lock(log_->mutex);
+  log_->messages.emplace_back(message);
 }
 
 Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   std::unique_ptr<Device> d(new Device());
+  d->log_ = options.log ? options.log : std::make_shared<ValidationLog>();
 
   uint32_t apiVersion = 0;
   if (vkEnumerateInstanceVersion(&apiVersion) != VK_SUCCESS || apiVersion < VK_API_VERSION_1_3)
@@ -164,7 +160,8 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   if (std::string missing = missingFeatures(have, wanted); !missing.empty())
     return runtimeError(d->name() + " lacks Vulkan features btfx needs: " + missing);
 
-  std::vector<const char*> deviceExtensions;
+  // Push descriptors: passes bind their few buffers per draw without descriptor pools (lavapipe: 32).
+  std::vector<const char*> deviceExtensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
   if (!options.windowExtensions.empty()) {
     deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     d->presentable_ = true;
@@ -183,6 +180,9 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   deviceInfo.ppEnabledExtensionNames = deviceExtensions.data();
   VK_CHECK(vkCreateDevice(d->physical_, &deviceInfo, nullptr, &d->device_));
   vkGetDeviceQueue(d->device_, d->queueFamily_, 0, &d->queue_);
+  d->cmdPushDescriptorSet =
+      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d->device_, "vkCmdPushDescriptorSetKHR"));
+  if (!d->cmdPushDescriptorSet) return runtimeError(d->name() + " lacks VK_KHR_push_descriptor");
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -214,7 +214,7 @@ uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required, V
   throw Failure(runtimeError(name() + " has no memory type with the properties asked for"));
 }
 
-VkCommandBuffer Device::beginOneShot() {
+VkCommandBuffer Device::beginOneShot() const {
   VkCommandBufferAllocateInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   info.commandPool = commandPool_;
   info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -227,7 +227,7 @@ VkCommandBuffer Device::beginOneShot() {
   return cmd;
 }
 
-void Device::endOneShot(VkCommandBuffer cmd) {
+void Device::endOneShot(VkCommandBuffer cmd) const {
   VK_CHECK(vkEndCommandBuffer(cmd));
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VkFence fence;

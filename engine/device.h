@@ -20,8 +20,17 @@ inline constexpr bool kValidationByDefault = false;
 inline constexpr bool kValidationByDefault = true;
 #endif
 
+// Validation messages, shared so that they can still be read after the device is gone (vkDestroyDevice
+// reports leaked objects).
+struct ValidationLog {
+  std::atomic<uint32_t> count{0};
+  std::mutex mutex;
+  std::vector<std::string> messages;
+};
+
 struct DeviceOptions {
   bool validation = kValidationByDefault;
+  std::shared_ptr<ValidationLog> log; // made by create() when null
   // Instance extensions a window system needs (from glfwGetRequiredInstanceExtensions); when non-empty the
   // device also enables VK_KHR_swapchain.
   std::vector<const char*> windowExtensions;
@@ -46,25 +55,27 @@ public:
   std::string name() const { return properties_.deviceName; }
   bool validation() const { return messenger_ != VK_NULL_HANDLE; }
   bool presentable() const { return presentable_; }
+  // VK_KHR_push_descriptor's entry point, loaded at creation.
+  PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
 
   // Memory type index with all `required` flags (and `preferred` ones if any type has them).
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0) const;
 
   // Records with `record`, submits, and waits for the queue: for uploads, readbacks and tests.
   template <typename Record>
-  void submitAndWait(Record&& record);
+  void submitAndWait(Record&& record) const;
 
   // Validation messages so far (errors, warnings, and performance warnings).
-  uint32_t validationMessageCount() const { return messageCount_.load(); }
-  std::vector<std::string> validationMessages() const;
+  uint32_t validationMessageCount() const { return log_->count.load(); }
+  std::shared_ptr<ValidationLog> validationLog() const { return log_; }
 
   // Called by the layer's callback; public for that reason only.
   void onValidationMessage(const char* message);
 
 private:
   Device() = default;
-  VkCommandBuffer beginOneShot();
-  void endOneShot(VkCommandBuffer cmd);
+  VkCommandBuffer beginOneShot() const;
+  void endOneShot(VkCommandBuffer cmd) const;
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
@@ -77,13 +88,11 @@ private:
   VkPhysicalDeviceMemoryProperties memory_{};
   bool presentable_ = false;
 
-  std::atomic<uint32_t> messageCount_{0};
-  mutable std::mutex messageMutex_;
-  std::vector<std::string> messages_;
+  std::shared_ptr<ValidationLog> log_;
 };
 
 template <typename Record>
-void Device::submitAndWait(Record&& record) {
+void Device::submitAndWait(Record&& record) const {
   VkCommandBuffer cmd = beginOneShot();
   record(cmd);
   endOneShot(cmd);

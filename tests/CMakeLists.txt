@@ -2,15 +2,19 @@
 # executable registered with CTest test by test. GPU tests carry the CTest label "gpu".
 include(doctest)
 
-# btfx_add_test_suite(name LABELS l... SOURCES s... LIBS lib...)
+# btfx_add_test_suite(name LABELS l... SOURCES s... LIBS lib... [ENVIRONMENT VAR=value...])
 function(btfx_add_test_suite name)
-  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/support/doctest_main.cpp ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE doctest::doctest btfx_test_support ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE BTFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BTFX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   btfx_target_defaults(${name})
-  doctest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)
+  set(properties LABELS "${ARG_LABELS}" TIMEOUT 600)
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  doctest_discover_tests(${name} PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(support)

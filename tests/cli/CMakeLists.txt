@@ -1,1 +1,45 @@
+# The btfx command's contract: --help everywhere, exit codes 0 / 1 (runtime) / 2 (usage, bad input),
+# errors that name the file at fault.
+set(scratch ${CMAKE_BINARY_DIR}/test-output/cli)
+file(MAKE_DIRECTORY ${scratch})
 
+# btfx_cli_test(name RC code [STDERR regex] [STDOUT regex] [LABELS l] ARGS args...)
+function(btfx_cli_test name)
+  cmake_parse_arguments(ARG "" "RC;STDERR;STDOUT" "ARGS;LABELS" ${ARGN})
+  set(defs -DEXPECT_RC=${ARG_RC})
+  if(DEFINED ARG_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${ARG_STDERR}")
+  endif()
+  if(DEFINED ARG_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
+  endif()
+  string(REPLACE ";" "|" args "$<TARGET_FILE:btfx>;${ARG_ARGS}")
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${args}" ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS cpu)
+  endif()
+  set_tests_properties(cli.${name} PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+endfunction()
+
+btfx_cli_test(no_subcommand RC 2 ARGS)
+btfx_cli_test(unknown_subcommand RC 2 ARGS frobnicate)
+btfx_cli_test(help RC 0 STDOUT "Subcommands:" ARGS --help)
+foreach(command demo diff device)
+  btfx_cli_test(${command}_help RC 0 STDOUT "Usage:" ARGS ${command} --help)
+endforeach()
+btfx_cli_test(bad_option_value RC 2 ARGS diff a.png b.png --tolerance 999)
+btfx_cli_test(diff_missing_file RC 2 STDERR "no-such-image\\.png: no such image file" ARGS diff ${scratch}/no-such-image.png ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png)
+btfx_cli_test(diff_same RC 0 STDOUT "PSNR inf dB.*pass" ARGS diff ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png)
+btfx_cli_test(device RC 0 STDOUT "device: " LABELS gpu ARGS device --validate)
+btfx_cli_test(demo RC 0 STDOUT "lit_mesh\\.png" LABELS gpu ARGS demo --validate --size 160 120 -o ${scratch}/demo)
+
+# With no Vulkan driver at all the command says so and exits 1 (the loader finds no ICD here).
+add_test(NAME cli.no_vulkan_device COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:btfx>|device" -DEXPECT_RC=1
+                                           "-DEXPECT_STDERR=btfx: error: .*(Vulkan|device)" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.no_vulkan_device PROPERTIES LABELS cpu
+                     ENVIRONMENT "VK_DRIVER_FILES=${scratch}/no-such-icd.json;VK_ICD_FILENAMES=${scratch}/no-such-icd.json;ASAN_OPTIONS=detect_leaks=0")
+
+# .ci/run must run exactly the README's test command.
+add_test(NAME readme.ci_runs_the_readme_test_command
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_matches_ci.cmake)
+set_tests_properties(readme.ci_runs_the_readme_test_command PROPERTIES LABELS cpu)

@@ -1,2 +1,2 @@
 add_library(btfx_test_support INTERFACE)
-target_include_directories(btfx_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(btfx_test_support INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,53 @@
+#pragma once
+// A VkBuffer with its own memory. Host-visible buffers stay mapped for their lifetime; on lavapipe every
+// memory type is host-visible, so uploads are memcpy. Move-only; destroyed in the destructor.
+#include <cstddef>
+#include <span>
+#include <utility>
+
+#include <vulkan/vulkan.h>
+
+namespace btfx::engine {
+
+class Device;
+
+enum class MemoryUse { DeviceLocal, Upload, Readback };
+
+class Buffer {
+public:
+  Buffer() = default;
+  // Throws Failure(Runtime) if the device cannot make it. size 0 is rounded up to 4 bytes.
+  Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+  ~Buffer();
+  Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+  Buffer& operator=(Buffer&& o) noexcept;
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* mapped() const { return mapped_; } // null unless host-visible
+  template <typename T>
+  std::span<T> view() const { return {static_cast<T*>(mapped_), size_t(size_ / sizeof(T))}; }
+  // Copies bytes into a mapped buffer at offset; the range must fit.
+  void write(const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
+  VkDescriptorBufferInfo descriptor() const { return {buffer_, 0, VK_WHOLE_SIZE}; }
+
+private:
+  void release();
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+};
+
+// A host-visible storage buffer filled with `data`.
+template <typename T>
+Buffer makeStorageBuffer(const Device& device, std::span<const T> data) {
+  Buffer b(device, data.size_bytes(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
+  b.write(data.data(), data.size_bytes());
+  return b;
+}
+
+} // namespace btfx::engine

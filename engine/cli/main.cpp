@@ -1,0 +1,44 @@
+// btfx: capture, compress and render bidirectional texture functions. See README.md.
+#include <cstdio>
+#include <exception>
+
+#include "compress/base/error.h"
+#include "engine/cli/command.h"
+
+int main(int argc, char** argv) {
+  using namespace btfx;
+  CLI::App root{"btfx: capture, compress and render the measured appearance of real objects (BTFs)", "btfx"};
+  root.require_subcommand(1);
+  root.set_version_flag("--version", "btfx 0.1.0");
+
+  const std::vector<cli::Command> commands = {
+      cli::addDemoCommand(root),
+      cli::addDiffCommand(root),
+      cli::addDeviceCommand(root),
+  };
+
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return root.exit(e);
+  } catch (const CLI::ParseError& e) {
+    root.exit(e);
+    return 2; // bad usage
+  }
+
+  try {
+    for (const cli::Command& command : commands)
+      if (command.app->parsed()) command.run();
+    return 0;
+  } catch (const Failure& f) {
+    std::fprintf(stderr, "btfx: error: %s\n", f.error().describe().c_str());
+    return f.error().exitCode();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "btfx: error: %s\n", e.what());
+    return 1;
+  }
+}

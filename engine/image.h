@@ -1,0 +1,42 @@
+#pragma once
+// A 2D VkImage with its memory and one view. Move-only; destroyed in the destructor.
+#include <utility>
+
+#include <vulkan/vulkan.h>
+
+namespace btfx::engine {
+
+class Device;
+
+class Image {
+public:
+  Image() = default;
+  Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage);
+  ~Image();
+  Image(Image&& o) noexcept { *this = std::move(o); }
+  Image& operator=(Image&& o) noexcept;
+  Image(const Image&) = delete;
+  Image& operator=(const Image&) = delete;
+
+  VkImage handle() const { return image_; }
+  VkImageView view() const { return view_; }
+  VkFormat format() const { return format_; }
+  uint32_t width() const { return width_; }
+  uint32_t height() const { return height_; }
+  VkImageAspectFlags aspect() const;
+
+private:
+  void release();
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+  VkFormat format_ = VK_FORMAT_UNDEFINED;
+  uint32_t width_ = 0, height_ = 0;
+};
+
+// Records a layout transition of the whole image with synchronization2 (all-commands scope on both
+// sides: simple and correct; btfx's passes are few per frame).
+void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to);
+
+} // namespace btfx::engine

@@ -1,0 +1,37 @@
+#pragma once
+// An offscreen frame: a linear RGBA32F colour image and a D32 depth image, drawn into with dynamic
+// rendering. Any pass (btfx models, conventional CG meshes) records between begin() and end() and
+// shares the depth buffer. readback() copies the colour image to the CPU.
+#include <array>
+
+#include "engine/image.h"
+#include "engine/image_data.h"
+
+namespace btfx::engine {
+
+class Device;
+
+class RenderTarget {
+public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+  RenderTarget(const Device& device, uint32_t width, uint32_t height);
+
+  // Clears colour to `clear` (linear RGBA) and depth to 1, sets viewport and scissor to the whole frame.
+  void begin(VkCommandBuffer cmd, std::array<float, 4> clear);
+  void end(VkCommandBuffer cmd);
+  // Waits for the device, copies the colour image out. Call outside begin()/end().
+  ImageData readback();
+
+  uint32_t width() const { return color_.width(); }
+  uint32_t height() const { return color_.height(); }
+
+private:
+  const Device* device_;
+  Image color_;
+  Image depth_;
+  VkImageLayout colorLayout_ = VK_IMAGE_LAYOUT_UNDEFINED;
+};
+
+} // namespace btfx::engine

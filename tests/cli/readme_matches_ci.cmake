@@ -1,0 +1,13 @@
+# Fails unless the command .ci/run executes appears verbatim in README.md as the test command.
+file(STRINGS ${ROOT}/.ci/run ci_lines REGEX "^[^#].*setup\\.sh")
+list(LENGTH ci_lines n)
+if(NOT n EQUAL 1)
+  message(FATAL_ERROR ".ci/run should have exactly one command line that runs setup.sh, found ${n}")
+endif()
+list(GET ci_lines 0 command)
+string(STRIP "${command}" command)
+file(READ ${ROOT}/README.md readme)
+string(FIND "${readme}" "${command}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "README.md does not contain the command .ci/run runs:\n${command}")
+endif()

@@ -1,0 +1,55 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/image_diff.h"
+
+using namespace btfx;
+
+namespace {
+
+engine::ImageData gradient(int w, int h) {
+  engine::ImageData img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = img.pixel(x, y);
+      p[0] = float(x) / float(w), p[1] = float(y) / float(h), p[2] = 0.5f, p[3] = 1.0f;
+    }
+  return img;
+}
+
+} // namespace
+
+TEST_CASE("image comparison counts failing pixels against the tolerance") {
+  const engine::ImageData ref = gradient(40, 30);
+  SUBCASE("identical images pass with infinite PSNR") {
+    const engine::DiffReport r = engine::compareImages(ref, ref, {});
+    CHECK(r.passed);
+    CHECK(std::isinf(r.psnr));
+    CHECK(r.maxDifference == 0);
+  }
+  SUBCASE("one changed pixel fails a zero-fraction bound and passes a looser one") {
+    engine::ImageData changed = ref;
+    changed.pixel(3, 4)[1] = 1.0f - changed.pixel(3, 4)[1];
+    const engine::DiffReport strict = engine::compareImages(changed, ref, {2, 0.0});
+    CHECK_FALSE(strict.passed);
+    CHECK(strict.failingPixels == 1);
+    CHECK(strict.maxDifference > 2);
+    CHECK(strict.difference.pixel(3, 4)[1] > 0.0f);
+    CHECK(strict.difference.pixel(0, 0)[1] == 0.0f);
+    CHECK(engine::compareImages(changed, ref, {2, 0.01}).passed);
+  }
+  SUBCASE("a difference within the per-channel tolerance passes") {
+    engine::ImageData nudged = ref;
+    for (float& v : nudged.rgba) v = engine::srgbToLinear(std::min(1.0f, engine::linearToSrgb(v) + 1.0f / 255.0f));
+    const engine::DiffReport r = engine::compareImages(nudged, ref, {2, 0.0});
+    CHECK(r.passed);
+    CHECK(r.maxDifference <= 2);
+    CHECK(r.psnr > 45.0);
+  }
+  SUBCASE("images of different sizes never pass") {
+    const engine::DiffReport r = engine::compareImages(gradient(40, 31), ref, {});
+    CHECK_FALSE(r.sameSize);
+    CHECK_FALSE(r.passed);
+  }
+}

@@ -1,0 +1,54 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/lit_mesh_pass.h"
+#include "support/gpu_fixture.h"
+#include "support/image_check.h"
+
+using namespace btfx;
+
+namespace {
+
+float luminance(const float* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
+
+} // namespace
+
+TEST_CASE("image diff: a lit torus through the raster path matches its reference") {
+  test::GpuFixture gpu;
+  const engine::ImageData image = engine::renderLitMesh(gpu.device(), engine::defaultLitMeshScene(256, 192));
+  test::checkAgainstReference("lit_torus", image);
+}
+
+TEST_CASE("a mesh lands where the camera model projects it, front faces out") {
+  test::GpuFixture gpu;
+  engine::LitMeshScene scene;
+  const glm::dvec3 centre(0.3, -0.2, 0.1);
+  scene.mesh = engine::makeSphere(0.08f, 48, 24);
+  for (auto& v : scene.mesh.vertices) v.position += glm::vec4(glm::vec3(centre), 0.0f);
+  scene.camera = engine::lookAtCamera({0.5, 1.0, 3.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 30.0, 320, 240);
+  scene.lightDirection = {1.0f, 0.0f, 0.0f}; // from +x only
+  scene.ambient = 0.0f;
+  scene.background = {0, 0, 0, 1};
+  const engine::ImageData image = engine::renderLitMesh(gpu.device(), scene);
+
+  // Coverage centroid against the projected centre (alpha marks coverage: the background's alpha is 1
+  // too, so use the colour of a full-ambient render instead).
+  scene.ambient = 1.0f;
+  const engine::ImageData coverage = engine::renderLitMesh(gpu.device(), scene);
+  double sx = 0, sy = 0, n = 0;
+  for (int y = 0; y < coverage.height; ++y)
+    for (int x = 0; x < coverage.width; ++x)
+      if (luminance(coverage.pixel(x, y)) > 0.1f) sx += x, sy += y, n += 1;
+  REQUIRE(n > 50);
+  const glm::dvec2 expected = scene.camera.project(centre);
+  CHECK(std::abs(sx / n - expected.x) < 0.5);
+  CHECK(std::abs(sy / n - expected.y) < 0.5);
+
+  // The side facing the light (+x, right in the image) is lit and the far side is dark: with inverted
+  // winding or culling the inside of the sphere would show and the sides would swap.
+  const glm::dvec2 lit = scene.camera.project(centre + glm::dvec3(0.07, 0, 0));
+  const glm::dvec2 dark = scene.camera.project(centre - glm::dvec3(0.07, 0, 0));
+  CHECK(luminance(image.pixel(int(std::lround(lit.x)), int(std::lround(lit.y)))) > 0.3f);
+  CHECK(luminance(image.pixel(int(std::lround(dark.x)), int(std::lround(dark.y)))) < 0.02f);
+}
