@@ -6,6 +6,23 @@ add_library(btfx_compress STATIC
   base/atomic_file.cpp
   base/progress.cpp
   base/json.cpp
+  tensor.cpp
+  expansion.cpp
+  stopping_rule.cpp
+  power_method.cpp
+  subspace.cpp
+  svd_baseline.cpp
+  quantize.cpp
+  packing.cpp
+  channel_compressor.cpp
+  synthetic_btf.cpp
+  crc32.cpp
+  mesh.cpp
+  btf_database.cpp
+  model_format.cpp
+  parallel.cpp
+  polygon_compressor.cpp
+  table2_bench.cpp
 )
 target_include_directories(btfx_compress PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btfx_compress PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,102 @@
+#include "compress/channel_compressor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "compress/subspace.h"
+#include "compress/svd_baseline.h"
+
+namespace btfx::compress {
+namespace {
+
+// Residual energy below this fraction of the data's is round-off (DC separation of a constant set).
+constexpr double kRoundoffEnergy = 1e-24;
+// Quantise-and-check rounds before giving up on meeting the rule (each adds terms).
+constexpr size_t kMaxVerifyRounds = 6;
+
+void checkFinite(std::span<const float> values, const char* where) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw Failure(inputError(where, "sample " + std::to_string(i),
+                               std::isnan(values[i]) ? "is NaN" : "is infinite"));
+}
+
+// The power method on the full tensor or on its projected core, continuing `core` (expansion in the
+// space it was found in) down to `target`; returns the expansion in the full space.
+Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target, size_t maxTerms,
+                    const PowerOptions& power, Expansion& core, ChannelStats& stats) {
+  PowerStats ps;
+  if (p) {
+    const double coreTarget = std::max(target - p->truncationSquared, 0.0);
+    expandPowerMethod(p->core, coreTarget, maxTerms, power, core, ps);
+  } else {
+    expandPowerMethod(ac, target, maxTerms, power, core, ps);
+  }
+  stats.powerIterations += ps.iterations;
+  stats.nonConverged += ps.nonConverged;
+  stats.restarts += ps.restarts;
+  return p ? liftExpansion(*p, core) : core;
+}
+
+} // namespace
+
+ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
+                              const char* where) {
+  checkFinite(values, where);
+  ChannelResult r;
+  r.method = options.method;
+  Tensor ac = pack(options.method, grid, values);
+  r.dims = ac.dims;
+  ChannelStats& stats = r.stats;
+  stats.dataSquared = squaredNorm(ac.data);
+  stats.targetSquared =
+      std::max(options.rule.targetSquared(stats.dataSquared, grid.textures()), kRoundoffEnergy * stats.dataSquared);
+  const double target = stats.targetSquared;
+  const size_t maxTerms = options.rule.maxTerms;
+
+  if (options.separateDc) {
+    r.dc = quantizeDc(textureMeans(ac));
+    subtractDc(ac, dequantizeDc(r.dc)); // the DC's rounding stays in the AC part, which is checked
+  }
+
+  SubspaceProjection projection;
+  const bool project = options.project && options.method != Method::Svd;
+  if (project) {
+    projection = projectLeadingSubspaces(ac, options.projectionBudget * target);
+    stats.coreDims = projection.core.dims;
+    stats.truncationSquared = projection.truncationSquared;
+  }
+
+  Expansion core(project ? projection.core.dims : ac.dims);
+  double tpeTarget = target;
+  for (size_t round = 0; round < kMaxVerifyRounds; ++round) {
+    ++stats.verifyRounds;
+    Expansion full;
+    if (options.method == Method::Svd) {
+      full = truncatedSvd(ac, target, maxTerms, round).expansion;
+    } else {
+      full = expandTpe(ac, project ? &projection : nullptr, tpeTarget, maxTerms, options.power, core, stats);
+    }
+    r.terms = quantize(full);
+    stats.residualSquared = residualSquared(ac, dequantize(r.terms), r.terms.terms());
+    stats.metTarget = stats.residualSquared <= target;
+    if (stats.metTarget || r.terms.terms() >= maxTerms) break;
+    // Quantisation (or the projection's estimate) left the rule unmet by a hair: aim lower and go on.
+    tpeTarget -= (stats.residualSquared - target) + 0.01 * target;
+  }
+  return r;
+}
+
+std::vector<double> decodeChannel(const Grid& grid, const ChannelResult& r) {
+  Tensor t(r.dims);
+  accumulate(dequantize(r.terms), r.terms.terms(), 1.0, t);
+  const size_t textures = grid.textures();
+  std::vector<double> dc = r.dc.q.empty() ? std::vector<double>(textures, 0.0) : dequantizeDc(r.dc);
+  std::vector<double> out(textures * grid.texels);
+  for (size_t tex = 0; tex < textures; ++tex)
+    for (size_t i = 0; i < grid.texels; ++i) out[tex * grid.texels + i] = t.data[i * textures + tex] + dc[tex];
+  return out;
+}
+
+} // namespace btfx::compress

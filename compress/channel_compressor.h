@@ -1,0 +1,55 @@
+#pragma once
+// Compression of one polygon's texture set for one colour channel: packing, DC separation, expansion by
+// the chosen method, 16-bit quantisation, and a check of the stopping rule on what the file will hold.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "compress/base/error.h"
+#include "compress/packing.h"
+#include "compress/power_method.h"
+#include "compress/quantize.h"
+#include "compress/stopping_rule.h"
+
+namespace btfx::compress {
+
+struct ChannelOptions {
+  Method method = Method::Tpe3;
+  StoppingRule rule = paperStoppingRule();
+  // DC separation (paper section 4) for TPE; the paper's SVD figures (Table 2) have none.
+  bool separateDc = true;
+  // Expand in the leading subspaces of each mode (subspace.h) instead of the full tensor.
+  bool project = true;
+  // Share of the target energy the projection may discard; the core expansion gets the rest.
+  double projectionBudget = 0.3;
+  PowerOptions power;
+};
+
+struct ChannelStats {
+  double dataSquared = 0;     // ||A||^2 of the packed data, DC included
+  double targetSquared = 0;   // the stopping rule's bound on ||R||^2
+  double residualSquared = 0; // ||A - decode(stored)||^2, from the residual after quantisation
+  size_t powerIterations = 0, nonConverged = 0, restarts = 0;
+  size_t verifyRounds = 0;   // quantise-and-check rounds (1 unless quantisation cost a term)
+  std::vector<size_t> coreDims; // projected core sizes (empty when unprojected)
+  double truncationSquared = 0; // energy the projection discarded
+  bool metTarget = false;       // false only when maxTerms stopped the expansion first
+};
+
+struct ChannelResult {
+  Method method = Method::Tpe3;
+  std::vector<size_t> dims; // packed mode sizes
+  QuantizedDc dc;           // empty q when DC is not separated
+  QuantizedExpansion terms;
+  ChannelStats stats;
+};
+
+// Compresses texture-major samples (values[texture * texels + texel]) of one channel.
+// Throws Failure(Input) naming `where` if a value is NaN or infinite.
+ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
+                              const char* where = "");
+
+// Decodes a channel back into texture-major samples (for checks and tools).
+std::vector<double> decodeChannel(const Grid& grid, const ChannelResult& r);
+
+} // namespace btfx::compress

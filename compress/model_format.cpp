@@ -1,0 +1,236 @@
+#include "compress/model_format.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "compress/base/atomic_file.h"
+#include "compress/byte_io.h"
+#include "compress/crc32.h"
+#include "compress/btf_database.h"
+
+namespace btfx::compress {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'T', 'F', 'X', 'M', 'D', 'L', '\0'};
+constexpr size_t kHeaderBytes = 96;
+constexpr size_t kEntryBytes = 64;
+constexpr size_t kAlign = 16;
+constexpr uint32_t kEntryHasDc = 1;
+
+uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+
+// Places a block of `size` bytes at or after `offset`, aligned, not straddling a storage window.
+uint64_t placeBlock(uint64_t offset, uint64_t size) {
+  offset = alignUp(offset, kAlign);
+  if (size <= kStorageWindow && offset / kStorageWindow != (offset + size - 1) / kStorageWindow)
+    offset = alignUp(offset, kStorageWindow);
+  return offset;
+}
+
+struct Layout {
+  uint64_t factors = 0, scales = 0, dc = 0;
+};
+
+uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms) {
+  uint64_t n = 0;
+  for (size_t d : dims) n += d;
+  return n * terms * 2;
+}
+uint64_t scaleBytes(const std::vector<size_t>& dims, uint64_t terms) { return (dims.size() + 1) * terms * 4; }
+
+Error bad(const std::string& file, const std::string& field, const std::string& message) {
+  return inputError(file, field, message);
+}
+
+} // namespace
+
+std::vector<std::byte> encodeModel(const Model& model) {
+  const Grid& g = model.grid;
+  if (!meshProblem(model.mesh).empty()) throw Failure(inputError({}, "mesh", meshProblem(model.mesh)));
+  if (model.tensors.size() != model.polygonCount() * model.channels)
+    throw Failure(inputError({}, "tensors", "count does not match polygons x channels"));
+  const uint64_t meshBytes = model.mesh.positions.size() * 4 + model.mesh.indices.size() * 4;
+  const uint64_t tableOffset = kHeaderBytes + meshBytes;
+  const uint64_t payloadOffset = alignUp(tableOffset + model.tensors.size() * kEntryBytes, kAlign);
+
+  std::vector<Layout> layouts(model.tensors.size());
+  uint64_t cursor = 0;
+  for (size_t i = 0; i < model.tensors.size(); ++i) {
+    const ModelChannel& t = model.tensors[i];
+    const std::vector<size_t> dims = packedDims(t.method, g);
+    if (t.terms.dims != dims || t.terms.terms() > kMaxModelTerms)
+      throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
+    layouts[i].factors = placeBlock(cursor, factorBytes(dims, t.terms.terms()));
+    cursor = layouts[i].factors + factorBytes(dims, t.terms.terms());
+    layouts[i].scales = placeBlock(cursor, scaleBytes(dims, t.terms.terms()));
+    cursor = layouts[i].scales + scaleBytes(dims, t.terms.terms());
+    layouts[i].dc = placeBlock(cursor, g.textures() * 2);
+    cursor = layouts[i].dc + (t.dc.q.empty() ? 0 : g.textures() * 2);
+  }
+  const uint64_t payloadBytes = alignUp(cursor, kAlign);
+
+  ByteWriter w;
+  w.putArray(std::span<const char>(kMagic, 8));
+  w.put(kModelVersion);
+  w.put(uint32_t(0)); // flags
+  w.put(uint32_t(model.polygonCount()));
+  w.put(uint32_t(model.mesh.vertexCount()));
+  w.put(model.channels);
+  for (size_t n : {g.texels, g.viewTheta, g.viewPhi, g.lightTheta, g.lightPhi}) w.put(uint32_t(n));
+  for (float s : model.stepDegrees) w.put(s);
+  w.put(payloadOffset);
+  w.put(payloadBytes);
+  w.padTo(kHeaderBytes);
+  w.putArray(std::span<const float>(model.mesh.positions));
+  w.putArray(std::span<const uint32_t>(model.mesh.indices));
+  for (size_t i = 0; i < model.tensors.size(); ++i) {
+    const ModelChannel& t = model.tensors[i];
+    w.put(uint32_t(t.method));
+    w.put(uint32_t(t.terms.terms()));
+    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc));
+    w.put(t.powerIterations);
+    w.put(layouts[i].factors);
+    w.put(layouts[i].scales);
+    w.put(layouts[i].dc);
+    w.put(t.dc.scale);
+    w.put(t.seconds);
+    w.put(t.residualSquared);
+    w.put(t.targetSquared);
+  }
+  w.padTo(kAlign);
+  std::vector<std::byte>& bytes = w.bytes();
+  bytes.resize(payloadOffset + payloadBytes + 4, std::byte{0});
+  for (size_t i = 0; i < model.tensors.size(); ++i) {
+    const ModelChannel& t = model.tensors[i];
+    std::byte* f = bytes.data() + payloadOffset + layouts[i].factors;
+    for (const std::vector<int16_t>& q : t.terms.q) {
+      std::memcpy(f, q.data(), q.size() * 2);
+      f += q.size() * 2;
+    }
+    std::byte* s = bytes.data() + payloadOffset + layouts[i].scales;
+    std::memcpy(s, t.terms.alpha.data(), t.terms.terms() * 4);
+    s += t.terms.terms() * 4;
+    for (const std::vector<float>& sc : t.terms.scales) {
+      std::memcpy(s, sc.data(), sc.size() * 4);
+      s += sc.size() * 4;
+    }
+    if (!t.dc.q.empty()) std::memcpy(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q.data(), t.dc.q.size() * 2);
+  }
+  const uint32_t crc = crc32(std::span<const std::byte>(bytes).first(bytes.size() - 4));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  return std::move(bytes);
+}
+
+void writeModel(const std::filesystem::path& path, const Model& model) {
+  writeFileAtomic(path, encodeModel(model));
+}
+
+Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& file) {
+  if (bytes.size() < kHeaderBytes + 4) return bad(file, "header", "truncated: too short for a model");
+  if (std::memcmp(bytes.data(), kMagic, 8) != 0) return bad(file, "magic", "not a btfx compressed model");
+  ByteReader r(bytes);
+  r.skip(8);
+  uint32_t version = 0, flags = 0, polygons = 0, vertices = 0, channels = 0, dims[5] = {};
+  r.get(version);
+  if (version != kModelVersion)
+    return bad(file, "version",
+               "version " + std::to_string(version) + " (this btfx reads " + std::to_string(kModelVersion) + ")");
+  r.get(flags);
+  r.get(polygons);
+  r.get(vertices);
+  r.get(channels);
+  for (uint32_t& d : dims) r.get(d);
+  Model model;
+  for (float& s : model.stepDegrees) r.get(s);
+  uint64_t payloadOffset = 0, payloadBytes = 0;
+  r.get(payloadOffset);
+  r.get(payloadBytes);
+  if (flags != 0) return bad(file, "flags", "unknown flags set");
+  if (polygons == 0 || polygons > kMaxPolygons) return bad(file, "polygon count", "out of range");
+  if (vertices > kMaxVertices) return bad(file, "vertex count", "out of range");
+  if (channels == 0 || channels > kMaxChannels) return bad(file, "channels", "out of range");
+  if (dims[0] == 0 || dims[0] > kMaxTexels) return bad(file, "texel count", "out of range");
+  for (int k = 1; k < 5; ++k)
+    if (dims[k] == 0 || dims[k] > kMaxAngleSteps) return bad(file, "angle steps", "out of range");
+  model.grid = {dims[0], dims[1], dims[2], dims[3], dims[4]};
+  if (model.grid.textures() > kMaxTextures) return bad(file, "textures", "too many per polygon");
+  model.channels = channels;
+  // Section sizes, all bounded above, so none of these sums overflows.
+  const uint64_t meshBytes = uint64_t(vertices) * 12 + uint64_t(polygons) * 12;
+  const uint64_t tensors = uint64_t(polygons) * channels;
+  const uint64_t tableEnd = kHeaderBytes + meshBytes + tensors * kEntryBytes;
+  if (tableEnd > bytes.size()) return bad(file, "table", "truncated");
+  if (payloadOffset != alignUp(tableEnd, kAlign) || payloadBytes > bytes.size() ||
+      payloadOffset > bytes.size() - payloadBytes || payloadOffset + payloadBytes + 4 != bytes.size())
+    return bad(file, "payload", "size does not match the file (truncated or trailing bytes)");
+  uint32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
+  if (crc32(bytes.first(bytes.size() - 4)) != stored) return bad(file, "checksum", "mismatch (corrupt file)");
+
+  r.seek(kHeaderBytes);
+  r.getArray(model.mesh.positions, size_t(vertices) * 3);
+  r.getArray(model.mesh.indices, size_t(polygons) * 3);
+  if (const std::string problem = meshProblem(model.mesh); !problem.empty()) return bad(file, "mesh", problem);
+  const std::span<const std::byte> payload = bytes.subspan(payloadOffset, payloadBytes);
+  model.tensors.resize(tensors);
+  for (uint64_t i = 0; i < tensors; ++i) {
+    const std::string field = "tensor " + std::to_string(i);
+    uint32_t method = 0, terms = 0, entryFlags = 0, iterations = 0;
+    uint64_t factors = 0, scales = 0, dc = 0;
+    ModelChannel& t = model.tensors[i];
+    r.get(method);
+    r.get(terms);
+    r.get(entryFlags);
+    r.get(iterations);
+    r.get(factors);
+    r.get(scales);
+    r.get(dc);
+    r.get(t.dc.scale);
+    r.get(t.seconds);
+    r.get(t.residualSquared);
+    r.get(t.targetSquared);
+    if (method > uint32_t(Method::Tpe4)) return bad(file, field, "unknown method " + std::to_string(method));
+    if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
+    if (entryFlags & ~kEntryHasDc) return bad(file, field, "unknown flags");
+    t.method = Method(method);
+    t.powerIterations = iterations;
+    const std::vector<size_t> mdims = packedDims(t.method, model.grid);
+    const uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms), db = model.grid.textures() * 2;
+    auto fits = [&](uint64_t off, uint64_t size) { return off % 2 == 0 && off <= payload.size() && size <= payload.size() - off; };
+    if (!fits(factors, fb) || !fits(scales, sb) || scales % 4 || ((entryFlags & kEntryHasDc) && !fits(dc, db)))
+      return bad(file, field, "array outside the payload");
+    ByteReader f(payload.subspan(factors, fb)), s(payload.subspan(scales, sb));
+    t.terms.dims = mdims;
+    t.terms.q.resize(mdims.size());
+    t.terms.scales.resize(mdims.size());
+    for (size_t m = 0; m < mdims.size(); ++m) f.getArray(t.terms.q[m], size_t(terms) * mdims[m]);
+    s.getArray(t.terms.alpha, terms);
+    for (size_t m = 0; m < mdims.size(); ++m) s.getArray(t.terms.scales[m], terms);
+    for (float v : t.terms.alpha)
+      if (!std::isfinite(v)) return bad(file, field, "coefficient not finite");
+    for (const auto& sc : t.terms.scales)
+      for (float v : sc)
+        if (!std::isfinite(v)) return bad(file, field, "scale not finite");
+    if (entryFlags & kEntryHasDc) {
+      ByteReader d(payload.subspan(dc, db));
+      d.getArray(t.dc.q, model.grid.textures());
+      if (!std::isfinite(t.dc.scale)) return bad(file, field, "DC scale not finite");
+    }
+  }
+  return model;
+}
+
+Result<Model> readModel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) return bad(file, {}, "cannot open");
+  if (size > kMaxModelBytes) return bad(file, {}, "larger than any model btfx writes");
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::byte> bytes(size);
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size))) return bad(file, {}, "cannot read");
+  return decodeModel(bytes, file);
+}
+
+} // namespace btfx::compress

@@ -1,0 +1,59 @@
+#include "compress/packing.h"
+
+#include <cassert>
+
+namespace btfx::compress {
+
+std::string_view methodName(Method m) {
+  switch (m) {
+  case Method::Svd: return "svd";
+  case Method::Tpe3: return "tpe3";
+  case Method::Tpe4: return "tpe4";
+  }
+  return "?";
+}
+
+bool parseMethod(std::string_view name, Method& out) {
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4})
+    if (name == methodName(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+std::vector<size_t> packedDims(Method m, const Grid& g) {
+  switch (m) {
+  case Method::Svd: return {g.texels, g.textures()};
+  case Method::Tpe3: return {g.texels, g.views(), g.lights()};
+  case Method::Tpe4: return {g.texels, g.views(), g.lightTheta, g.lightPhi};
+  }
+  return {};
+}
+
+Tensor pack(Method m, const Grid& g, std::span<const float> values) {
+  assert(values.size() == g.texels * g.textures());
+  Tensor a(packedDims(m, g));
+  const size_t textures = g.textures();
+  for (size_t t = 0; t < textures; ++t)
+    for (size_t i = 0; i < g.texels; ++i) a.data[i * textures + t] = double(values[t * g.texels + i]);
+  return a;
+}
+
+std::vector<double> textureMeans(const Tensor& a) {
+  const size_t texels = a.dims[0], textures = a.size() / texels;
+  std::vector<double> dc(textures, 0.0);
+  for (size_t i = 0; i < texels; ++i)
+    for (size_t t = 0; t < textures; ++t) dc[t] += a.data[i * textures + t];
+  for (double& v : dc) v /= double(texels);
+  return dc;
+}
+
+void subtractDc(Tensor& a, std::span<const double> dc) {
+  const size_t texels = a.dims[0], textures = a.size() / texels;
+  assert(dc.size() == textures);
+  for (size_t i = 0; i < texels; ++i)
+    for (size_t t = 0; t < textures; ++t) a.data[i * textures + t] -= dc[t];
+}
+
+} // namespace btfx::compress

@@ -1,0 +1,34 @@
+#pragma once
+// Compression of whole polygons (every colour channel separately, as the paper's per-term sizes
+// assume) and of a whole raw database into a Model, polygons in parallel.
+#include <cstddef>
+#include <functional>
+
+#include "compress/btf_database.h"
+#include "compress/channel_compressor.h"
+#include "compress/model_format.h"
+
+namespace btfx::compress {
+
+struct CompressOptions {
+  ChannelOptions channel;
+  size_t threads = 0; // 0 = all cores; results do not depend on it
+};
+
+// The model channels of one polygon, channel by channel, with timing.
+// Throws Failure(Input) for non-finite samples.
+std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
+                                          const std::string& where);
+
+// ChannelOptions for a method with the paper's conventions (DC separation for TPE, none for SVD).
+ChannelOptions paperChannelOptions(Method method);
+
+// Compresses every polygon of an open database into a model. `onPolygon` (may be empty) is called
+// once per finished polygon, from any thread.
+Model compressDatabase(DatabaseReader& db, const CompressOptions& options,
+                       const std::function<void()>& onPolygon = {});
+
+// The samples a channel decodes to, texture-major (for checks and tools).
+std::vector<double> decodeModelChannel(const Grid& grid, const ModelChannel& channel);
+
+} // namespace btfx::compress

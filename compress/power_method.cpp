@@ -1,0 +1,250 @@
+#include "compress/power_method.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/Core>
+
+namespace btfx::compress {
+namespace {
+
+// A contraction below this fraction of the residual's norm is round-off (a start vector orthogonal to
+// everything that is left, e.g. a constant texel vector after DC separation), not a direction.
+constexpr double kDegenerateContraction = 1e-10;
+// Residual energy below this fraction of the data's is round-off left by DC separation or deflation.
+constexpr double kRoundoffEnergy = 1e-26;
+// Fresh start vectors tried after a degenerate one before the expansion gives up.
+constexpr int kMaxRestarts = 4;
+
+uint64_t splitmix(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+void normalise(std::vector<double>& v) {
+  const double n = std::sqrt(squaredNorm(v));
+  for (double& x : v) x /= n;
+}
+
+void startVector(std::vector<double>& v, PowerStart start, uint64_t seed, size_t term, int restart,
+                 size_t mode) {
+  if (start == PowerStart::Constant && restart == 0) {
+    std::fill(v.begin(), v.end(), 1.0);
+  } else {
+    uint64_t state = seed ^ (term * 0x100000001B3ULL) ^ (uint64_t(restart) << 40) ^ (uint64_t(mode) << 56);
+    for (double& x : v) x = double(splitmix(state) >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+  }
+  normalise(v);
+}
+
+// Gauss-Seidel power updates (HOPM) of one rank-1 term of the residual t - e, from the start vectors
+// in x; returns alpha, or nullopt when a contraction is round-off (a degenerate start).
+class Hopm {
+public:
+  Hopm(const Tensor& t, const Expansion& e) : t_(t), e_(e), dots_(e.terms(), std::vector<double>(t.order())) {}
+
+  void refreshDots(const std::vector<std::vector<double>>& x) {
+    for (size_t m = 0; m < t_.order(); ++m) refreshDots(x, m);
+  }
+
+  // Contraction of the residual with every mode's vector but m's, into c; returns its norm.
+  double contract(const std::vector<std::vector<double>>& x, size_t m, std::vector<double>& c) {
+    std::vector<const double*> ptrs(t_.order());
+    for (size_t k = 0; k < t_.order(); ++k) ptrs[k] = x[k].data();
+    c.resize(t_.dims[m]);
+    contractAllBut(t_, ptrs, m, c, scratch_);
+    for (size_t r = 0; r < e_.terms(); ++r) {
+      double g = e_.alpha[r];
+      for (size_t k = 0; k < t_.order(); ++k)
+        if (k != m) g *= dots_[r][k];
+      const std::span<const double> xr = e_.factor(m, r);
+      for (size_t i = 0; i < c.size(); ++i) c[i] -= g * xr[i];
+    }
+    return std::sqrt(squaredNorm(c));
+  }
+
+  // Sets x[m] to the normalised contraction; returns its norm, or 0 when it is degenerate.
+  double update(std::vector<std::vector<double>>& x, size_t m, double floor) {
+    const double n = contract(x, m, c_);
+    if (!(n > floor)) return 0;
+    for (size_t i = 0; i < c_.size(); ++i) x[m][i] = c_[i] / n;
+    refreshDots(x, m);
+    return n;
+  }
+
+  // Sweeps over modes `first`.. until alpha settles; counts sweeps into `iterations`.
+  std::optional<double> run(std::vector<std::vector<double>>& x, size_t first, size_t maxIterations,
+                            double tolerance, double floor, size_t& iterations, bool& converged) {
+    double alpha = 0, previous = 0;
+    converged = false;
+    for (size_t it = 0; it < maxIterations; ++it) {
+      ++iterations;
+      for (size_t m = first; m < t_.order(); ++m) {
+        alpha = update(x, m, floor);
+        if (alpha == 0) return std::nullopt;
+      }
+      if (std::abs(alpha - previous) <= tolerance * alpha) {
+        converged = true;
+        break;
+      }
+      previous = alpha;
+    }
+    return alpha;
+  }
+
+private:
+  void refreshDots(const std::vector<std::vector<double>>& x, size_t m) {
+    for (size_t r = 0; r < e_.terms(); ++r) dots_[r][m] = dot(e_.factor(m, r), x[m]);
+  }
+
+  const Tensor& t_;
+  const Expansion& e_;
+  std::vector<std::vector<double>> dots_; // dots_[r][m] = x_r^m . x^m for earlier terms r
+  std::vector<double> c_, scratch_;
+};
+
+// M = t x_0 u: contracts mode 0 with one vector (one pass over t).
+Tensor contractFirstMode(const Tensor& t, const std::vector<double>& u) {
+  Tensor m(std::vector<size_t>(t.dims.begin() + 1, t.dims.end()));
+  const size_t rest = m.size();
+  Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> mat(
+      t.data.data(), Eigen::Index(t.dims[0]), Eigen::Index(rest));
+  Eigen::Map<Eigen::VectorXd>(m.data.data(), Eigen::Index(rest)).noalias() =
+      mat.transpose() * Eigen::Map<const Eigen::VectorXd>(u.data(), Eigen::Index(u.size()));
+  return m;
+}
+
+// Inner solves run to a tighter tolerance than the outer loop so that the outer alpha is monotone.
+constexpr double kInnerToleranceFactor = 0.01;
+constexpr size_t kInnerMaxIterations = 100;
+
+// One term by alternating optimisation: u (mode 0) from the other modes' vectors, then every other
+// mode jointly given u, by HOPM on the small tensor (t - e) x_0 u, whose earlier terms carry weights
+// alpha_r (u_r . u). Each outer iteration costs two passes over t instead of one per mode.
+struct TermSearch {
+  const Tensor& a;
+  const Expansion& e;
+  const PowerOptions& options;
+  PowerStats& stats;
+  std::vector<std::vector<double>> x;
+
+  TermSearch(const Tensor& tensor, const Expansion& expansion, const PowerOptions& o, PowerStats& s)
+      : a(tensor), e(expansion), options(o), stats(s), x(tensor.order()) {
+    for (size_t m = 0; m < a.order(); ++m) x[m].resize(a.dims[m]);
+  }
+
+  std::optional<double> run(double residualNorm) {
+    const size_t d = a.order();
+    const size_t term = e.terms();
+    const double floor = kDegenerateContraction * residualNorm;
+    for (int restart = 0; restart <= kMaxRestarts; ++restart) {
+      for (size_t m = 0; m < d; ++m) startVector(x[m], options.start, options.seed, term, restart, m);
+      Hopm outer(a, e);
+      outer.refreshDots(x);
+      bool converged = false;
+      std::optional<double> alpha;
+      if (d <= 2) {
+        alpha = outer.run(x, 0, options.maxIterations, options.tolerance, floor, stats.iterations, converged);
+      } else {
+        alpha = outer.update(x, 0, floor);
+        double previous = 0;
+        for (size_t it = 0; it < options.maxIterations && *alpha > 0; ++it) {
+          ++stats.iterations;
+          // The other modes given u: HOPM on M = (a - e) x_0 u.
+          const Tensor m = contractFirstMode(a, x[0]);
+          Expansion inner(m.dims);
+          for (size_t r = 0; r < e.terms(); ++r) inner.alpha.push_back(e.alpha[r] * dot(e.factor(0, r), x[0]));
+          for (size_t k = 1; k < d; ++k) inner.factors[k - 1] = e.factors[k];
+          std::vector<std::vector<double>> y(x.begin() + 1, x.end());
+          Hopm solve(m, inner);
+          solve.refreshDots(y);
+          size_t innerIterations = 0;
+          bool innerConverged = false;
+          if (!solve.run(y, 0, kInnerMaxIterations, options.tolerance * kInnerToleranceFactor, floor,
+                         innerIterations, innerConverged)) {
+            alpha = 0.0;
+            break;
+          }
+          for (size_t k = 1; k < d; ++k) x[k] = std::move(y[k - 1]);
+          outer.refreshDots(x);
+          alpha = outer.update(x, 0, floor);
+          if (std::abs(*alpha - previous) <= options.tolerance * *alpha) {
+            converged = true;
+            break;
+          }
+          previous = *alpha;
+        }
+        if (*alpha == 0) alpha.reset();
+      }
+      if (!alpha) {
+        ++stats.restarts;
+        continue;
+      }
+      if (!converged) ++stats.nonConverged;
+      return alpha;
+    }
+    return std::nullopt;
+  }
+};
+
+// ||a - e||^2 from inner products, for an expansion handed in with terms already in it.
+double gramResidual(const Tensor& a, const Expansion& e, double aSquared) {
+  const size_t d = a.order();
+  double cross = 0, self = 0;
+  std::vector<double> c, scratch;
+  for (size_t r = 0; r < e.terms(); ++r) {
+    std::vector<const double*> ptrs(d);
+    for (size_t m = 0; m < d; ++m) ptrs[m] = e.factors[m].data() + r * e.dims[m];
+    c.resize(a.dims[0]);
+    contractAllBut(a, ptrs, 0, c, scratch);
+    cross += e.alpha[r] * dot(c, e.factor(0, r));
+    for (size_t s = 0; s < e.terms(); ++s) {
+      double p = e.alpha[r] * e.alpha[s];
+      for (size_t m = 0; m < d; ++m) p *= dot(e.factor(m, r), e.factor(m, s));
+      self += p;
+    }
+  }
+  return aSquared - 2 * cross + self;
+}
+
+// Orders terms by decreasing alpha (paper eq. 2: alpha_r >= alpha_s for r < s). The greedy pass may
+// meet a smaller local maximum first; the sum is unchanged.
+void sortTerms(Expansion& e) {
+  std::vector<size_t> order(e.terms());
+  for (size_t r = 0; r < order.size(); ++r) order[r] = r;
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return e.alpha[x] > e.alpha[y]; });
+  Expansion sorted(e.dims);
+  std::vector<std::vector<double>> v(e.order());
+  for (size_t r : order) {
+    for (size_t m = 0; m < e.order(); ++m) {
+      const std::span<const double> f = e.factor(m, r);
+      v[m].assign(f.begin(), f.end());
+    }
+    sorted.append(e.alpha[r], v);
+  }
+  e = std::move(sorted);
+}
+
+} // namespace
+
+double expandPowerMethod(const Tensor& a, double targetSquared, size_t maxTerms, const PowerOptions& options,
+                         Expansion& e, PowerStats& stats) {
+  assert(a.order() >= 1 && e.dims == a.dims);
+  const double aSquared = squaredNorm(a.data);
+  double residual = e.terms() ? gramResidual(a, e, aSquared) : aSquared;
+  TermSearch search(a, e, options, stats);
+  while (e.terms() < maxTerms && residual > targetSquared && residual > kRoundoffEnergy * aSquared) {
+    const std::optional<double> alpha = search.run(std::sqrt(std::max(residual, 0.0)));
+    if (!alpha) break;
+    e.append(*alpha, search.x);
+    residual -= *alpha * *alpha;
+  }
+  sortTerms(e);
+  return std::max(residual, 0.0);
+}
+
+} // namespace btfx::compress

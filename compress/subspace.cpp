@@ -1,0 +1,104 @@
+#include "compress/subspace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+namespace btfx::compress {
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Matrix = Eigen::MatrixXd;
+
+// Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T.
+Matrix modeGram(const Tensor& t, size_t m) {
+  const size_t n = t.dims[m];
+  size_t before = 1, after = 1;
+  for (size_t k = 0; k < m; ++k) before *= t.dims[k];
+  for (size_t k = m + 1; k < t.order(); ++k) after *= t.dims[k];
+  Matrix g = Matrix::Zero(Eigen::Index(n), Eigen::Index(n));
+  for (size_t p = 0; p < before; ++p) {
+    Eigen::Map<const RowMatrix> slice(t.data.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
+    g.selfadjointView<Eigen::Lower>().rankUpdate(slice);
+  }
+  return g.selfadjointView<Eigen::Lower>();
+}
+
+// t x_m B^T: replaces mode m (size n) with r = B.cols() by contracting with the basis.
+Tensor projectMode(const Tensor& t, size_t m, const Matrix& basis) {
+  const size_t n = t.dims[m], r = size_t(basis.cols());
+  size_t before = 1, after = 1;
+  for (size_t k = 0; k < m; ++k) before *= t.dims[k];
+  for (size_t k = m + 1; k < t.order(); ++k) after *= t.dims[k];
+  std::vector<size_t> dims = t.dims;
+  dims[m] = r;
+  Tensor out(dims);
+  for (size_t p = 0; p < before; ++p) {
+    Eigen::Map<const RowMatrix> slice(t.data.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
+    Eigen::Map<RowMatrix> dst(out.data.data() + p * r * after, Eigen::Index(r), Eigen::Index(after));
+    dst.noalias() = basis.transpose() * slice;
+  }
+  return out;
+}
+
+} // namespace
+
+SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared, double keepFraction) {
+  SubspaceProjection p;
+  p.fullDims = a.dims;
+  p.bases.resize(a.order());
+  p.core = a;
+  std::vector<size_t> order(a.order());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return a.dims[x] > a.dims[y]; });
+  const double perMode = budgetSquared / double(a.order());
+  for (size_t m : order) {
+    const size_t n = a.dims[m];
+    if (n < 8) continue; // too small for a projection to pay
+    Eigen::SelfAdjointEigenSolver<Matrix> eig(modeGram(p.core, m));
+    const Eigen::VectorXd& values = eig.eigenvalues(); // ascending
+    // Smallest rank whose discarded tail stays within the budget.
+    size_t discard = 0;
+    double tail = 0;
+    while (discard < n && tail + std::max(values(Eigen::Index(discard)), 0.0) <= perMode)
+      tail += std::max(values(Eigen::Index(discard++)), 0.0);
+    const size_t rank = std::max<size_t>(n - discard, 1);
+    if (double(rank) > keepFraction * double(n)) continue;
+    Matrix basis(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(rank));
+    for (size_t j = 0; j < rank; ++j) {
+      Eigen::VectorXd v = eig.eigenvectors().col(Eigen::Index(n - 1 - j)); // descending
+      Eigen::Index big;
+      v.cwiseAbs().maxCoeff(&big);
+      if (v(big) < 0) v = -v;
+      basis.col(Eigen::Index(j)) = v;
+    }
+    p.truncationSquared += tail;
+    p.core = projectMode(p.core, m, basis);
+    p.bases[m].resize(n * rank);
+    Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = basis;
+  }
+  return p;
+}
+
+Expansion liftExpansion(const SubspaceProjection& p, const Expansion& core) {
+  Expansion e(p.fullDims);
+  e.alpha = core.alpha;
+  for (size_t m = 0; m < p.fullDims.size(); ++m) {
+    if (p.bases[m].empty()) {
+      e.factors[m] = core.factors[m];
+      continue;
+    }
+    const size_t n = p.fullDims[m], r = core.dims[m];
+    Eigen::Map<const RowMatrix> basis(p.bases[m].data(), Eigen::Index(n), Eigen::Index(r));
+    Eigen::Map<const RowMatrix> x(core.factors[m].data(), Eigen::Index(core.terms()), Eigen::Index(r));
+    e.factors[m].resize(core.terms() * n);
+    Eigen::Map<RowMatrix>(e.factors[m].data(), Eigen::Index(core.terms()), Eigen::Index(n)).noalias() =
+        x * basis.transpose();
+  }
+  return e;
+}
+
+} // namespace btfx::compress

@@ -1,0 +1,32 @@
+#pragma once
+// A synthetic BTF for tests and the Table 2 benchmark, at the paper's sizes by default: 136 texels
+// (a triangle of side 16), 12 x 3 view and 12 x 6 light directions at 30 degree steps. Each polygon has
+// a textured albedo, a little bump, a Blinn-Phong specular lobe with a per-texel gloss mask, camera noise
+// and 8-bit rounding, back-facing views missing, and blank (missing) textures on the diagonal where the
+// lamp is occluded by the camera arc (paper Fig. 4).
+#include <cstdint>
+
+#include "compress/polygon_textures.h"
+
+namespace btfx::compress {
+
+struct SyntheticBtfOptions {
+  Grid grid{136, 12, 3, 12, 6};
+  size_t channels = 3;
+  uint64_t seed = 2002;
+  double noiseSigma = 0.5;    // camera noise, in 8-bit levels
+  double maxSpecular = 0.15;  // per-polygon specular strength is drawn from [0, maxSpecular]
+  double textureContrast = 0.12; // albedo varies by this fraction about the polygon's colour
+  double bump = 0.3;             // normal perturbation per unit of albedo-pattern gradient
+  double misregistration = 0.0;  // per-view texture shift, in texels (paper: polygon localisation error)
+  bool occludedDiagonal = true;
+  bool quantize8 = true; // round to 0..255 like an 8-bit camera
+};
+
+// The textures of polygon `index`; the same (options, index) always gives the same data.
+PolygonTextures syntheticPolygon(const SyntheticBtfOptions& options, uint64_t index);
+
+// Side of the triangular texel raster holding `texels` texels (n(n+1)/2 = texels), or 0 if none does.
+size_t triangleSide(size_t texels);
+
+} // namespace btfx::compress

@@ -1,0 +1,128 @@
+#include "compress/table2_bench.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include "compress/parallel.h"
+#include "compress/polygon_compressor.h"
+
+namespace btfx::compress {
+namespace {
+
+struct Variant {
+  const char* name;
+  Method method;
+  bool separateDc;
+  bool project;
+  bool subset; // only the first plainPolygons polygons
+};
+
+constexpr Variant kVariants[] = {
+    {"svd", Method::Svd, false, false, false},   {"svd+dc", Method::Svd, true, false, false},
+    {"tpe3", Method::Tpe3, true, true, false},   {"tpe3-plain", Method::Tpe3, true, false, true},
+    {"tpe4", Method::Tpe4, true, true, false},   {"tpe4-plain", Method::Tpe4, true, false, true},
+};
+
+} // namespace
+
+std::vector<BenchRow> runTable2(const BenchOptions& options, const std::function<void(size_t, size_t)>& progress) {
+  std::vector<BenchRow> rows;
+  const Grid& g = options.data.grid;
+  size_t total = 0, done = 0;
+  for (const Variant& v : kVariants) total += v.subset ? std::min(options.plainPolygons, options.polygons) : options.polygons;
+  std::mutex mutex;
+  for (const Variant& v : kVariants) {
+    const size_t count = v.subset ? std::min(options.plainPolygons, options.polygons) : options.polygons;
+    if (count == 0) continue;
+    ChannelOptions co = paperChannelOptions(v.method);
+    co.separateDc = v.separateDc;
+    co.project = v.project;
+    BenchRow row;
+    row.method = v.name;
+    double bytesPerTerm = 0;
+    for (size_t d : packedDims(v.method, g)) bytesPerTerm += 2.0 * double(d);
+    row.bytesPerTerm = bytesPerTerm;
+    double terms = 0, seconds = 0, iterations = 0, ratio = 0, rate = 0, fileBytes = 0, bytes = 0;
+    const auto start = std::chrono::steady_clock::now();
+    parallelFor(count, options.threads, [&](size_t i) {
+      const PolygonTextures p = syntheticPolygon(options.data, i);
+      for (size_t c = 0; c < p.channels; ++c) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const ChannelResult r = compressChannel(p.grid, p.channel(c), co, "bench");
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double k = double(r.terms.terms());
+        const double dcBytes = r.dc.q.empty() ? 0.0 : 2.0 * double(g.textures());
+        std::lock_guard lock(mutex);
+        ++row.tensors;
+        terms += k;
+        seconds += s;
+        iterations += double(r.stats.powerIterations);
+        row.nonConverged += r.stats.nonConverged;
+        row.unmet += r.stats.metTarget ? 0 : 1;
+        ratio += r.stats.targetSquared > 0 ? r.stats.residualSquared / r.stats.targetSquared : 0.0;
+        rate += r.stats.dataSquared > 0 ? std::sqrt(r.stats.residualSquared / r.stats.dataSquared) : 0.0;
+        bytes += k * bytesPerTerm + dcBytes;
+        fileBytes += k * (bytesPerTerm + 4.0 * double(r.dims.size() + 1)) + dcBytes + (dcBytes > 0 ? 4 : 0);
+      }
+      std::lock_guard lock(mutex);
+      if (progress) progress(++done, total);
+    });
+    row.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double n = double(row.tensors);
+    row.averageTerms = terms / n;
+    row.averageBytes = bytes / n;
+    row.averageFileBytes = fileBytes / n;
+    row.msPerTensor = 1000.0 * seconds / n;
+    row.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0.0;
+    row.iterationsPerTerm = terms > 0 ? iterations / terms : 0.0;
+    row.residualToTarget = ratio / n;
+    row.approximationRate = rate / n;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string formatTable2(const std::vector<BenchRow>& rows) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-11s %7s %9s %10s %9s %10s %9s %10s %7s %7s %8s %8s\n", "method", "tensors",
+                "B/term", "avg terms", "avg B", "file B", "ms/tensor", "terms/s/c", "it/term", "noconv", "R2/tgt",
+                "|R|/|A|");
+  out += line;
+  const double svdBytes = rows.empty() ? 0 : rows[0].averageBytes;
+  for (const BenchRow& r : rows) {
+    std::snprintf(line, sizeof line, "%-11s %7zu %9.0f %10.2f %9.0f %10.0f %9.2f %10.0f %7.1f %7zu %8.3f %8.4f\n",
+                  r.method.c_str(), r.tensors, r.bytesPerTerm, r.averageTerms, r.averageBytes, r.averageFileBytes,
+                  r.msPerTensor, r.termsPerSecondPerCore, r.iterationsPerTerm, r.nonConverged, r.residualToTarget,
+                  r.approximationRate);
+    out += line;
+  }
+  if (!rows.empty()) {
+    out += "size ratio to svd (paper: 3D TPE 2.44x smaller, 4D TPE 2.22x):";
+    for (const BenchRow& r : rows) {
+      std::snprintf(line, sizeof line, " %s %.2fx", r.method.c_str(), svdBytes / r.averageBytes);
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string formatTable2Csv(const std::vector<BenchRow>& rows) {
+  std::string out = "method,tensors,bytes_per_term,average_terms,average_bytes,average_file_bytes,ms_per_tensor,"
+                    "terms_per_second_per_core,iterations_per_term,non_converged,unmet,residual_to_target,"
+                    "approximation_rate,wall_seconds\n";
+  char line[512];
+  for (const BenchRow& r : rows) {
+    std::snprintf(line, sizeof line, "%s,%zu,%.0f,%.4f,%.1f,%.1f,%.4f,%.1f,%.3f,%zu,%zu,%.5f,%.6f,%.3f\n",
+                  r.method.c_str(), r.tensors, r.bytesPerTerm, r.averageTerms, r.averageBytes, r.averageFileBytes,
+                  r.msPerTensor, r.termsPerSecondPerCore, r.iterationsPerTerm, r.nonConverged, r.unmet,
+                  r.residualToTarget, r.approximationRate, r.wallSeconds);
+    out += line;
+  }
+  return out;
+}
+
+} // namespace btfx::compress

@@ -1,0 +1,45 @@
+#pragma once
+// The paper's Table 2 experiment (section 4) as a benchmark, on synthetic_btf.h data: for each method,
+// data size per term, average terms, average bytes per polygon (per colour channel, as the paper's
+// sizes are), compression time, power iterations and the non-converged count. Not a test: it times.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "compress/synthetic_btf.h"
+
+namespace btfx::compress {
+
+struct BenchOptions {
+  size_t polygons = 100;     // the paper used 100
+  size_t plainPolygons = 10; // unprojected TPE runs (slow) on the first this many, to compare
+  size_t threads = 0;        // polygons in parallel; 0 = all cores
+  SyntheticBtfOptions data;
+};
+
+struct BenchRow {
+  std::string method;          // svd, svd+dc, tpe3, tpe3-plain, tpe4, tpe4-plain
+  size_t tensors = 0;          // channel tensors compressed
+  double bytesPerTerm = 0;     // 2 bytes per factor element (paper's accounting)
+  double averageTerms = 0;     // per channel tensor
+  double averageBytes = 0;     // terms * bytesPerTerm + DC (2 bytes per texture when separated)
+  double averageFileBytes = 0; // as stored: plus float scales and coefficients per term
+  double msPerTensor = 0;      // compression time of one channel tensor (one core)
+  double termsPerSecondPerCore = 0;
+  double iterationsPerTerm = 0;
+  size_t nonConverged = 0;
+  size_t unmet = 0;              // tensors that hit maxTerms before the stopping rule
+  double residualToTarget = 0;   // mean ||R||^2 / target after quantisation (<= 1 when met)
+  double approximationRate = 0;  // mean ||R|| / ||A|| (the paper's "about 0.01")
+  double wallSeconds = 0;        // whole row, all threads
+};
+
+// Runs every method over the same polygons. `progress(done, total)` may be empty.
+std::vector<BenchRow> runTable2(const BenchOptions& options,
+                                const std::function<void(size_t, size_t)>& progress = {});
+
+std::string formatTable2(const std::vector<BenchRow>& rows);
+std::string formatTable2Csv(const std::vector<BenchRow>& rows);
+
+} // namespace btfx::compress

@@ -1,0 +1,77 @@
+#include "compress/tensor.h"
+
+#include <cassert>
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace btfx::compress {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+Tensor::Tensor(std::vector<size_t> modeSizes) : dims(std::move(modeSizes)), data(elementCount(dims), 0.0) {}
+
+size_t elementCount(std::span<const size_t> dims) {
+  size_t n = 1;
+  for (size_t d : dims) n *= d;
+  return n;
+}
+
+double squaredNorm(std::span<const double> values) {
+  double sum = 0, compensation = 0;
+  for (double v : values) {
+    const double term = v * v;
+    const double t = sum + term;
+    compensation += std::abs(sum) >= term ? (sum - t) + term : (term - t) + sum;
+    sum = t;
+  }
+  return sum + compensation;
+}
+
+double dot(std::span<const double> a, std::span<const double> b) {
+  assert(a.size() == b.size());
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), Eigen::Index(a.size()))
+      .dot(Eigen::Map<const Eigen::VectorXd>(b.data(), Eigen::Index(b.size())));
+}
+
+void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mode, std::span<double> out,
+                    std::vector<double>& scratch) {
+  const size_t d = a.order();
+  assert(x.size() == d && mode < d && out.size() == a.dims[mode]);
+  // Trailing modes first: each is a row-major (rest x n_last) matrix times a vector.
+  size_t rows = a.size();
+  const double* src = a.data.data();
+  std::vector<double> buffer; // holds the partial result when src must not alias scratch
+  bool inScratch = false;
+  for (size_t m = d; m-- > mode + 1;) {
+    const size_t n = a.dims[m];
+    rows /= n;
+    Eigen::Map<const RowMatrix> mat(src, Eigen::Index(rows), Eigen::Index(n));
+    Eigen::Map<const Eigen::VectorXd> v(x[m], Eigen::Index(n));
+    std::vector<double>& dst = inScratch ? buffer : scratch;
+    dst.resize(rows);
+    Eigen::Map<Eigen::VectorXd>(dst.data(), Eigen::Index(rows)).noalias() = mat * v;
+    src = dst.data();
+    if (inScratch) std::swap(buffer, scratch); // keep the newest in scratch
+    else inScratch = true;
+    src = scratch.data();
+  }
+  // Leading modes next: each is a vector times a row-major (n_first x rest) matrix.
+  size_t cols = rows;
+  for (size_t m = 0; m < mode; ++m) {
+    const size_t n = a.dims[m];
+    cols /= n;
+    Eigen::Map<const RowMatrix> mat(src, Eigen::Index(n), Eigen::Index(cols));
+    Eigen::Map<const Eigen::VectorXd> v(x[m], Eigen::Index(n));
+    std::vector<double>& dst = inScratch ? buffer : scratch;
+    dst.resize(cols);
+    Eigen::Map<Eigen::VectorXd>(dst.data(), Eigen::Index(cols)).noalias() = mat.transpose() * v;
+    if (inScratch) std::swap(buffer, scratch);
+    else inScratch = true;
+    src = scratch.data();
+  }
+  assert(cols == out.size());
+  for (size_t i = 0; i < cols; ++i) out[i] = src[i];
+}
+
+} // namespace btfx::compress

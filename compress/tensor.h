@@ -1,0 +1,40 @@
+#pragma once
+// A dense real tensor of any order, the working form of one polygon's texture set for one colour channel.
+// Elements are doubles (the paper's 0..255 data as well as HDR data at 1e-30 or 1e30 scale keep their
+// squares in range); the last index runs fastest: element (i0, ..., i_{d-1}) lives at
+// ((i0 * n1 + i1) * n2 + ...) * n_{d-1} + i_{d-1}.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace btfx::compress {
+
+struct Tensor {
+  std::vector<size_t> dims; // size of each mode; at least one mode
+  std::vector<double> data; // product(dims) elements
+
+  Tensor() = default;
+  explicit Tensor(std::vector<size_t> modeSizes);
+  size_t order() const { return dims.size(); }
+  size_t size() const { return data.size(); }
+};
+
+// Product of dims; 1 for an empty list.
+size_t elementCount(std::span<const size_t> dims);
+
+// Sum of squared elements, accumulated in double with compensation (Neumaier), so a norm is as exact
+// as the data allows whatever its scale.
+double squaredNorm(std::span<const double> values);
+
+// Contracts `a` with one unit vector per mode except `mode`:
+//   out[i] = sum over all other indices of a[..., i, ...] * prod_{m != mode} x[m][i_m].
+// x[m] must hold dims[m] values for every m != mode (x[mode] is ignored); out receives dims[mode]
+// values. Cost: one pass over `a` plus passes over ever smaller partial results. `scratch` is reused
+// between calls to avoid allocation.
+void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mode, std::span<double> out,
+                    std::vector<double>& scratch);
+
+// Dot product of two equally long spans, accumulated in double.
+double dot(std::span<const double> a, std::span<const double> b);
+
+} // namespace btfx::compress

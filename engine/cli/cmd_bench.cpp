@@ -1,0 +1,83 @@
+// btfx bench compress: the paper's Table 2 on a synthetic BTF (compress/table2_bench.h), printed and as
+// CSV; --write-db also writes the synthetic polygons as a raw database for `btfx compress`.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "compress/base/atomic_file.h"
+#include "compress/base/progress.h"
+#include "compress/btf_database.h"
+#include "compress/table2_bench.h"
+#include "engine/cli/command.h"
+
+namespace btfx::cli {
+namespace {
+
+// A strip of triangles, one per synthetic polygon, so the database has a mesh to carry.
+compress::Mesh stripMesh(size_t triangles) {
+  compress::Mesh mesh;
+  for (size_t v = 0; v < triangles + 2; ++v) {
+    mesh.positions.push_back(float(v / 2));
+    mesh.positions.push_back(float(v % 2));
+    mesh.positions.push_back(0.0f);
+  }
+  for (size_t t = 0; t < triangles; ++t)
+    for (size_t k : {t, t + 1 + (t % 2), t + 2 - (t % 2)}) mesh.indices.push_back(uint32_t(k));
+  return mesh;
+}
+
+} // namespace
+
+Command addBenchCommand(CLI::App& root) {
+  struct Options {
+    size_t polygons = 100, plainPolygons = 10, threads = 0;
+    std::string csv, database;
+    uint64_t seed = 2002;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* bench = root.add_subcommand("bench", "Benchmarks (timings, not tests)");
+  bench->require_subcommand(1);
+  CLI::App* app = bench->add_subcommand("compress", "The paper's Table 2 (SVD, 3D TPE, 4D TPE) on a synthetic BTF");
+  app->add_option("--polygons", o->polygons, "polygons to compress per method (paper: 100)")->check(CLI::Range(1, 100000));
+  app->add_option("--plain-polygons", o->plainPolygons, "polygons for the slow unprojected TPE rows");
+  app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
+  app->add_option("--seed", o->seed, "synthetic data seed");
+  app->add_option("--csv", o->csv, "also write the table as CSV here");
+  app->add_option("--write-db", o->database, "write the synthetic polygons as a raw database and stop");
+  return {app, [o] {
+            compress::BenchOptions options;
+            options.polygons = o->polygons;
+            options.plainPolygons = o->plainPolygons;
+            options.threads = o->threads;
+            options.data.seed = o->seed;
+            if (!o->database.empty()) {
+              compress::DatabaseInfo info;
+              info.grid = options.data.grid;
+              info.channels = uint32_t(options.data.channels);
+              info.mesh = stripMesh(o->polygons);
+              compress::DatabaseWriter writer(o->database, info);
+              for (size_t i = 0; i < o->polygons; ++i) writer.write(compress::syntheticPolygon(options.data, i));
+              writer.commit();
+              std::printf("%s: %zu synthetic polygons\n", o->database.c_str(), o->polygons);
+              return;
+            }
+            std::vector<compress::BenchRow> rows;
+            {
+              Progress progress("table 2", 1);
+              size_t last = 0;
+              rows = compress::runTable2(options, [&](size_t done, size_t total) {
+                (void)total;
+                progress.advance(0);
+                last = done;
+              });
+              (void)last;
+            }
+            std::fputs(compress::formatTable2(rows).c_str(), stdout);
+            if (!o->csv.empty()) {
+              const std::string csv = compress::formatTable2Csv(rows);
+              writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
+            }
+          }};
+}
+
+} // namespace btfx::cli

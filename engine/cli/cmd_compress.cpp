@@ -1,0 +1,63 @@
+// btfx compress DB -o MODEL: paper section 4 over a raw BTF database (compress/polygon_compressor.h).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "compress/base/error.h"
+#include "compress/base/progress.h"
+#include "compress/btf_database.h"
+#include "compress/model_format.h"
+#include "compress/polygon_compressor.h"
+#include "engine/cli/command.h"
+
+namespace btfx::cli {
+
+Command addCompressCommand(CLI::App& root) {
+  struct Options {
+    std::string database, output, method = "tpe3";
+    double rssPerTexture = 0, eps = 0;
+    size_t maxTerms = 256, threads = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
+  app->add_option("database", o->database, "raw BTF database (compress/FORMATS.md)")->required();
+  app->add_option("-o,--output", o->output, "compressed model to write")->required();
+  app->add_option("--method", o->method, "svd | tpe3 | tpe4")->check(CLI::IsMember({"svd", "tpe3", "tpe4"}));
+  auto* rss = app->add_option("--rss-per-texture", o->rssPerTexture,
+                              "stop at ||R|| <= RSS * sqrt(textures) per polygon (default 15, the paper's)");
+  auto* eps = app->add_option("--eps", o->eps, "stop at (||R|| / ||A||)^2 < EPS");
+  rss->excludes(eps);
+  app->add_option("--max-terms", o->maxTerms, "most terms per channel tensor")->check(CLI::Range(1, 4096));
+  app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
+  return {app, [o, rss, eps] {
+            compress::CompressOptions options;
+            compress::Method method = compress::Method::Tpe3;
+            compress::parseMethod(o->method, method);
+            options.channel = compress::paperChannelOptions(method);
+            options.channel.rule.maxTerms = o->maxTerms;
+            if (rss->count()) options.channel.rule.rssPerTexture = o->rssPerTexture;
+            if (eps->count()) {
+              options.channel.rule.rssPerTexture.reset();
+              options.channel.rule.eps = o->eps;
+            }
+            options.threads = o->threads;
+            compress::DatabaseReader db = compress::DatabaseReader::open(o->database).take();
+            compress::Model model;
+            {
+              Progress progress("compress", db.info().polygonCount());
+              model = compress::compressDatabase(db, options, [&] { progress.advance(); });
+            }
+            compress::writeModel(o->output, model);
+            size_t terms = 0, unmet = 0;
+            for (const compress::ModelChannel& t : model.tensors) {
+              terms += t.terms.terms();
+              unmet += t.residualSquared > t.targetSquared ? 1 : 0;
+            }
+            std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s\n", o->output.c_str(),
+                        model.polygonCount(), model.channels, o->method.c_str(),
+                        double(terms) / double(model.tensors.size()),
+                        unmet ? (", " + std::to_string(unmet) + " tensors stopped by --max-terms").c_str() : "");
+          }};
+}
+
+} // namespace btfx::cli

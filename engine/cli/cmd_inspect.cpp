@@ -1,0 +1,56 @@
+// btfx inspect MODEL: per-method terms, bytes, error and timing of a compressed model.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "compress/base/error.h"
+#include "compress/model_format.h"
+#include "engine/cli/command.h"
+
+namespace btfx::cli {
+
+Command addInspectCommand(CLI::App& root) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* app = root.add_subcommand("inspect", "Summarise a compressed model: terms, bytes, error, timing");
+  app->add_option("model", *path, "compressed model file")->required();
+  return {app, [path] {
+            const compress::Model model = compress::readModel(*path).take();
+            const compress::Grid& g = model.grid;
+            std::printf("%s: version %u, %zu polygons, %zu vertices, %u channels, %zu texels x %zux%zu views x "
+                        "%zux%zu lights, %ju bytes\n",
+                        path->c_str(), compress::kModelVersion, model.polygonCount(), model.mesh.vertexCount(),
+                        model.channels, g.texels, g.viewTheta, g.viewPhi, g.lightTheta, g.lightPhi,
+                        std::uintmax_t(std::filesystem::file_size(*path)));
+            struct Sum {
+              size_t tensors = 0, terms = 0, maxTerms = 0, iterations = 0, unmet = 0;
+              double bytes = 0, seconds = 0, worstRatio = 0, rate = 0;
+            };
+            std::map<std::string, Sum> byMethod;
+            for (const compress::ModelChannel& t : model.tensors) {
+              Sum& s = byMethod[std::string(compress::methodName(t.method))];
+              ++s.tensors;
+              s.terms += t.terms.terms();
+              s.maxTerms = std::max(s.maxTerms, t.terms.terms());
+              s.iterations += t.powerIterations;
+              double dims = 0;
+              for (size_t d : t.terms.dims) dims += double(d);
+              s.bytes += double(t.terms.terms()) * 2 * dims + 2.0 * double(t.dc.q.size());
+              s.seconds += t.seconds;
+              const double ratio = t.targetSquared > 0 ? t.residualSquared / t.targetSquared : 0;
+              s.worstRatio = std::max(s.worstRatio, ratio);
+              s.unmet += ratio > 1 ? 1 : 0;
+            }
+            std::printf("%-6s %8s %10s %9s %12s %12s %10s %12s %6s\n", "method", "tensors", "avg terms", "max",
+                        "avg bytes", "ms/tensor", "it/term", "worst R2/tgt", "unmet");
+            for (const auto& [name, s] : byMethod)
+              std::printf("%-6s %8zu %10.2f %9zu %12.0f %12.2f %10.1f %12.4f %6zu\n", name.c_str(), s.tensors,
+                          double(s.terms) / double(s.tensors), s.maxTerms, s.bytes / double(s.tensors),
+                          1000 * s.seconds / double(s.tensors),
+                          s.terms ? double(s.iterations) / double(s.terms) : 0.0, s.worstRatio, s.unmet);
+          }};
+}
+
+} // namespace btfx::cli

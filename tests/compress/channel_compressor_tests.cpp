@@ -1,0 +1,123 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "compress/channel_compressor.h"
+#include "compress/polygon_compressor.h"
+#include "compress/synthetic_btf.h"
+#include "test_data.h"
+
+using namespace btfx;
+using namespace btfx::compress;
+
+namespace {
+
+std::vector<float> constantSet(const Grid& g, float value) { return std::vector<float>(g.textures() * g.texels, value); }
+
+double rss(const Grid& g, std::span<const float> values, const ChannelResult& r) {
+  const std::vector<double> decoded = decodeChannel(g, r);
+  double s = 0;
+  for (size_t i = 0; i < decoded.size(); ++i) s += (decoded[i] - values[i]) * (decoded[i] - values[i]);
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("an all-zero texture set needs no terms and decodes to zero") {
+  const Grid g{28, 6, 2, 6, 3};
+  const std::vector<float> zeros = constantSet(g, 0.0f);
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+    const ChannelResult r = compressChannel(g, zeros, paperChannelOptions(m));
+    CHECK(r.terms.terms() == 0);
+    CHECK(r.stats.metTarget);
+    for (double v : decodeChannel(g, r)) CHECK(v == 0.0);
+  }
+}
+
+TEST_CASE("a constant texture set is all DC") {
+  const Grid g{28, 6, 2, 6, 3};
+  const std::vector<float> values = constantSet(g, 117.0f);
+  ChannelOptions o = paperChannelOptions(Method::Tpe3);
+  o.rule = StoppingRule{.eps = 1e-12};
+  const ChannelResult r = compressChannel(g, values, o);
+  CHECK(r.terms.terms() == 0);
+  for (double v : decodeChannel(g, r)) CHECK(v == doctest::Approx(117.0).epsilon(1e-4));
+}
+
+TEST_CASE("NaN or infinite samples are a clear input error") {
+  const Grid g{28, 6, 2, 6, 3};
+  for (float bad : {std::nanf(""), INFINITY}) {
+    std::vector<float> values = constantSet(g, 1.0f);
+    values[77] = bad;
+    try {
+      compressChannel(g, values, paperChannelOptions(Method::Tpe3), "db.btf polygon 3");
+      FAIL("no error");
+    } catch (const Failure& f) {
+      CHECK(f.error().kind == ErrorKind::Input);
+      CHECK(f.error().describe() == std::string("db.btf polygon 3: sample 77: ") +
+                                        (std::isnan(bad) ? "is NaN" : "is infinite"));
+    }
+  }
+}
+
+TEST_CASE("every method meets the per-texture RSS rule after 16-bit quantisation, blank diagonal included") {
+  const SyntheticBtfOptions data = test::smallBtf();
+  const PolygonTextures p = syntheticPolygon(data, 3);
+  size_t missing = 0;
+  for (uint8_t present : p.present) missing += present ? 0 : 1;
+  CHECK(missing >= data.grid.views() / 2); // the occluded diagonal at least
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+    CAPTURE(methodName(m));
+    const ChannelResult r = compressChannel(p.grid, p.channel(1), paperChannelOptions(m));
+    CHECK(r.stats.metTarget);
+    CHECK(r.stats.targetSquared == doctest::Approx(225.0 * double(p.grid.textures())));
+    // Measured from a full decode, independently of the compressor's own check.
+    CHECK(rss(p.grid, p.channel(1), r) == doctest::Approx(r.stats.residualSquared).epsilon(1e-6));
+    CHECK(rss(p.grid, p.channel(1), r) <= r.stats.targetSquared);
+    CHECK(r.terms.terms() > 0);
+  }
+}
+
+TEST_CASE("the eps rule and the term cap stop the expansion") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 5);
+  ChannelOptions o = paperChannelOptions(Method::Tpe3);
+  o.rule = StoppingRule{.eps = 1e-3};
+  const ChannelResult loose = compressChannel(p.grid, p.channel(0), o);
+  CHECK(loose.stats.residualSquared < 1e-3 * loose.stats.dataSquared);
+  o.rule = StoppingRule{.eps = 1e-6};
+  const ChannelResult tight = compressChannel(p.grid, p.channel(0), o);
+  CHECK(tight.terms.terms() > loose.terms.terms());
+  o.rule.maxTerms = 2;
+  const ChannelResult capped = compressChannel(p.grid, p.channel(0), o);
+  CHECK(capped.terms.terms() == 2);
+  CHECK_FALSE(capped.stats.metTarget);
+}
+
+TEST_CASE("expanding in the projected core meets the same rule with about the same terms as the full tensor") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 8);
+  ChannelOptions o = paperChannelOptions(Method::Tpe3);
+  const ChannelResult projected = compressChannel(p.grid, p.channel(2), o);
+  o.project = false;
+  const ChannelResult plain = compressChannel(p.grid, p.channel(2), o);
+  CHECK(projected.stats.metTarget);
+  CHECK(plain.stats.metTarget);
+  MESSAGE("terms: projected " << projected.terms.terms() << ", plain " << plain.terms.terms());
+  CHECK(double(projected.terms.terms()) <= 1.25 * double(plain.terms.terms()) + 2);
+}
+
+TEST_CASE("1-texel, 1-view and 1-light texture sets compress without NaN") {
+  for (Grid g : {Grid{1, 6, 2, 6, 3}, Grid{28, 1, 1, 6, 3}, Grid{28, 6, 2, 1, 1}}) {
+    SyntheticBtfOptions data = test::smallBtf();
+    data.grid = g;
+    data.occludedDiagonal = false;
+    const PolygonTextures p = syntheticPolygon(data, 1);
+    for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+      ChannelOptions o = paperChannelOptions(m);
+      o.rule = StoppingRule{.eps = 1e-8};
+      const ChannelResult r = compressChannel(g, p.channel(0), o);
+      CHECK(std::isfinite(r.stats.residualSquared));
+      CHECK(r.stats.metTarget);
+    }
+  }
+}
