@@ -1,0 +1,156 @@
+#include "capture/synth/truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "capture/render/camera_encode.h"
+#include "capture/render/parallel.h"
+#include "capture/synth/scan.h"
+#include "compress/base/atomic_file.h"
+
+namespace btfx::capture {
+namespace fs = std::filesystem;
+namespace {
+
+nlohmann::json rowMajor(const Eigen::MatrixXd& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r)
+    for (int c = 0; c < m.cols(); ++c) a.push_back(m(r, c));
+  return a;
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
+}
+
+struct TruthView {
+  std::string name, kind;
+  ViewCamera camera;
+  Eigen::Vector3d lightWorld;
+  Slot slot; // lattice views only
+};
+
+// An angle at least 6 degrees from every multiple of the 30-degree lattice, from a uniform draw.
+double offLattice(double deg, double step) {
+  const double r = std::fmod(deg, step);
+  if (r < 6) return deg + 6;
+  if (r > step - 6) return deg - 6;
+  return deg;
+}
+
+std::vector<TruthView> chooseViews(const Rig& rig, const SynthOptions& o) {
+  std::vector<TruthView> views;
+  uint64_t counter = mixHash(o.seed ^ 0x7e57ull);
+  auto uniform = [&] { return double(mixHash(counter++) >> 11) / double(1ull << 53); };
+  std::vector<Slot> present;
+  for (const Slot& s : rig.allSlots())
+    if (!rig.isMissing(s)) present.push_back(s);
+  std::set<size_t> used;
+  for (int k = 0; k < o.latticeViews && used.size() < present.size(); ++k) {
+    size_t i = size_t(uniform() * double(present.size())) % present.size();
+    while (used.count(i)) i = (i + 1) % present.size();
+    used.insert(i);
+    const Slot s = present[i];
+    TruthView v;
+    v.name = "lattice_" + std::to_string(k);
+    v.kind = "lattice";
+    v.slot = s;
+    v.camera = {rig.cameras[size_t(s.b)].K, rig.cameras[size_t(s.b)].worldToCamera, rig.width, rig.height,
+                s.a * rig.turntableStepDeg};
+    v.lightWorld = lightDirectionWorld(rig, s.g, s.d);
+    views.push_back(v);
+  }
+  const RigCamera& c0 = rig.cameras[0];
+  const double distance = cameraCentre(c0).norm();
+  for (int k = 0; k < o.novelViews; ++k) {
+    const double az = offLattice(360 * uniform(), 30), el = offLattice(-15 + 85 * uniform(), 30);
+    const RigCamera c = lookAtOrigin(distance, az, el, c0.K(0, 0), rig.width, rig.height);
+    TruthView v;
+    v.name = "novel_" + std::to_string(k);
+    v.kind = "novel";
+    v.camera = {c.K, c.worldToCamera, rig.width, rig.height, offLattice(360 * uniform(), 30)};
+    v.lightWorld = directionFromAngles(offLattice(360 * uniform(), 30), offLattice(-45 + 130 * uniform(), 30));
+    views.push_back(v);
+  }
+  return views;
+}
+
+} // namespace
+
+nlohmann::json sceneJson(const ViewCamera& camera, const Eigen::Vector3d& lightWorld) {
+  return {{"camera",
+           {{"K", rowMajor(camera.K)}, {"world_to_camera", rowMajor(camera.worldToCamera)},
+            {"image_size", {camera.width, camera.height}}}},
+          {"turntable_deg", camera.turntableDeg},
+          {"light", {{"direction", {lightWorld.x(), lightWorld.y(), lightWorld.z()}}}}};
+}
+
+size_t writeTruth(const fs::path& dir, const std::string& captureName, const Scene& scene, const Rig& rig,
+                  const SynthOptions& o, const Eigen::Matrix4d* scanToObject, Progress& progress) {
+  const Object& object = scene.object();
+  // The mesh with its vertex normals and albedo (sRGB) for viewers.
+  std::vector<std::array<uint8_t, 3>> colours;
+  const std::vector<Vec3> normals = vertexNormals(object.mesh);
+  for (size_t i = 0; i < object.mesh.positions.size(); ++i) {
+    const Vec3 a = object.material->at(object.mesh.positions[i], normals[i]).albedo;
+    colours.push_back({uint8_t(std::lround(255 * linearToSrgb(a.x))), uint8_t(std::lround(255 * linearToSrgb(a.y))),
+                       uint8_t(std::lround(255 * linearToSrgb(a.z)))});
+  }
+  writeFileAtomic(dir / "mesh.ply", plyBytes(object.mesh, normals, colours));
+
+  nlohmann::json material = object.material->describe();
+  material["brdf"] = "Ashikhmin-Shirley diffuse x (1 - 0.3 sheen) + GGX specular (height-correlated Smith, Schlick "
+                     "Fresnel with f0) + Charlie sheen (roughness 0.5) x sheen x albedo; capture/render/brdf.cpp";
+  material["lamp_irradiance"] = scene.lighting().lampIrradiance;
+  material["ambient"] = scene.lighting().ambient;
+  material["backdrop"] = "lamp-independent, capture/render/scene.cpp backdropRadiance";
+  material["evaluate"] = "btfx::capture::makeBuiltinObject(object, triangles).material->at(p, n)";
+  writeText(dir / "material.json", material.dump(1) + "\n");
+
+  const std::vector<TruthView> views = chooseViews(rig, o);
+  fs::create_directory(dir / "views");
+  parallelFor(views.size(), o.threads, [&](size_t i) {
+    const TruthView& v = views[i];
+    const Eigen::Matrix3d toObject = rotationY(-v.camera.turntableDeg);
+    const Eigen::Vector3d l = toObject * v.lightWorld;
+    std::vector<float> linear(size_t(v.camera.width) * size_t(v.camera.height) * 3);
+    shadeView(scene, traceView(scene, v.camera), Vec3{float(l.x()), float(l.y()), float(l.z())}, linear.data());
+    const cv::Mat image = encodeSrgb8(linear.data(), v.camera.width, v.camera.height, 0, 0, 0);
+    writeViaTemporary(dir / "views" / (v.name + ".png"), [&](const fs::path& temp) {
+      if (!cv::imwrite(temp.string(), image)) throw Failure(Error{ErrorKind::Runtime, temp.string(), {}, "cannot write the image"});
+    });
+    writeText(dir / "views" / (v.name + ".json"), sceneJson(v.camera, v.lightWorld).dump(1) + "\n");
+    progress.advance();
+  });
+
+  nlohmann::json index;
+  index["format"] = "btfx-truth";
+  index["version"] = 1;
+  index["capture"] = "../" + captureName;
+  index["object"] = object.name;
+  index["triangles"] = object.mesh.triangles.size();
+  index["requested_triangles"] = o.triangles;
+  index["seed"] = o.seed;
+  index["noise_sigma"] = o.noiseSigma;
+  index["mesh"] = "mesh.ply";
+  index["material"] = "material.json";
+  index["frame"] = "object frame = world frame at turntable index 0 (capture/FORMAT.md)";
+  if (scanToObject) {
+    index["scan_to_object"] = rowMajor(*scanToObject);
+    index["scan_noise_sigma"] = kScanNoiseSigma;
+  }
+  index["views"] = nlohmann::json::array();
+  for (const TruthView& v : views) {
+    nlohmann::json e = {{"kind", v.kind}, {"image", "views/" + v.name + ".png"}, {"scene", "views/" + v.name + ".json"},
+                        {"noise", "none"}};
+    if (v.kind == "lattice") e["slot"] = {v.slot.a, v.slot.b, v.slot.g, v.slot.d};
+    index["views"].push_back(e);
+  }
+  writeText(dir / "truth.json", index.dump(1) + "\n");
+  return views.size();
+}
+
+} // namespace btfx::capture
