@@ -23,8 +23,8 @@ struct RayPrecomputed {
 
 RayPrecomputed precompute(const Ray& ray) {
   RayPrecomputed p;
-  const Vec3 d = ray.direction;
-  const float ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+  const float d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+  const float ax = std::abs(d[0]), ay = std::abs(d[1]), az = std::abs(d[2]);
   p.kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
   p.kx = (p.kz + 1) % 3;
   p.ky = (p.kx + 1) % 3;
@@ -33,19 +33,24 @@ RayPrecomputed precompute(const Ray& ray) {
   p.sy = d[p.ky] / d[p.kz];
   p.sz = 1.0f / d[p.kz];
   // A zero component gives an infinite inverse, which the slab test handles.
-  p.inv = {1.0f / d.x, 1.0f / d.y, 1.0f / d.z};
+  p.inv = {1.0f / d[0], 1.0f / d[1], 1.0f / d[2]};
   return p;
 }
 
-bool slab(const Vec3& lo, const Vec3& hi, const Vec3& o, const Vec3& inv, float tMin, float tMax, float& tNear) {
-  float t0 = tMin, t1 = tMax;
-  for (int i = 0; i < 3; ++i) {
-    float a = (lo[i] - o[i]) * inv[i], b = (hi[i] - o[i]) * inv[i];
-    if (a > b) std::swap(a, b);
-    // NaN (0 * inf on a slab face) must not shrink the interval: max/min ignore it in this order.
-    t0 = a > t0 ? a : t0;
-    t1 = b < t1 ? b : t1;
-  }
+inline __attribute__((always_inline)) bool slab(const Vec3& lo, const Vec3& hi, const Vec3& o, const Vec3& inv,
+                                                float tMin, float tMax, float& tNear) {
+  // NaN (0 * inf on a slab face) must not shrink the interval: the comparisons below keep t0, t1 then.
+  float ax = (lo.x - o.x) * inv.x, bx = (hi.x - o.x) * inv.x;
+  float ay = (lo.y - o.y) * inv.y, by = (hi.y - o.y) * inv.y;
+  float az = (lo.z - o.z) * inv.z, bz = (hi.z - o.z) * inv.z;
+  if (ax > bx) std::swap(ax, bx);
+  if (ay > by) std::swap(ay, by);
+  if (az > bz) std::swap(az, bz);
+  float t0 = ax > tMin ? ax : tMin, t1 = bx < tMax ? bx : tMax;
+  t0 = ay > t0 ? ay : t0;
+  t1 = by < t1 ? by : t1;
+  t0 = az > t0 ? az : t0;
+  t1 = bz < t1 ? bz : t1;
   tNear = t0;
   return t0 <= t1;
 }
@@ -183,7 +188,8 @@ bool Bvh::traverse(const Ray& ray, float tMin, float tMax, Hit* hit) const {
     }
     for (uint32_t i = node.first; i < node.first + node.count; ++i) {
       const Triangle& tri = triangles_[i];
-      const Vec3 A = tri.a - ray.origin, B = tri.b - ray.origin, C = tri.c - ray.origin;
+      const Vec3 A3 = tri.a - ray.origin, B3 = tri.b - ray.origin, C3 = tri.c - ray.origin;
+      const float A[3] = {A3.x, A3.y, A3.z}, B[3] = {B3.x, B3.y, B3.z}, C[3] = {C3.x, C3.y, C3.z};
       const float ax = A[p.kx] - p.sx * A[p.kz], ay = A[p.ky] - p.sy * A[p.kz];
       const float bx = B[p.kx] - p.sx * B[p.kz], by = B[p.ky] - p.sy * B[p.kz];
       const float cx = C[p.kx] - p.sx * C[p.kz], cy = C[p.ky] - p.sy * C[p.kz];
