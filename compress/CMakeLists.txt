@@ -23,6 +23,7 @@ add_library(btfx_compress STATIC
   parallel.cpp
   polygon_compressor.cpp
   table2_bench.cpp
+  refine.cpp
 )
 target_include_directories(btfx_compress PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btfx_compress PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)

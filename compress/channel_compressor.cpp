@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "compress/refine.h"
 #include "compress/subspace.h"
 #include "compress/svd_baseline.h"
 
@@ -25,14 +26,12 @@ void checkFinite(std::span<const float> values, const char* where) {
 // The power method on the full tensor or on its projected core, continuing `core` (expansion in the
 // space it was found in) down to `target`; returns the expansion in the full space.
 Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target, size_t maxTerms,
-                    const PowerOptions& power, Expansion& core, ChannelStats& stats) {
+                    const ChannelOptions& options, bool refine, Expansion& core, ChannelStats& stats) {
   PowerStats ps;
-  if (p) {
-    const double coreTarget = std::max(target - p->truncationSquared, 0.0);
-    expandPowerMethod(p->core, coreTarget, maxTerms, power, core, ps);
-  } else {
-    expandPowerMethod(ac, target, maxTerms, power, core, ps);
-  }
+  const Tensor& space = p ? p->core : ac;
+  const double spaceTarget = p ? std::max(target - p->truncationSquared, 0.0) : target;
+  expandPowerMethod(space, spaceTarget, maxTerms, options.power, core, ps);
+  if (refine) refineToFewestTerms(space, core, spaceTarget);
   stats.powerIterations += ps.iterations;
   stats.nonConverged += ps.nonConverged;
   stats.restarts += ps.restarts;
@@ -66,6 +65,9 @@ ChannelResult compressChannel(const Grid& grid, std::span<const float> values, c
     projection = projectLeadingSubspaces(ac, options.projectionBudget * target);
     stats.coreDims = projection.core.dims;
     stats.truncationSquared = projection.truncationSquared;
+    if (options.singleSearch) projection.core.makeSingle();
+  } else if (options.singleSearch && options.method != Method::Svd) {
+    ac.makeSingle();
   }
 
   Expansion core(project ? projection.core.dims : ac.dims);
@@ -76,7 +78,8 @@ ChannelResult compressChannel(const Grid& grid, std::span<const float> values, c
     if (options.method == Method::Svd) {
       full = truncatedSvd(ac, target, maxTerms, round).expansion;
     } else {
-      full = expandTpe(ac, project ? &projection : nullptr, tpeTarget, maxTerms, options.power, core, stats);
+      full = expandTpe(ac, project ? &projection : nullptr, tpeTarget, maxTerms, options, options.refine && round == 0,
+                       core, stats);
     }
     r.terms = quantize(full);
     stats.residualSquared = residualSquared(ac, dequantize(r.terms), r.terms.terms());

@@ -23,6 +23,12 @@ struct ChannelOptions {
   // Share of the target energy the projection may discard; the core expansion gets the rest.
   double projectionBudget = 0.3;
   PowerOptions power;
+  // Beyond the paper (refine.h): after the greedy pass, refine all terms jointly by ALS and keep the
+  // fewest that still meet the rule. TPE only (an SVD truncation is already optimal).
+  bool refine = false;
+  // Power-method passes over the (projected) tensor in float (Tensor::single); every error norm and
+  // the stopping rule stay in double on the full data. Off by default: double accumulation throughout.
+  bool singleSearch = false;
 };
 
 struct ChannelStats {

@@ -54,7 +54,9 @@ void accumulate(const Expansion& e, size_t terms, double sign, Tensor& out) {
 }
 
 double residualSquared(const Tensor& a, const Expansion& e, size_t terms) {
-  Tensor r = a;
+  Tensor r;
+  r.dims = a.dims;
+  r.data = a.data; // not the float copy
   accumulate(e, terms, -1.0, r);
   return squaredNorm(r.data);
 }

@@ -34,6 +34,35 @@ std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const Channe
   return out;
 }
 
+size_t storedBytes(const ModelChannel& c) {
+  size_t dims = 0;
+  for (size_t d : c.terms.dims) dims += d;
+  return c.terms.terms() * (2 * dims + 4 * (c.terms.dims.size() + 1)) + 2 * c.dc.q.size() + (c.dc.q.empty() ? 0 : 4);
+}
+
+std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,
+                                              const std::string& where) {
+  std::vector<ModelChannel> best;
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+    ChannelOptions o = options;
+    o.method = m;
+    o.separateDc = m != Method::Svd;
+    std::vector<ModelChannel> got = compressPolygon(p, o, where);
+    if (best.empty()) {
+      best = std::move(got);
+      continue;
+    }
+    for (size_t c = 0; c < got.size(); ++c) {
+      const bool met = got[c].residualSquared <= got[c].targetSquared;
+      const bool bestMet = best[c].residualSquared <= best[c].targetSquared;
+      const float seconds = best[c].seconds + got[c].seconds;
+      if ((met && !bestMet) || (met == bestMet && storedBytes(got[c]) < storedBytes(best[c]))) best[c] = std::move(got[c]);
+      best[c].seconds = seconds; // the choice costs all three
+    }
+  }
+  return best;
+}
+
 Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const std::function<void()>& onPolygon) {
   const DatabaseInfo& info = db.info();
   Model model;
@@ -48,7 +77,9 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
       std::lock_guard lock(readMutex);
       return db.read(i).take();
     }();
-    std::vector<ModelChannel> channels = compressPolygon(p, options.channel, "polygon " + std::to_string(i));
+    const std::string where = "polygon " + std::to_string(i);
+    std::vector<ModelChannel> channels =
+        options.best ? compressPolygonBest(p, options.channel, where) : compressPolygon(p, options.channel, where);
     for (size_t c = 0; c < channels.size(); ++c) model.tensors[i * info.channels + c] = std::move(channels[c]);
     if (onPolygon) onPolygon();
   });

@@ -12,6 +12,7 @@ namespace btfx::compress {
 
 struct CompressOptions {
   ChannelOptions channel;
+  bool best = false; // per-tensor choice of method (compressPolygonBest); channel.method is ignored
   size_t threads = 0; // 0 = all cores; results do not depend on it
 };
 
@@ -19,6 +20,14 @@ struct CompressOptions {
 // Throws Failure(Input) for non-finite samples.
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
                                           const std::string& where);
+
+// Beyond the paper (issue 5 item 6d): each channel tensor compressed by svd, tpe3 and tpe4, keeping
+// whichever meets the rule in the fewest stored bytes. The model records the method per tensor.
+std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,
+                                              const std::string& where);
+
+// Stored bytes of a channel tensor: factors, coefficients and scales, DC.
+size_t storedBytes(const ModelChannel& channel);
 
 // ChannelOptions for a method with the paper's conventions (DC separation for TPE, none for SVD).
 ChannelOptions paperChannelOptions(Method method);

@@ -45,26 +45,29 @@ void startVector(std::vector<double>& v, PowerStart start, uint64_t seed, size_t
 // in x; returns alpha, or nullopt when a contraction is round-off (a degenerate start).
 class Hopm {
 public:
-  Hopm(const Tensor& t, const Expansion& e) : t_(t), e_(e), dots_(e.terms(), std::vector<double>(t.order())) {}
+  Hopm(const Tensor& t, const Expansion& e) : t_(t), e_(e), dots_(t.order()) {
+    for (auto& d : dots_) d.setZero(Eigen::Index(e.terms()));
+  }
 
   void refreshDots(const std::vector<std::vector<double>>& x) {
     for (size_t m = 0; m < t_.order(); ++m) refreshDots(x, m);
   }
 
-  // Contraction of the residual with every mode's vector but m's, into c; returns its norm.
+  // Contraction of the residual with every mode's vector but m's, into c; returns its norm. The earlier
+  // terms' share is one small matrix-vector product: c -= X_m g, g_r = alpha_r prod_{k != m} x_r^k . x^k.
   double contract(const std::vector<std::vector<double>>& x, size_t m, std::vector<double>& c) {
     std::vector<const double*> ptrs(t_.order());
     for (size_t k = 0; k < t_.order(); ++k) ptrs[k] = x[k].data();
     c.resize(t_.dims[m]);
     contractAllBut(t_, ptrs, m, c, scratch_);
-    for (size_t r = 0; r < e_.terms(); ++r) {
-      double g = e_.alpha[r];
+    Eigen::Map<Eigen::VectorXd> cv(c.data(), Eigen::Index(c.size()));
+    if (e_.terms() > 0) {
+      g_ = Eigen::Map<const Eigen::VectorXd>(e_.alpha.data(), Eigen::Index(e_.terms()));
       for (size_t k = 0; k < t_.order(); ++k)
-        if (k != m) g *= dots_[r][k];
-      const std::span<const double> xr = e_.factor(m, r);
-      for (size_t i = 0; i < c.size(); ++i) c[i] -= g * xr[i];
+        if (k != m) g_.array() *= dots_[k].array();
+      cv.noalias() -= factors(m) * g_;
     }
-    return std::sqrt(squaredNorm(c));
+    return cv.norm();
   }
 
   // Sets x[m] to the normalised contraction; returns its norm, or 0 when it is degenerate.
@@ -97,25 +100,40 @@ public:
   }
 
 private:
+  // Mode m's factors of the earlier terms as a dims[m] x terms matrix (term-major storage = columns).
+  Eigen::Map<const Eigen::MatrixXd> factors(size_t m) const {
+    return {e_.factors[m].data(), Eigen::Index(t_.dims[m]), Eigen::Index(e_.terms())};
+  }
   void refreshDots(const std::vector<std::vector<double>>& x, size_t m) {
-    for (size_t r = 0; r < e_.terms(); ++r) dots_[r][m] = dot(e_.factor(m, r), x[m]);
+    if (e_.terms() == 0) return;
+    dots_[m].noalias() = factors(m).transpose() * Eigen::Map<const Eigen::VectorXd>(x[m].data(), Eigen::Index(x[m].size()));
   }
 
   const Tensor& t_;
   const Expansion& e_;
-  std::vector<std::vector<double>> dots_; // dots_[r][m] = x_r^m . x^m for earlier terms r
+  std::vector<Eigen::VectorXd> dots_; // dots_[m][r] = x_r^m . x^m for earlier terms r
+  Eigen::VectorXd g_;
   std::vector<double> c_, scratch_;
 };
 
-// M = t x_0 u: contracts mode 0 with one vector (one pass over t).
-Tensor contractFirstMode(const Tensor& t, const std::vector<double>& u) {
-  Tensor m(std::vector<size_t>(t.dims.begin() + 1, t.dims.end()));
-  const size_t rest = m.size();
+// m = t x_0 u: contracts mode 0 with one vector (one pass over t); m keeps its storage between calls.
+void contractFirstMode(const Tensor& t, const std::vector<double>& u, Tensor& m) {
+  m.dims.assign(t.dims.begin() + 1, t.dims.end());
+  const size_t rest = t.size() / t.dims[0];
+  m.data.resize(rest);
+  if (!t.single.empty()) {
+    using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    Eigen::Map<const RowMatrixF> mat(t.single.data(), Eigen::Index(t.dims[0]), Eigen::Index(rest));
+    const Eigen::VectorXf uf = Eigen::Map<const Eigen::VectorXd>(u.data(), Eigen::Index(u.size())).cast<float>();
+    thread_local Eigen::VectorXf partial;
+    partial.noalias() = mat.transpose() * uf;
+    Eigen::Map<Eigen::VectorXd>(m.data.data(), Eigen::Index(rest)) = partial.cast<double>();
+    return;
+  }
   Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> mat(
       t.data.data(), Eigen::Index(t.dims[0]), Eigen::Index(rest));
   Eigen::Map<Eigen::VectorXd>(m.data.data(), Eigen::Index(rest)).noalias() =
       mat.transpose() * Eigen::Map<const Eigen::VectorXd>(u.data(), Eigen::Index(u.size()));
-  return m;
 }
 
 // Inner solves run to a tighter tolerance than the outer loop so that the outer alpha is monotone.
@@ -152,14 +170,17 @@ struct TermSearch {
       } else {
         alpha = outer.update(x, 0, floor);
         double previous = 0;
+        Tensor m;
+        Expansion inner(std::vector<size_t>(a.dims.begin() + 1, a.dims.end()));
+        for (size_t k = 1; k < d; ++k) inner.factors[k - 1] = e.factors[k];
+        inner.alpha.resize(e.terms());
+        std::vector<std::vector<double>> y(x.begin() + 1, x.end());
         for (size_t it = 0; it < options.maxIterations && *alpha > 0; ++it) {
           ++stats.iterations;
-          // The other modes given u: HOPM on M = (a - e) x_0 u.
-          const Tensor m = contractFirstMode(a, x[0]);
-          Expansion inner(m.dims);
-          for (size_t r = 0; r < e.terms(); ++r) inner.alpha.push_back(e.alpha[r] * dot(e.factor(0, r), x[0]));
-          for (size_t k = 1; k < d; ++k) inner.factors[k - 1] = e.factors[k];
-          std::vector<std::vector<double>> y(x.begin() + 1, x.end());
+          // The other modes given u: HOPM on M = (a - e) x_0 u, whose earlier terms weigh alpha_r (u_r . u).
+          contractFirstMode(a, x[0], m);
+          for (size_t r = 0; r < e.terms(); ++r) inner.alpha[r] = e.alpha[r] * dot(e.factor(0, r), x[0]);
+          for (size_t k = 1; k < d; ++k) y[k - 1] = x[k];
           Hopm solve(m, inner);
           solve.refreshDots(y);
           size_t innerIterations = 0;
@@ -169,7 +190,7 @@ struct TermSearch {
             alpha = 0.0;
             break;
           }
-          for (size_t k = 1; k < d; ++k) x[k] = std::move(y[k - 1]);
+          for (size_t k = 1; k < d; ++k) x[k] = y[k - 1];
           outer.refreshDots(x);
           alpha = outer.update(x, 0, floor);
           if (std::abs(*alpha - previous) <= options.tolerance * *alpha) {

@@ -25,8 +25,8 @@ struct BenchRow {
   double averageTerms = 0;     // per channel tensor
   double averageBytes = 0;     // terms * bytesPerTerm + DC (2 bytes per texture when separated)
   double averageFileBytes = 0; // as stored: plus float scales and coefficients per term
-  double msPerTensor = 0;      // compression time of one channel tensor (one core)
-  double termsPerSecondPerCore = 0;
+  double msPerTensor = 0;      // CPU time to compress one channel tensor (one core, thread CPU clock)
+  double termsPerSecondPerCore = 0; // terms / CPU seconds
   double iterationsPerTerm = 0;
   size_t nonConverged = 0;
   size_t unmet = 0;              // tensors that hit maxTerms before the stopping rule
@@ -38,6 +38,9 @@ struct BenchRow {
 // Runs every method over the same polygons. `progress(done, total)` may be empty.
 std::vector<BenchRow> runTable2(const BenchOptions& options,
                                 const std::function<void(size_t, size_t)>& progress = {});
+
+// The number of progress steps runTable2 reports (polygon runs over all methods).
+size_t table2Steps(const BenchOptions& options);
 
 std::string formatTable2(const std::vector<BenchRow>& rows);
 std::string formatTable2Csv(const std::vector<BenchRow>& rows);

@@ -41,9 +41,23 @@ void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mo
   // Trailing modes first: each is a row-major (rest x n_last) matrix times a vector.
   size_t rows = a.size();
   const double* src = a.data.data();
-  std::vector<double> buffer; // holds the partial result when src must not alias scratch
+  thread_local std::vector<double> buffer; // the partial result's other half (no allocation per call)
   bool inScratch = false;
-  for (size_t m = d; m-- > mode + 1;) {
+  size_t m = d;
+  if (!a.single.empty() && mode + 1 < d) { // the one full pass, in float
+    using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    const size_t n = a.dims[--m];
+    rows /= n;
+    Eigen::Map<const RowMatrixF> mat(a.single.data(), Eigen::Index(rows), Eigen::Index(n));
+    const Eigen::VectorXf v = Eigen::Map<const Eigen::VectorXd>(x[m], Eigen::Index(n)).cast<float>();
+    thread_local Eigen::VectorXf partial;
+    partial.noalias() = mat * v;
+    scratch.resize(rows);
+    Eigen::Map<Eigen::VectorXd>(scratch.data(), Eigen::Index(rows)) = partial.cast<double>();
+    src = scratch.data();
+    inScratch = true;
+  }
+  while (m-- > mode + 1) {
     const size_t n = a.dims[m];
     rows /= n;
     Eigen::Map<const RowMatrix> mat(src, Eigen::Index(rows), Eigen::Index(n));
@@ -58,11 +72,11 @@ void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mo
   }
   // Leading modes next: each is a vector times a row-major (n_first x rest) matrix.
   size_t cols = rows;
-  for (size_t m = 0; m < mode; ++m) {
-    const size_t n = a.dims[m];
+  for (size_t k = 0; k < mode; ++k) {
+    const size_t n = a.dims[k];
     cols /= n;
     Eigen::Map<const RowMatrix> mat(src, Eigen::Index(n), Eigen::Index(cols));
-    Eigen::Map<const Eigen::VectorXd> v(x[m], Eigen::Index(n));
+    Eigen::Map<const Eigen::VectorXd> v(x[k], Eigen::Index(n));
     std::vector<double>& dst = inScratch ? buffer : scratch;
     dst.resize(cols);
     Eigen::Map<Eigen::VectorXd>(dst.data(), Eigen::Index(cols)).noalias() = mat.transpose() * v;

@@ -12,11 +12,16 @@ namespace btfx::compress {
 struct Tensor {
   std::vector<size_t> dims; // size of each mode; at least one mode
   std::vector<double> data; // product(dims) elements
+  // Optional float copy of data. When present, contractAllBut makes its one pass over the tensor in
+  // float (twice the SIMD width, half the memory traffic; sums over at most one mode, so the relative
+  // error stays near 1e-7 * sqrt(mode size)). Error norms never use it.
+  std::vector<float> single;
 
   Tensor() = default;
   explicit Tensor(std::vector<size_t> modeSizes);
   size_t order() const { return dims.size(); }
   size_t size() const { return data.size(); }
+  void makeSingle() { single.assign(data.begin(), data.end()); }
 };
 
 // Product of dims; 1 for an empty list.

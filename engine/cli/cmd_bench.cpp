@@ -63,14 +63,8 @@ Command addBenchCommand(CLI::App& root) {
             }
             std::vector<compress::BenchRow> rows;
             {
-              Progress progress("table 2", 1);
-              size_t last = 0;
-              rows = compress::runTable2(options, [&](size_t done, size_t total) {
-                (void)total;
-                progress.advance(0);
-                last = done;
-              });
-              (void)last;
+              Progress progress("table 2", compress::table2Steps(options));
+              rows = compress::runTable2(options, [&](size_t, size_t) { progress.advance(); });
             }
             std::fputs(compress::formatTable2(rows).c_str(), stdout);
             if (!o->csv.empty()) {

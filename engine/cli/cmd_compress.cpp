@@ -17,23 +17,28 @@ Command addCompressCommand(CLI::App& root) {
     std::string database, output, method = "tpe3";
     double rssPerTexture = 0, eps = 0;
     size_t maxTerms = 256, threads = 0;
+    bool refine = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
   app->add_option("database", o->database, "raw BTF database (compress/FORMATS.md)")->required();
   app->add_option("-o,--output", o->output, "compressed model to write")->required();
-  app->add_option("--method", o->method, "svd | tpe3 | tpe4")->check(CLI::IsMember({"svd", "tpe3", "tpe4"}));
+  app->add_option("--method", o->method, "svd | tpe3 | tpe4 | best (per channel tensor, fewest bytes)")
+      ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "best"}));
   auto* rss = app->add_option("--rss-per-texture", o->rssPerTexture,
                               "stop at ||R|| <= RSS * sqrt(textures) per polygon (default 15, the paper's)");
   auto* eps = app->add_option("--eps", o->eps, "stop at (||R|| / ||A||)^2 < EPS");
   rss->excludes(eps);
   app->add_option("--max-terms", o->maxTerms, "most terms per channel tensor")->check(CLI::Range(1, 4096));
   app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
+  app->add_flag("--refine", o->refine, "refine the terms jointly by ALS and keep the fewest that meet the rule");
   return {app, [o, rss, eps] {
             compress::CompressOptions options;
             compress::Method method = compress::Method::Tpe3;
             compress::parseMethod(o->method, method);
             options.channel = compress::paperChannelOptions(method);
+            options.best = o->method == "best";
+            options.channel.refine = o->refine;
             options.channel.rule.maxTerms = o->maxTerms;
             if (rss->count()) options.channel.rule.rssPerTexture = o->rssPerTexture;
             if (eps->count()) {

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
       cli::addDemoCommand(root),
       cli::addDiffCommand(root),
       cli::addDeviceCommand(root),
+      cli::addCompressCommand(root),
+      cli::addInspectCommand(root),
+      cli::addBenchCommand(root),
   };
 
   try {

@@ -8,4 +8,5 @@ btfx_add_test_suite(btfx_compress_tests LABELS cpu SOURCES
   btf_database_tests.cpp
   model_format_tests.cpp
   polygon_compressor_tests.cpp
+  refine_tests.cpp
   LIBS btfx_compress)

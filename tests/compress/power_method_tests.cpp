@@ -185,3 +185,19 @@ TEST_CASE("the greedy error after K terms is never below the best rank-K error o
     }
   }
 }
+
+TEST_CASE("float search passes agree with double accumulation within 1e-5 relative") {
+  // Stated bound: each float pass sums over one mode of at most 12 values here; the relative error of
+  // alpha is then about 1e-7 * sqrt(12), far inside 1e-5.
+  const Expansion truth = test::lowRank({12, 9, 10}, {10.0, 6.0, 3.0, 1.5}, true, 3);
+  Tensor a = test::toTensor(truth);
+  PowerStats sd, sf;
+  const PowerOptions options{.maxIterations = 500, .tolerance = 1e-10};
+  const Expansion ed = expand(a, 1e-3, 20, sd, options);
+  a.makeSingle();
+  const Expansion ef = expand(a, 1e-3, 20, sf, options);
+  REQUIRE(ed.terms() == ef.terms());
+  for (size_t r = 0; r < ed.terms(); ++r) CHECK(ef.alpha[r] == doctest::Approx(ed.alpha[r]).epsilon(1e-5));
+  a.single.clear();
+  CHECK(relativeError(a, ef) < 2e-3);
+}

@@ -1,0 +1,50 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "compress/channel_compressor.h"
+#include "compress/polygon_compressor.h"
+#include "compress/power_method.h"
+#include "compress/refine.h"
+#include "test_data.h"
+#include "test_tensors.h"
+
+using namespace btfx::compress;
+
+TEST_CASE("ALS refinement recovers a non-orthogonal rank-3 tensor in 3 terms where greedy needs more") {
+  const Expansion truth = test::lowRank({10, 8, 9}, {5.0, 4.0, 3.0}, false, 21);
+  const Tensor a = test::toTensor(truth);
+  const double target = 1e-8 * squaredNorm(a.data); // relative error 1e-4
+  Expansion e(a.dims);
+  PowerStats stats;
+  expandPowerMethod(a, target, 60, PowerOptions{.maxIterations = 500, .tolerance = 1e-10}, e, stats);
+  const size_t greedyTerms = e.terms();
+  const double error = refineToFewestTerms(a, e, target, RefineOptions{.maxSweeps = 2000, .tolerance = 1e-16});
+  MESSAGE("greedy " << greedyTerms << " terms, refined " << e.terms());
+  CHECK(e.terms() == 3);
+  CHECK(std::sqrt(error / squaredNorm(a.data)) < 1e-4);
+  CHECK(error == doctest::Approx(residualSquared(a, e, e.terms())).epsilon(1e-9));
+}
+
+TEST_CASE("refinement never raises the error and needs no more terms than greedy on BTF data") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 4);
+  ChannelOptions o = paperChannelOptions(Method::Tpe3);
+  const ChannelResult greedy = compressChannel(p.grid, p.channel(0), o);
+  o.refine = true;
+  const ChannelResult refined = compressChannel(p.grid, p.channel(0), o);
+  CHECK(refined.stats.metTarget);
+  CHECK(refined.terms.terms() <= greedy.terms.terms());
+  MESSAGE("tpe3 terms: greedy " << greedy.terms.terms() << ", refined " << refined.terms.terms());
+}
+
+TEST_CASE("the per-tensor method choice keeps the smallest tensor that meets the rule") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 6);
+  const std::vector<ModelChannel> best = compressPolygonBest(p, paperChannelOptions(Method::Tpe3), "p");
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+    const std::vector<ModelChannel> one = compressPolygon(p, paperChannelOptions(m), "p");
+    for (size_t c = 0; c < best.size(); ++c) {
+      CHECK(best[c].residualSquared <= best[c].targetSquared);
+      CHECK(storedBytes(best[c]) <= storedBytes(one[c]));
+    }
+  }
+}
