@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -282,4 +283,47 @@ TEST_CASE("the writer refuses to overwrite a folder that is not btfx output and 
   CHECK_FALSE(fs::exists(unfinished));
   for (const auto& e : fs::directory_iterator(unfinished.parent_path()))
     CHECK_MESSAGE(e.path().filename().string().rfind("unfinished", 0) != 0, e.path().string());
+}
+
+TEST_CASE("rig.json: every field is required, and every truncation is an error naming the file") {
+  const nlohmann::json good = rigToJson(smallRig(8, 8));
+  // Remove each object member in turn, at any depth: the reader names the removed field's path.
+  std::vector<std::pair<nlohmann::json::json_pointer, std::string>> members;
+  std::function<void(const nlohmann::json&, const nlohmann::json::json_pointer&, const std::string&)> walk =
+      [&](const nlohmann::json& j, const nlohmann::json::json_pointer& at, const std::string& path) {
+        if (j.is_object())
+          for (auto it = j.begin(); it != j.end(); ++it) {
+            const std::string child = path.empty() ? it.key() : path + "." + it.key();
+            members.emplace_back(at / it.key(), child);
+            walk(it.value(), at / it.key(), child);
+          }
+        if (j.is_array())
+          for (size_t i = 0; i < j.size(); ++i) walk(j[i], at / i, path + "[" + std::to_string(i) + "]");
+      };
+  walk(good, nlohmann::json::json_pointer(), "");
+  CHECK(members.size() > 15);
+  for (const auto& [pointer, path] : members) {
+    nlohmann::json j = good;
+    j[pointer.parent_pointer()].erase(pointer.back());
+    CAPTURE(path);
+    try {
+      rigFromJson(j, "rig.json");
+      FAIL("accepted without " << path);
+    } catch (const Failure& f) {
+      CHECK(f.error().kind == ErrorKind::Input);
+      CHECK(f.error().file == "rig.json");
+      CHECK(f.error().field == path);
+      CHECK(f.error().message == "missing field");
+    }
+  }
+  // Every prefix of the file either fails to parse or fails validation; none crashes or is accepted.
+  const fs::path dir = scratch("prefixes");
+  fs::create_directories(dir);
+  const std::string text = good.dump();
+  for (size_t n = 0; n < text.size(); n += 13) {
+    std::ofstream(dir / "rig.json") << text.substr(0, n);
+    Result<Rig> r = readRigFile(dir / "rig.json");
+    CHECK_FALSE(r.ok());
+    if (!r.ok()) CHECK(contains(r.error().describe(), "rig.json"));
+  }
 }

@@ -17,6 +17,9 @@
 #include "capture/synth/synth.h"
 #include "compress/base/json.h"
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
 using namespace btfx;
 using namespace btfx::capture;
 namespace fs = std::filesystem;
@@ -182,9 +185,30 @@ TEST_CASE("ground truth: scene files in the render form, on and off the lattice"
   }
   CHECK(lattice == 2);
   CHECK(novel == 2);
-  // The scan is the true mesh moved by the inverse of scan_to_object, plus range noise.
-  CHECK(fs::exists(dir / "scan.ply"));
+  // The scan is the true mesh moved by the inverse of scan_to_object, plus range noise; another PLY
+  // reader (OpenMesh) opens both meshes.
   CHECK(readCaptureSet(dir).value().scan == dir / "scan.ply");
+  using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+  OMesh scan, mesh;
+  REQUIRE(OpenMesh::IO::read_mesh(scan, (dir / "scan.ply").string()));
+  REQUIRE(OpenMesh::IO::read_mesh(mesh, (truth / "mesh.ply").string()));
+  REQUIRE(scan.n_vertices() == mesh.n_vertices());
+  CHECK(scan.n_faces() == mesh.n_faces());
+  const std::vector<double> m = JsonField(index, "truth.json")["scan_to_object"].numbers(16);
+  Eigen::Matrix4d scanToObject;
+  for (int i = 0; i < 16; ++i) scanToObject(i / 4, i % 4) = m[size_t(i)];
+  double worst = 0, sum = 0;
+  for (size_t i = 0; i < scan.n_vertices(); ++i) {
+    const auto s = scan.point(OMesh::VertexHandle(int(i)));
+    const auto t = mesh.point(OMesh::VertexHandle(int(i)));
+    const Eigen::Vector4d back = scanToObject * Eigen::Vector4d(s[0], s[1], s[2], 1);
+    const double e = (back.head<3>() - Eigen::Vector3d(t[0], t[1], t[2])).norm();
+    worst = std::max(worst, e);
+    sum += e;
+  }
+  CHECK(worst < 6 * 0.002);                                        // range noise sigma 0.002
+  CHECK(sum / double(scan.n_vertices()) > 0.0005);                  // and there is noise
+  CHECK((scanToObject - Eigen::Matrix4d::Identity()).norm() > 0.1); // and a pose
 }
 
 TEST_CASE("built-in objects: closed, consistently oriented meshes near the requested size") {
