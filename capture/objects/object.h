@@ -45,8 +45,9 @@ inline constexpr int kDefaultTriangles = 20000;
 // "postbox", "can", "bear".
 std::vector<std::string> builtinObjectNames();
 
-// Builds a built-in object with about `triangles` triangles (the stuffed animal exactly, the others
-// within a few per cent). Unknown name or a count outside [kMinTriangles, kMaxTriangles]: Failure(Input).
+// Builds a built-in object with about `triangles` triangles: the stuffed animal exactly (decimated),
+// the lathed post box and can within a few per cent from about 3000 up, and never fewer than their
+// features need (the post box's slot and rings: about 1300). Unknown name or a count outside [kMinTriangles, kMaxTriangles]: Failure(Input).
 Object makeBuiltinObject(const std::string& name, int triangles = kDefaultTriangles);
 
 Object makePostBox(int triangles);

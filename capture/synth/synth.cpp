@@ -1,6 +1,8 @@
 #include "capture/synth/synth.h"
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 
 #include "capture/format/capture_writer.h"
 #include "capture/format/staging_folder.h"
@@ -20,6 +22,35 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
+
+std::atomic<bool> gInterrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free); // set from a signal handler
+
+extern "C" void onInterrupt(int) { gInterrupted = true; }
+
+// While alive, Ctrl-C (SIGINT) and SIGTERM make the workers stop and unwind, so that the staging folders'
+// destructors remove them: an interrupted synth leaves nothing behind.
+class InterruptGuard {
+public:
+  InterruptGuard() {
+    gInterrupted = false;
+    previousInt_ = std::signal(SIGINT, onInterrupt);
+    previousTerm_ = std::signal(SIGTERM, onInterrupt);
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, previousInt_);
+    std::signal(SIGTERM, previousTerm_);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  static void check() {
+    if (gInterrupted) throw Failure(runtimeError("interrupted; nothing was written"));
+  }
+
+private:
+  void (*previousInt_)(int);
+  void (*previousTerm_)(int);
+};
 
 // Noise keys: images by slot number, backgrounds in their own range.
 constexpr uint64_t kBackgroundKey = 1ull << 40;
@@ -56,6 +87,7 @@ SynthReport runSynth(const SynthOptions& o) {
   report.objectSeconds = secondsSince(start);
 
   const auto captureStart = std::chrono::steady_clock::now();
+  const InterruptGuard interrupts;
   CaptureWriter writer(o.output, rig);
   std::unique_ptr<StagingFolder> truth;
   if (o.truth) truth = std::make_unique<StagingFolder>(truthFolderFor(o.output), "truth.json");
@@ -86,6 +118,7 @@ SynthReport runSynth(const SynthOptions& o) {
       for (int d = 0; d < int(rig.lamps.size()); ++d) {
         const Slot s{a, b, g, d};
         if (rig.isMissing(s)) continue;
+        InterruptGuard::check();
         const Eigen::Vector3d l = lightDirectionObject(rig, s);
         shadeView(scene, view, Vec3{float(l.x()), float(l.y()), float(l.z())}, linear.data());
         writer.writeImage(s, encodeSrgb8(linear.data(), rig.width, rig.height, float(o.noiseSigma), o.seed,
@@ -102,6 +135,7 @@ SynthReport runSynth(const SynthOptions& o) {
                                    o.scan ? &scanToObject : nullptr, progress);
   report.truthSeconds = secondsSince(truthStart);
 
+  InterruptGuard::check();
   // Commit the truth first: a capture set never appears without the truth it was promised with.
   if (truth) {
     truth->commit();

@@ -327,3 +327,25 @@ TEST_CASE("rig.json: every field is required, and every truncation is an error n
     if (!r.ok()) CHECK(contains(r.error().describe(), "rig.json"));
   }
 }
+
+TEST_CASE("16-bit PNG and linear EXR images are accepted and decoded to linear RGB") {
+  const fs::path dir = writeTinyCapture("depths");
+  fs::remove(dir / "images" / "a01_b01_g01_d01.png");
+  REQUIRE(cv::imwrite((dir / "images" / "a01_b01_g01_d01.exr").string(), cv::Mat(8, 8, CV_32FC3, cv::Scalar(0.5, 0.25, 2.0))));
+  fs::remove(dir / "images" / "a02_b00_g03_d02.png");
+  REQUIRE(cv::imwrite((dir / "images" / "a02_b00_g03_d02.png").string(), cv::Mat(8, 8, CV_16UC3, cv::Scalar(65535, 0, 32768))));
+  Result<CaptureSet> r = readCaptureSet(dir);
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().describe()));
+  const cv::Mat exr = loadCaptureImage(r.value(), {1, 1, 1, 1}).take();
+  CHECK(exr.at<cv::Vec3f>(2, 2)[0] == doctest::Approx(0.5));
+  CHECK(exr.at<cv::Vec3f>(2, 2)[2] == doctest::Approx(2.0)); // linear: not clipped
+  const cv::Mat png16 = loadCaptureImage(r.value(), {2, 0, 3, 2}).take();
+  CHECK(png16.at<cv::Vec3f>(0, 0)[0] == doctest::Approx(1.0));
+  CHECK(png16.at<cv::Vec3f>(0, 0)[2] == doctest::Approx(0.2140).epsilon(0.01)); // sRGB 0.5
+  // An EXR of the wrong size is caught from its header.
+  REQUIRE(cv::imwrite((dir / "images" / "a01_b01_g01_d01.exr").string(), cv::Mat(3, 8, CV_32FC3, cv::Scalar(0))));
+  CHECK(contains(readError(dir), "a01_b01_g01_d01.exr: image is 8x3"));
+  // Both a PNG and an EXR for one slot.
+  REQUIRE(cv::imwrite((dir / "images" / "a01_b01_g01_d01.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(0))));
+  CHECK(contains(readError(dir), "both a .png and an .exr"));
+}
