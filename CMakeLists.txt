@@ -26,6 +26,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 
 # Dependency arrows point one way: compress <- capture, compress <- engine; the btfx command links all three.

@@ -10,13 +10,16 @@ add_library(btfx_engine STATIC
   image_data.cpp
   image_diff.cpp
   mesh.cpp
+  sampling.cpp
+  rotation_fit.cpp
   camera.cpp
   lit_mesh_pass.cpp
   decode_pass.cpp
+  window.cpp
 )
 target_include_directories(btfx_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btfx_engine PUBLIC btfx_compress btfx_shader_layout Vulkan::Vulkan
-                                  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR)
+                                  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR glfw)
 btfx_target_defaults(btfx_engine)
 
 add_subdirectory(cli)

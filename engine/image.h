@@ -37,6 +37,9 @@ private:
 
 // Records a layout transition of the whole image with synchronization2 (all-commands scope on both
 // sides: simple and correct; btfx's passes are few per frame).
-void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to);
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to);
+inline void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to) {
+  transitionImage(cmd, image.handle(), image.aspect(), from, to);
+}
 
 } // namespace btfx::engine

@@ -63,3 +63,19 @@ ImageData RenderTarget::readback() {
 }
 
 } // namespace btfx::engine
+
+namespace btfx::engine {
+
+void RenderTarget::recordBlit(VkCommandBuffer cmd, VkImage dst, VkExtent2D dstSize) {
+  transitionImage(cmd, color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  colorLayout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  VkImageBlit region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.srcOffsets[1] = {int32_t(width()), int32_t(height()), 1};
+  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstOffsets[1] = {int32_t(dstSize.width), int32_t(dstSize.height), 1};
+  vkCmdBlitImage(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &region, VK_FILTER_LINEAR);
+}
+
+} // namespace btfx::engine

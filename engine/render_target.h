@@ -23,6 +23,9 @@ public:
   void end(VkCommandBuffer cmd);
   // Waits for the device, copies the colour image out. Call outside begin()/end().
   ImageData readback();
+  // Records a blit of the finished frame onto `dst` (in TRANSFER_DST_OPTIMAL layout), scaled to its size:
+  // how a window presents a frame. Call after end().
+  void recordBlit(VkCommandBuffer cmd, VkImage dst, VkExtent2D dstSize);
 
   uint32_t width() const { return color_.width(); }
   uint32_t height() const { return color_.height(); }

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
       cli::addDemoCommand(root),
       cli::addDiffCommand(root),
       cli::addDeviceCommand(root),
+      cli::addSynthCommand(root),
+      cli::addViewCommand(root),
       cli::addCompressCommand(root),
       cli::addInspectCommand(root),
       cli::addBenchCommand(root),

@@ -43,3 +43,13 @@ set_tests_properties(cli.no_vulkan_device PROPERTIES LABELS cpu
 add_test(NAME readme.ci_runs_the_readme_test_command
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_matches_ci.cmake)
 set_tests_properties(readme.ci_runs_the_readme_test_command PROPERTIES LABELS cpu)
+
+# The window: without a display it fails cleanly (exit 1); under Xvfb it presents frames with validation on.
+btfx_cli_test(view_help RC 0 STDOUT "Usage:" ARGS view --help)
+btfx_cli_test(view_without_display RC 1 STDERR "cannot open a window" ARGS view --frames 1)
+set_property(TEST cli.view_without_display PROPERTY ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME cli.view_under_xvfb
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|--validate|--frames|5|--size|200|150"
+                 -DEXPECT_RC=0 "-DEXPECT_STDOUT=5 frames in" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.view_under_xvfb PROPERTIES LABELS "gpu;window" ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
