@@ -43,14 +43,17 @@ Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target
 ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
                               const char* where) {
   checkFinite(values, where);
+  return compressPacked(pack(options.method, grid, values), grid.textures(), options);
+}
+
+ChannelResult compressPacked(Tensor ac, size_t textures, const ChannelOptions& options) {
   ChannelResult r;
   r.method = options.method;
-  Tensor ac = pack(options.method, grid, values);
   r.dims = ac.dims;
   ChannelStats& stats = r.stats;
   stats.dataSquared = squaredNorm(ac.data);
   stats.targetSquared =
-      std::max(options.rule.targetSquared(stats.dataSquared, grid.textures()), kRoundoffEnergy * stats.dataSquared);
+      std::max(options.rule.targetSquared(stats.dataSquared, textures), kRoundoffEnergy * stats.dataSquared);
   const double target = stats.targetSquared;
   const size_t maxTerms = options.rule.maxTerms;
 

@@ -55,6 +55,11 @@ struct ChannelResult {
 ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
                               const char* where = "");
 
+// The same for an already packed, finite tensor whose mode 0 is the texel and whose other modes flatten
+// to `textures` stopping-rule units (a texture, or a texture and colour): the colour-as-a-mode packing
+// uses it. options.method picks SVD (order 2) or TPE (any order).
+ChannelResult compressPacked(Tensor a, size_t textures, const ChannelOptions& options);
+
 // Decodes a channel back into texture-major samples (for checks and tools).
 std::vector<double> decodeChannel(const Grid& grid, const ChannelResult& r);
 

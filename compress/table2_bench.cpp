@@ -44,7 +44,7 @@ double threadCpuSeconds() {
 size_t table2Steps(const BenchOptions& options) {
   size_t total = 0;
   for (const Variant& v : kVariants) total += v.subset ? std::min(options.plainPolygons, options.polygons) : options.polygons;
-  return total;
+  return total + options.polygons; // and the colour-as-a-mode row
 }
 
 std::vector<BenchRow> runTable2(const BenchOptions& options, const std::function<void(size_t, size_t)>& progress) {
@@ -116,6 +116,53 @@ std::vector<BenchRow> runTable2(const BenchOptions& options, const std::function
     row.approximationRate = rate / n;
     rows.push_back(row);
   }
+  // Colour as one more mode (issue 5 item 1 option): one (texel, view, light, colour) tensor per polygon,
+  // DC per texture and colour, the rule summed over the three channels' textures. Reported per channel.
+  {
+    BenchRow row;
+    row.method = "tpe3+colour";
+    const double bytesPerTerm = 2.0 * double(g.texels + g.views() + g.lights() + options.data.channels);
+    row.bytesPerTerm = bytesPerTerm / double(options.data.channels);
+    double terms = 0, seconds = 0, iterations = 0, bytes = 0, fileBytes = 0, ratio = 0, rate = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const size_t channels = options.data.channels;
+    parallelFor(options.polygons, options.threads, [&](size_t i) {
+      const PolygonTextures p = syntheticPolygon(options.data, i);
+      const double t0 = threadCpuSeconds();
+      Tensor a({g.texels, g.views(), g.lights(), channels});
+      for (size_t c = 0; c < channels; ++c)
+        for (size_t t = 0; t < g.textures(); ++t)
+          for (size_t x = 0; x < g.texels; ++x)
+            a.data[(x * g.textures() + t) * channels + c] = double(p.values[(c * g.textures() + t) * g.texels + x]);
+      const ChannelResult r = compressPacked(std::move(a), g.textures() * channels, paperChannelOptions(Method::Tpe3));
+      const double s = threadCpuSeconds() - t0;
+      std::lock_guard lock(mutex);
+      row.tensors += channels;
+      terms += double(r.terms.terms());
+      seconds += s;
+      iterations += double(r.stats.powerIterations);
+      row.nonConverged += r.stats.nonConverged;
+      row.unmet += r.stats.metTarget ? 0 : 1;
+      ratio += r.stats.residualSquared / r.stats.targetSquared;
+      rate += std::sqrt(r.stats.residualSquared / r.stats.dataSquared);
+      const double dcBytes = 2.0 * double(g.textures() * channels);
+      bytes += double(r.terms.terms()) * bytesPerTerm + dcBytes;
+      fileBytes += double(r.terms.terms()) * (bytesPerTerm + 4.0 * 5) + dcBytes + 4;
+      if (progress) progress(++done, total);
+    });
+    const double polygons = double(options.polygons), n = double(row.tensors);
+    row.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    row.averageTerms = terms / polygons; // per polygon: one tensor holds all channels
+    row.averageBytes = bytes / n;
+    row.averageFileBytes = fileBytes / n;
+    row.msPerTensor = 1000.0 * seconds / n;
+    row.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0.0;
+    row.iterationsPerTerm = terms > 0 ? iterations / terms : 0.0;
+    row.residualToTarget = ratio / polygons;
+    row.approximationRate = rate / polygons;
+    rows.push_back(row);
+  }
+
   // The projected rows again over the polygons the plain and refine rows used, for a like comparison.
   const size_t subset = std::min(options.plainPolygons, options.polygons) * options.data.channels;
   for (size_t m : {1u, 2u}) {

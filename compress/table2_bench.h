@@ -19,10 +19,10 @@ struct BenchOptions {
 };
 
 struct BenchRow {
-  std::string method;          // svd, svd+dc, tpe3, tpe3-plain, tpe4, tpe4-plain
+  std::string method;          // svd, svd+dc, tpe3, tpe3-plain, tpe4, tpe4-plain, ... (see formatTable2)
   size_t tensors = 0;          // channel tensors compressed
   double bytesPerTerm = 0;     // 2 bytes per factor element (paper's accounting)
-  double averageTerms = 0;     // per channel tensor
+  double averageTerms = 0;     // per channel tensor (tpe3+colour: per polygon, all channels in one)
   double averageBytes = 0;     // terms * bytesPerTerm + DC (2 bytes per texture when separated)
   double averageFileBytes = 0; // as stored: plus float scales and coefficients per term
   double msPerTensor = 0;      // CPU time to compress one channel tensor (one core, thread CPU clock)

@@ -27,8 +27,8 @@ struct Tensor {
 // Product of dims; 1 for an empty list.
 size_t elementCount(std::span<const size_t> dims);
 
-// Sum of squared elements, accumulated in double with compensation (Neumaier), so a norm is as exact
-// as the data allows whatever its scale.
+// Sum of squared elements, accumulated in double with vectorised partial sums. Double keeps squares of
+// 1e-30 and 1e30 data in range.
 double squaredNorm(std::span<const double> values);
 
 // Contracts `a` with one unit vector per mode except `mode`:
