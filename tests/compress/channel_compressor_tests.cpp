@@ -121,3 +121,18 @@ TEST_CASE("1-texel, 1-view and 1-light texture sets compress without NaN") {
     }
   }
 }
+
+TEST_CASE("colour as one more mode meets the rule summed over the channels") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 2);
+  const Grid& g = p.grid;
+  Tensor a({g.texels, g.views(), g.lights(), p.channels});
+  for (size_t c = 0; c < p.channels; ++c)
+    for (size_t t = 0; t < g.textures(); ++t)
+      for (size_t x = 0; x < g.texels; ++x)
+        a.data[(x * g.textures() + t) * p.channels + c] = double(p.values[(c * g.textures() + t) * g.texels + x]);
+  const ChannelResult r = compressPacked(a, g.textures() * p.channels, paperChannelOptions(Method::Tpe3));
+  CHECK(r.stats.metTarget);
+  CHECK(r.stats.targetSquared == doctest::Approx(225.0 * double(g.textures() * p.channels)));
+  CHECK(r.dc.q.size() == g.textures() * p.channels); // DC per texture and colour
+  CHECK(r.terms.dims == std::vector<size_t>{g.texels, g.views(), g.lights(), p.channels});
+}
