@@ -15,6 +15,8 @@ add_library(btfx_engine STATIC
   camera.cpp
   lit_mesh_pass.cpp
   decode_pass.cpp
+  gpu_model.cpp
+  model_decode_pass.cpp
   window.cpp
 )
 target_include_directories(btfx_engine PUBLIC ${PROJECT_SOURCE_DIR})

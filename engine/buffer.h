@@ -42,6 +42,9 @@ private:
   void* mapped_ = nullptr;
 };
 
+// Records a barrier that makes compute-shader writes visible to host reads after the submission's fence.
+void recordComputeToHostBarrier(VkCommandBuffer cmd);
+
 // A host-visible storage buffer filled with `data`.
 template <typename T>
 Buffer makeStorageBuffer(const Device& device, std::span<const T> data) {

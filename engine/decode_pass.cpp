@@ -30,16 +30,7 @@ std::vector<float> DecodePass::decode(const DecodeProblem& p) const {
     pipeline_.pushConstants(cmd, constants);
     const uint32_t groupsX = (p.texels + pipeline_.localSizeX() - 1) / pipeline_.localSizeX();
     vkCmdDispatch(cmd, groupsX, p.conditions, 1);
-    // Make the shader's writes visible to the host read after the fence.
-    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    recordComputeToHostBarrier(cmd);
   });
   std::vector<float> result(outCount);
   std::memcpy(result.data(), out.mapped(), outCount * sizeof(float));

@@ -6,6 +6,7 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   lit_mesh.vert.glsl
   lit_mesh.frag.glsl
   decode_terms.comp.glsl
+  decode_model.comp.glsl
 )
 
 # The layout header shared by GLSL and C++ (shaders/layout.h).

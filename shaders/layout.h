@@ -43,7 +43,39 @@ BTFX_STRUCT(DecodeConstants) {
   uint pad0;
 };
 
+// One channel tensor of a compressed model, as decode_model.comp.glsl finds its arrays (engine/gpu_model.h).
+// Offsets count elements of the model's int16 array (factors, DC) or float array (alpha, scales).
+BTFX_STRUCT(ModelTensor) {
+  uvec4 header; // method (0 svd, 1 tpe3, 2 tpe4), terms K, factor offset (int16), scale offset (float)
+  uvec4 dc;     // DC offset (int16; BTFX_NO_DC when absent), DC scale as float bits, unused, unused
+};
+#define BTFX_NO_DC 0xffffffffu
+
+// A texture to decode: polygon, view sample v = i_vtheta * N_vphi + i_vphi, light sample
+// l = i_ltheta * N_lphi + i_lphi, and the cache slot it goes to.
+BTFX_STRUCT(DecodeRequest) {
+  uint polygon;
+  uint view;
+  uint light;
+  uint slot;
+};
+
+// Push constants of decode_model.comp.glsl.
+BTFX_STRUCT(ModelDecodeConstants) {
+  uint texels;
+  uint channels;
+  uint views;      // N_vtheta * N_vphi
+  uint lightTheta; // N_ltheta
+  uint lightPhi;   // N_lphi
+  uint requests;
+  uint pad0;
+  uint pad1;
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
+static_assert(sizeof(DecodeRequest) == 16);
+static_assert(sizeof(ModelDecodeConstants) == 32);
 static_assert(sizeof(MeshVertex) == 32 && offsetof(MeshVertex, normal) == 16);
 static_assert(sizeof(LitMeshConstants) == 96 && offsetof(LitMeshConstants, lightDirection) == 64 &&
               offsetof(LitMeshConstants, albedo) == 80);

@@ -15,5 +15,6 @@ btfx_add_test_suite(btfx_engine_gpu_tests LABELS gpu SOURCES
   shader_reflection_tests.cpp
   decode_pass_tests.cpp
   raster_tests.cpp
+  model_decode_tests.cpp
   LIBS btfx_engine
   ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)

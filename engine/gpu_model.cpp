@@ -1,0 +1,54 @@
+#include "engine/gpu_model.h"
+
+#include <bit>
+#include <vector>
+
+#include "engine/device.h"
+#include "shaders/layout.h"
+
+namespace btfx::engine {
+namespace {
+
+void checkRange(const Device& device, size_t bytes, const char* what) {
+  if (bytes > device.properties().limits.maxStorageBufferRange)
+    throw Failure(runtimeError(std::string("model too large for one storage buffer: ") + what + " needs " +
+                               std::to_string(bytes) + " bytes, the device binds at most " +
+                               std::to_string(device.properties().limits.maxStorageBufferRange)));
+}
+
+} // namespace
+
+GpuModel::GpuModel(const Device& device, const compress::Model& model)
+    : grid_(model.grid), channels_(model.channels), polygons_(uint32_t(model.polygonCount())) {
+  std::vector<gpu::ModelTensor> table;
+  std::vector<int16_t> q;
+  std::vector<float> f;
+  table.reserve(model.tensors.size());
+  for (const compress::ModelChannel& t : model.tensors) {
+    const auto method = uint32_t(t.method);
+    if (method > 2) throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
+    const uint32_t terms = uint32_t(t.terms.terms());
+    gpu::ModelTensor e{};
+    e.header = {method, terms, uint32_t(q.size()), uint32_t(f.size())};
+    for (const auto& mode : t.terms.q) q.insert(q.end(), mode.begin(), mode.end());
+    f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
+    for (const auto& s : t.terms.scales) f.insert(f.end(), s.begin(), s.end());
+    if (t.dc.q.empty()) {
+      e.dc = {BTFX_NO_DC, 0, 0, 0};
+    } else {
+      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), 0, 0};
+      q.insert(q.end(), t.dc.q.begin(), t.dc.q.end());
+    }
+    table.push_back(e);
+  }
+  if (q.empty()) q.push_back(0); // buffers are never empty
+  if (f.empty()) f.push_back(0);
+  checkRange(device, table.size() * sizeof(gpu::ModelTensor), "the tensor table");
+  checkRange(device, q.size() * sizeof(int16_t), "the 16-bit factors");
+  checkRange(device, f.size() * sizeof(float), "the scales");
+  tensors_ = makeStorageBuffer<gpu::ModelTensor>(device, table);
+  quantized_ = makeStorageBuffer<int16_t>(device, q);
+  floats_ = makeStorageBuffer<float>(device, f);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,36 @@
+#pragma once
+// A compressed model's numbers on the GPU: a table of channel tensors, one int16 array (factors, DC) and
+// one float array (alpha, scales), each array element for element as the model file stores it
+// (compress/FORMATS.md), so decode_model.comp.glsl unpacks 16-bit values itself.
+// Today the arrays are gathered from a decoded compress::Model; mapping the file's payload directly
+// needs compress to expose its array offsets (noted on issue 6).
+#include <cstdint>
+
+#include "compress/model_format.h"
+#include "engine/buffer.h"
+
+namespace btfx::engine {
+
+class Device;
+
+class GpuModel {
+public:
+  // Throws Failure(Runtime) if an array exceeds the device's maxStorageBufferRange (split models are
+  // future work) or a tensor's method is unknown.
+  GpuModel(const Device& device, const compress::Model& model);
+
+  const Buffer& tensors() const { return tensors_; }
+  const Buffer& quantized() const { return quantized_; }
+  const Buffer& floats() const { return floats_; }
+  const compress::Grid& grid() const { return grid_; }
+  uint32_t channels() const { return channels_; }
+  uint32_t polygons() const { return polygons_; }
+  VkDeviceSize bytes() const { return tensors_.size() + quantized_.size() + floats_.size(); }
+
+private:
+  compress::Grid grid_;
+  uint32_t channels_ = 0, polygons_ = 0;
+  Buffer tensors_, quantized_, floats_;
+};
+
+} // namespace btfx::engine

@@ -1,0 +1,104 @@
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "compress/channel_compressor.h"
+#include "compress/synthetic_btf.h"
+#include "engine/gpu_model.h"
+#include "engine/model_decode_pass.h"
+#include "support/gpu_fixture.h"
+
+using namespace btfx;
+
+namespace {
+
+// A small compressed model of synthetic polygons (texture, specular lobe, blank diagonal), all three
+// channels by `method`, and the CPU decode of each channel tensor (from the stored 16-bit numbers).
+struct SmallModel {
+  compress::Model model;
+  std::vector<std::vector<double>> cpu; // [polygon * channels + c][texture * texels + texel]
+};
+
+SmallModel makeModel(compress::Method method, bool separateDc) {
+  compress::SyntheticBtfOptions o;
+  o.grid = {21, 4, 2, 4, 3}; // side-6 texel triangle, 8 views, 12 lights
+  o.channels = 3;
+  SmallModel s;
+  s.model.grid = o.grid;
+  s.model.channels = 3;
+  const uint32_t polygons = 3;
+  for (uint32_t p = 0; p < polygons; ++p) {
+    const compress::PolygonTextures textures = compress::syntheticPolygon(o, p);
+    for (uint32_t c = 0; c < 3; ++c) {
+      compress::ChannelOptions options;
+      options.method = method;
+      options.separateDc = separateDc;
+      options.rule.rssPerTexture = 2.0; // many terms: exercise the term loop
+      const compress::ChannelResult r = compress::compressChannel(o.grid, textures.channel(c), options);
+      compress::ModelChannel mc;
+      mc.method = r.method;
+      mc.dc = r.dc;
+      mc.terms = r.terms;
+      s.model.tensors.push_back(mc);
+      s.cpu.push_back(compress::decodeChannel(o.grid, r));
+    }
+    s.model.mesh.positions.insert(s.model.mesh.positions.end(), {0, 0, 0, 1, 0, 0, 0, 1, 0});
+    s.model.mesh.indices.insert(s.model.mesh.indices.end(), {3 * p, 3 * p + 1, 3 * p + 2});
+  }
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers as the CPU does") {
+  test::GpuFixture gpu;
+  engine::ModelDecodePass pass(gpu.device());
+  struct Case {
+    compress::Method method;
+    bool dc;
+  };
+  for (Case c : {Case{compress::Method::Tpe3, true}, Case{compress::Method::Tpe4, true}, Case{compress::Method::Svd, false},
+                 Case{compress::Method::Svd, true}}) {
+    CAPTURE(compress::methodName(c.method));
+    CAPTURE(c.dc);
+    const SmallModel s = makeModel(c.method, c.dc);
+    REQUIRE(s.model.tensors[0].terms.terms() > 2);
+    const engine::GpuModel model(gpu.device(), s.model);
+    const compress::Grid& g = s.model.grid;
+
+    // Every texture of polygon 1, and a few of the others, in scrambled slots.
+    std::vector<gpu::DecodeRequest> requests;
+    uint32_t slot = 0;
+    for (uint32_t v = 0; v < g.views(); ++v)
+      for (uint32_t l = 0; l < g.lights(); ++l) requests.push_back({1, v, l, slot++});
+    requests.push_back({0, 3, 7, slot++});
+    requests.push_back({2, 7, 11, slot++});
+    std::reverse(requests.begin(), requests.end());
+    const std::vector<float> decoded = pass.decode(model, requests);
+
+    double worst = 0, largest = 0;
+    for (const gpu::DecodeRequest& r : requests)
+      for (uint32_t ch = 0; ch < 3; ++ch)
+        for (uint32_t t = 0; t < g.texels; ++t) {
+          const double cpu = s.cpu[r.polygon * 3 + ch][(r.view * g.lights() + r.light) * g.texels + t];
+          const double got = decoded[(r.slot * 3 + ch) * g.texels + t];
+          worst = std::max(worst, std::abs(cpu - got));
+          largest = std::max(largest, std::abs(cpu));
+        }
+    MESSAGE(compress::methodName(c.method) << ": largest |gpu - cpu| " << worst << " on values up to " << largest);
+    CHECK(largest > 10.0);
+    CHECK(worst < 2e-5 * largest); // float32 sums against double; 8-bit quantisation is 100 times coarser
+  }
+}
+
+TEST_CASE("decode requests outside the model are refused") {
+  test::GpuFixture gpu;
+  engine::ModelDecodePass pass(gpu.device());
+  const SmallModel s = makeModel(compress::Method::Tpe3, true);
+  const engine::GpuModel model(gpu.device(), s.model);
+  const gpu::DecodeRequest bad[] = {{3, 0, 0, 0}};
+  CHECK_THROWS_AS(pass.decode(model, bad), Failure);
+  const gpu::DecodeRequest badView[] = {{0, 8, 0, 0}};
+  CHECK_THROWS_AS(pass.decode(model, badView), Failure);
+}
