@@ -20,9 +20,10 @@ enum class PowerStart {
 
 struct PowerOptions {
   size_t maxIterations = 100; // per term; one iteration updates every mode once
-  // Converged when alpha changes by at most this fraction between iterations; 1e-4 gives the
-  // same term counts as 1e-6 on the Table 2 data at a third of the iterations (measured).
-  double tolerance = 1e-4;
+  // Converged when alpha changes by at most this fraction between outer iterations; 1e-3 gives the
+  // same term counts as 1e-4 (+0.2%) on the Table 2 data with a third fewer iterations (measured);
+  // the stopping rule never depends on it (it is checked on the residual).
+  double tolerance = 1e-3;
   uint64_t seed = 0x6274667863ULL; // start vectors derive from (seed, term, restart, mode) only
   PowerStart start = PowerStart::Random;
 };
