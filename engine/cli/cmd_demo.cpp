@@ -1,28 +1,114 @@
-// btfx demo: the main job on the embedded default. It runs every stage that exists today and says
-// which stages are still to come, then writes the images and a speed-against-error report.
+// btfx demo: the main job on the embedded default. It runs every stage that exists today on built-in
+// data, measures each stage's speed against its error, writes images and a report, and says which
+// stages are still to come.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
 
+#include "capture/synth/synth.h"
 #include "compress/base/atomic_file.h"
+#include "compress/polygon_compressor.h"
+#include "compress/synthetic_btf.h"
+#include "compress/table2_bench.h"
 #include "engine/cli/command.h"
 #include "engine/decode_pass.h"
 #include "engine/device.h"
+#include "engine/gpu_model.h"
 #include "engine/lit_mesh_pass.h"
+#include "engine/model_decode_pass.h"
 
 namespace btfx::cli {
 namespace {
 
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
 struct Stage {
   std::string name;
   double milliseconds;
-  std::string error; // what the stage's accuracy was measured as
+  std::string error; // how the stage's accuracy was measured, and the value
 };
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::string format(const char* fmt, double a, double b = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+// The virtual capture platform: the post box on the small rig.
+Stage synthStage(const fs::path& out, int size) {
+  capture::SynthOptions o;
+  o.object = "postbox";
+  o.output = out / "capture";
+  o.rig = "small";
+  o.width = o.height = size;
+  const auto t0 = Clock::now();
+  const capture::SynthReport r = capture::runSynth(o);
+  return {"synth postbox, small rig, " + std::to_string(r.images) + " images " + std::to_string(size) + "px", msSince(t0),
+          std::to_string(r.missing) + " slots missing as listed"};
+}
+
+// The paper's Table 2 on synthetic polygons at the paper's sizes (136 x 36 x 72).
+std::vector<Stage> table2Stage(const fs::path& out, size_t polygons) {
+  compress::BenchOptions o;
+  o.polygons = polygons;
+  o.plainPolygons = 0;
+  const auto t0 = Clock::now();
+  const std::vector<compress::BenchRow> rows = compress::runTable2(o);
+  const double total = msSince(t0);
+  const std::string csv = compress::formatTable2Csv(rows);
+  writeFileAtomic(out / "table2.csv", std::as_bytes(std::span(csv.data(), csv.size())));
+  std::printf("%s\n", compress::formatTable2(rows).c_str());
+  std::vector<Stage> stages;
+  for (const compress::BenchRow& r : rows)
+    stages.push_back({"compress " + r.method + ": " + format("%.1f terms, %.0f bytes/channel", r.averageTerms, r.averageBytes),
+                      r.msPerTensor, format("|R|/|A| = %.4f, R^2/target = %.2f", r.approximationRate, r.residualToTarget)});
+  stages.push_back({"compress Table 2 total (" + std::to_string(polygons) + " polygons, all methods)", total, "see table2.csv"});
+  return stages;
+}
+
+// Compress a few synthetic polygons by 3D TPE, upload the model and decode, on the GPU, the 27 textures
+// (nine view x light samples at each of three vertices) a frame needs per polygon, against the CPU decode.
+Stage modelDecodeStage(const engine::Device& device, uint32_t polygons) {
+  compress::SyntheticBtfOptions data;
+  compress::Model model;
+  model.grid = data.grid;
+  model.channels = uint32_t(data.channels);
+  std::vector<std::vector<double>> cpu;
+  for (uint32_t p = 0; p < polygons; ++p) {
+    const compress::PolygonTextures t = compress::syntheticPolygon(data, p);
+    for (compress::ModelChannel& c : compress::compressPolygon(t, compress::paperChannelOptions(compress::Method::Tpe3), "demo")) {
+      cpu.push_back(compress::decodeModelChannel(data.grid, c));
+      model.tensors.push_back(std::move(c));
+    }
+    model.mesh.positions.insert(model.mesh.positions.end(), {0, 0, 0, 1, 0, 0, 0, 1, 0});
+    model.mesh.indices.insert(model.mesh.indices.end(), {3 * p, 3 * p + 1, 3 * p + 2});
+  }
+  const engine::GpuModel gpuModel(device, model);
+  engine::ModelDecodePass pass(device);
+  std::mt19937 rng(5);
+  std::vector<gpu::DecodeRequest> requests;
+  for (uint32_t p = 0; p < polygons; ++p)
+    for (uint32_t k = 0; k < 27; ++k)
+      requests.push_back({p, uint32_t(rng() % data.grid.views()), uint32_t(rng() % data.grid.lights()), uint32_t(requests.size())});
+  pass.decode(gpuModel, requests); // warm up: pipeline compilation
+  const auto t0 = Clock::now();
+  const std::vector<float> decoded = pass.decode(gpuModel, requests);
+  const double ms = msSince(t0);
+  const size_t texels = data.grid.texels, channels = data.channels;
+  double worst = 0;
+  for (const gpu::DecodeRequest& r : requests)
+    for (size_t c = 0; c < channels; ++c)
+      for (size_t t = 0; t < texels; ++t)
+        worst = std::max(worst, std::abs(cpu[r.polygon * channels + c][(r.view * data.grid.lights() + r.light) * texels + t] -
+                                         decoded[(r.slot * channels + c) * texels + t]));
+  return {"gpu decode " + std::to_string(requests.size()) + " textures of a tpe3 model (" + std::to_string(polygons) +
+              " polygons, RGB)",
+          ms, format("max |gpu - cpu| = %.2e (8-bit levels)", worst)};
 }
 
 } // namespace
@@ -32,65 +118,44 @@ Command addDemoCommand(CLI::App& root) {
   struct Options {
     std::string out = "btfx-demo";
     std::vector<int> size{640, 480};
+    size_t polygons = 12;
     bool validate = false;
   };
   auto o = std::make_shared<Options>();
   app->add_option("-o,--out", o->out, "Output folder")->capture_default_str();
   app->add_option("--size", o->size, "Image width and height")->expected(2)->capture_default_str()->check(CLI::Range(16, 8192));
+  app->add_option("--polygons", o->polygons, "Synthetic polygons for the compression stages (the paper used 100)")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
-            std::filesystem::create_directories(o->out);
+            const fs::path out = o->out;
+            fs::create_directories(out);
             std::vector<Stage> stages;
             engine::DeviceOptions options;
             options.validation = o->validate || engine::kValidationByDefault;
-            auto t0 = std::chrono::steady_clock::now();
+            auto t0 = Clock::now();
             auto device = engine::Device::create(options).take();
             stages.push_back({"vulkan device: " + device->name(), msSince(t0), "-"});
 
-            // Raster path: a lit mesh, headless.
-            t0 = std::chrono::steady_clock::now();
-            const auto scene = engine::defaultLitMeshScene(o->size[0], o->size[1]);
-            const engine::ImageData image = engine::renderLitMesh(*device, scene);
-            const std::filesystem::path imagePath = std::filesystem::path(o->out) / "lit_mesh.png";
-            engine::writeImage(imagePath, image);
-            stages.push_back({"render lit mesh " + std::to_string(o->size[0]) + "x" + std::to_string(o->size[1]),
-                              msSince(t0), "-"});
+            stages.push_back(synthStage(out, std::min(o->size[0], o->size[1]) / 2));
+            for (Stage& s : table2Stage(out, o->polygons)) stages.push_back(std::move(s));
+            stages.push_back(modelDecodeStage(*device, uint32_t(std::min<size_t>(o->polygons, 64))));
 
-            // Compute path: decode 27 conditions (nine view x light samples at three vertices) of 136 texels
-            // from 24 terms, against a double-precision CPU reference.
-            const uint32_t texels = 136, terms = 24, conditions = 27;
-            std::mt19937 rng(1);
-            std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
-            std::vector<float> basis(texels * terms), coefficients(conditions * terms), dc(conditions);
-            for (float& x : basis) x = uniform(rng);
-            for (float& x : coefficients) x = uniform(rng);
-            for (float& x : dc) x = 100.0f * uniform(rng);
-            engine::DecodePass pass(*device);
-            t0 = std::chrono::steady_clock::now();
-            const std::vector<float> decoded = pass.decode({texels, terms, conditions, basis, coefficients, dc});
-            const double decodeMs = msSince(t0);
-            double worst = 0;
-            for (uint32_t c = 0; c < conditions; ++c)
-              for (uint32_t t = 0; t < texels; ++t) {
-                double sum = dc[c];
-                for (uint32_t k = 0; k < terms; ++k) sum += double(coefficients[c * terms + k]) * basis[k * texels + t];
-                worst = std::max(worst, std::abs(sum - decoded[c * texels + t]));
-              }
-            char err[64];
-            std::snprintf(err, sizeof err, "max |gpu - cpu| = %.2e", worst);
-            stages.push_back({"decode 27 textures x 136 texels x 24 terms (compute)", decodeMs, err});
+            t0 = Clock::now();
+            const engine::ImageData image = engine::renderLitMesh(*device, engine::defaultLitMeshScene(o->size[0], o->size[1]));
+            engine::writeImage(out / "lit_mesh.png", image);
+            stages.push_back({"render lit mesh " + std::to_string(o->size[0]) + "x" + std::to_string(o->size[1]), msSince(t0), "-"});
 
             std::string report = "stage,milliseconds,error\n";
-            std::printf("%-58s %10s  %s\n", "stage", "ms", "error");
+            std::printf("%-72s %10s  %s\n", "stage", "ms", "error");
             for (const Stage& s : stages) {
-              std::printf("%-58s %10.2f  %s\n", s.name.c_str(), s.milliseconds, s.error.c_str());
+              std::printf("%-72s %10.2f  %s\n", s.name.c_str(), s.milliseconds, s.error.c_str());
               report += "\"" + s.name + "\"," + std::to_string(s.milliseconds) + ",\"" + s.error + "\"\n";
             }
-            const std::filesystem::path reportPath = std::filesystem::path(o->out) / "report.csv";
-            writeFileAtomic(reportPath, std::as_bytes(std::span(report.data(), report.size())));
-            std::printf("wrote %s and %s\n", imagePath.c_str(), reportPath.c_str());
-            std::printf("not yet in the demo: virtual capture (btfx synth), acquisition, compression of a captured BTF,\n"
-                        "and rendering of compressed models; each joins this command as it lands.\n");
+            writeFileAtomic(out / "report.csv", std::as_bytes(std::span(report.data(), report.size())));
+            std::printf("wrote %s: capture/ (and capture-truth/), table2.csv, lit_mesh.png, report.csv\n", out.c_str());
+            std::printf("not yet in the demo: acquisition of the capture into a BTF database (issue 4) and rendering of\n"
+                        "compressed models on their mesh (issue 6); each joins this command as it lands.\n");
             if (device->validationMessageCount() != 0)
               throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
           }};

@@ -31,7 +31,7 @@ btfx_cli_test(bad_option_value RC 2 ARGS diff a.png b.png --tolerance 999)
 btfx_cli_test(diff_missing_file RC 2 STDERR "no-such-image\\.png: no such image file" ARGS diff ${scratch}/no-such-image.png ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png)
 btfx_cli_test(diff_same RC 0 STDOUT "PSNR inf dB.*pass" ARGS diff ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png)
 btfx_cli_test(device RC 0 STDOUT "device: " LABELS gpu ARGS device --validate)
-btfx_cli_test(demo RC 0 STDOUT "lit_mesh\\.png" LABELS gpu ARGS demo --validate --size 160 120 -o ${scratch}/demo)
+btfx_cli_test(demo RC 0 STDOUT "lit_mesh\\.png" LABELS gpu ARGS demo --validate --size 160 120 --polygons 2 -o ${scratch}/demo)
 
 # With no Vulkan driver at all the command says so and exits 1 (the loader finds no ICD here).
 add_test(NAME cli.no_vulkan_device COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:btfx>|device" -DEXPECT_RC=1
