@@ -12,6 +12,7 @@ add_library(btfx_engine STATIC
   mesh.cpp
   sampling.cpp
   rotation_fit.cpp
+  frame_plan.cpp
   camera.cpp
   lit_mesh_pass.cpp
   decode_pass.cpp

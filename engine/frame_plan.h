@@ -1,0 +1,72 @@
+#pragma once
+// Per-frame texture planning (paper 5.1): the rendering conditions at every vertex, their nine
+// (view, light) lattice samples with weights, and the set of (polygon, view sample, light sample)
+// textures the frame needs. A TextureCache gives each needed texture a slot, reusing slots that earlier
+// frames decoded, so the compute pass decodes only what is new and nothing the frame does not use.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/sampling.h"
+#include "shaders/layout.h"
+
+namespace btfx::engine {
+
+struct FrameConditions {
+  DirectionLattice views, lights; // the model's database lattice (view and light samples)
+  // Directions from the object centre toward the camera and toward the light, in the object frame
+  // (the turntable frame; see capture/FORMAT.md). Need not be unit length.
+  glm::dvec3 toCamera{0, 0, 1}, toLight{0, 1, 0};
+  // Per-vertex rotation from the undeformed to the deformed surface (rotation_fit.h); empty: none. A
+  // vertex looks its texture up with the directions rotated back, R_d^T d.
+  std::span<const glm::dmat3> vertexRotations;
+  // Whether a texture was captured; empty: every texture is present. Missing samples drop out and the
+  // remaining weights are renormalised.
+  std::function<bool(uint32_t polygon, uint32_t view, uint32_t light)> present;
+};
+
+// The nine samples of one vertex of one triangle: the texture's cache slot and its weight.
+struct VertexSamples {
+  std::array<uint32_t, 9> slot{};
+  std::array<float, 9> weight{};
+};
+
+// Assigns cache slots to textures. Slots of textures used in the current frame are never reused within
+// it; otherwise the least recently used slot is taken.
+class TextureCache {
+public:
+  explicit TextureCache(uint32_t slots);
+  void beginFrame() { ++frame_; }
+  // The slot of a texture; `fresh` is set when the texture must be decoded into it. Throws
+  // Failure(Runtime) when one frame needs more textures than the cache has slots.
+  uint32_t slotFor(uint32_t polygon, uint32_t view, uint32_t light, bool& fresh);
+  uint32_t slots() const { return uint32_t(owner_.size()); }
+  size_t resident() const { return map_.size(); }
+
+private:
+  static uint64_t key(uint32_t polygon, uint32_t view, uint32_t light) {
+    return (uint64_t(polygon) << 32) | (uint64_t(view) << 16) | light;
+  }
+  uint64_t frame_ = 0;
+  std::unordered_map<uint64_t, uint32_t> map_; // texture -> slot
+  std::vector<uint64_t> owner_;                // slot -> texture key, or ~0
+  std::vector<uint64_t> lastUsed_;             // slot -> frame
+  uint32_t cursor_ = 0;                        // clock hand for eviction
+};
+
+struct FramePlan {
+  std::vector<VertexSamples> samples;        // [triangle * 3 + corner]
+  std::vector<gpu::DecodeRequest> requests;  // textures to decode this frame
+  size_t texturesUsed = 0;                   // distinct textures the frame references
+};
+
+// Plans one frame for a mesh given as vertex indices (three per triangle). Views are numbered
+// v = i_vtheta * N_vphi + i_vphi and lights l = i_ltheta * N_lphi + i_lphi, as in the model.
+FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& conditions, TextureCache& cache);
+
+} // namespace btfx::engine
