@@ -13,6 +13,7 @@ add_library(btfx_engine STATIC
   sampling.cpp
   rotation_fit.cpp
   frame_plan.cpp
+  btf_model_pass.cpp
   camera.cpp
   lit_mesh_pass.cpp
   decode_pass.cpp

@@ -7,6 +7,8 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   lit_mesh.frag.glsl
   decode_terms.comp.glsl
   decode_model.comp.glsl
+  btf_model.vert.glsl
+  btf_model.frag.glsl
 )
 
 # The layout header shared by GLSL and C++ (shaders/layout.h).

@@ -72,7 +72,26 @@ BTFX_STRUCT(ModelDecodeConstants) {
   uint pad1;
 };
 
+// The 27 texture samples of one triangle for btf_model.*.glsl: entry corner * 9 + n holds the cache slot
+// and weight of sample n (view sample i = n / 3, light sample j = n % 3) at the triangle's corner.
+#define BTFX_TRIANGLE_SAMPLES 27
+BTFX_STRUCT(TriangleSamples) {
+  uvec4 slot[7];   // 28 slots, the last unused
+  vec4 weight[7];
+};
+
+// Push constants of btf_model.*.glsl.
+BTFX_STRUCT(BtfModelConstants) {
+  mat4 objectToClip; // object (turntable) frame to Vulkan clip space
+  uint texels;       // Nt = n (n + 1) / 2
+  uint side;         // n, texels along an edge of the triangle lattice
+  uint channels;
+  uint pad0;
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(TriangleSamples) == 224);
+static_assert(sizeof(BtfModelConstants) == 80);
 static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
 static_assert(sizeof(DecodeRequest) == 16);
 static_assert(sizeof(ModelDecodeConstants) == 32);

@@ -17,5 +17,6 @@ btfx_add_test_suite(btfx_engine_gpu_tests LABELS gpu SOURCES
   decode_pass_tests.cpp
   raster_tests.cpp
   model_decode_tests.cpp
+  btf_model_tests.cpp
   LIBS btfx_engine
   ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)

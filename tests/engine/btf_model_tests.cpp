@@ -1,0 +1,105 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "compress/polygon_compressor.h"
+#include "engine/btf_model_pass.h"
+#include "support/gpu_fixture.h"
+
+using namespace btfx;
+
+namespace {
+
+glm::dvec3 direction(double azimuthDeg, double elevationDeg) {
+  const double a = azimuthDeg * std::numbers::pi / 180, e = elevationDeg * std::numbers::pi / 180;
+  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+}
+
+const glm::dvec3 kCorners[3] = {{-0.5, -0.4, 0}, {0.5, -0.4, 0}, {0, 0.5, 0}}; // facing +z
+
+// One triangle whose textures are known in closed form: red = 40 + 20 v + 2 l (the condition only),
+// green = 100 + 50 s0 (a texel gradient along corner 0 to corner 1), blue = 128. Lattice: views 4 x 2
+// (90 degrees apart, elevations 0 and 30), lights 4 x 3 (elevations -30, 0, 30), 6 texels (side 3).
+compress::Model knownModel() {
+  compress::PolygonTextures p;
+  p.grid = {6, 4, 2, 4, 3};
+  p.channels = 3;
+  const size_t T = p.grid.textures(), n = 3;
+  p.values.resize(3 * T * p.grid.texels);
+  p.present.assign(T, 1);
+  for (size_t v = 0; v < p.grid.views(); ++v)
+    for (size_t l = 0; l < p.grid.lights(); ++l)
+      for (size_t r = 0, i = 0; r < n; ++r)
+        for (size_t c = 0; c + r < n; ++c, ++i) {
+          const size_t tex = v * p.grid.lights() + l;
+          p.values[(0 * T + tex) * 6 + i] = float(40 + 20 * v + 2 * l);
+          p.values[(1 * T + tex) * 6 + i] = float(100.0 + 50.0 * double(c) / double(n - 1));
+          p.values[(2 * T + tex) * 6 + i] = 128.0f;
+        }
+  compress::ChannelOptions options = compress::paperChannelOptions(compress::Method::Tpe3);
+  options.rule.rssPerTexture = 0.01; // near exact: this test checks rendering, not compression
+  compress::Model m;
+  m.grid = p.grid;
+  m.channels = 3;
+  m.stepDegrees[0] = 90, m.stepDegrees[1] = 30, m.stepDegrees[2] = 90, m.stepDegrees[3] = 30;
+  m.tensors = compress::compressPolygon(p, options, "test");
+  for (const glm::dvec3& c : kCorners) m.mesh.positions.insert(m.mesh.positions.end(), {float(c.x), float(c.y), float(c.z)});
+  m.mesh.indices = {0, 1, 2};
+  return m;
+}
+
+engine::BtfView viewFrom(double cameraAzimuth, double turntable, double lightAzimuth) {
+  engine::BtfView v;
+  v.camera = engine::lookAtCamera(3.0 * direction(cameraAzimuth, 0), {0, 0, 0}, {0, 1, 0}, 35.0, 160, 120);
+  v.turntableDegrees = turntable;
+  v.lightDirection = direction(lightAzimuth, 0);
+  v.viewElevationStart = 0;
+  v.lightElevationStart = -30;
+  return v;
+}
+
+// The 8-bit code of channel ch at the pixel where object point p (at turntable angle) lands.
+double codeAt(const engine::ImageData& image, const engine::BtfView& v, glm::dvec3 p, int ch) {
+  const double a = v.turntableDegrees * std::numbers::pi / 180;
+  const glm::dvec3 world(std::cos(a) * p.x + std::sin(a) * p.z, p.y, -std::sin(a) * p.x + std::cos(a) * p.z);
+  const glm::dvec2 px = v.camera.project(world);
+  return 255.0 * engine::linearToSrgb(image.pixel(int(std::lround(px.x)), int(std::lround(px.y)))[ch]);
+}
+
+glm::dvec3 blend(double b0, double b1, double b2) { return b0 * kCorners[0] + b1 * kCorners[1] + b2 * kCorners[2]; }
+
+} // namespace
+
+TEST_CASE("a compressed model renders the textures its conditions select") {
+  test::GpuFixture gpu;
+  const compress::Model model = knownModel();
+  const glm::dvec3 centroid = blend(1.0 / 3, 1.0 / 3, 1.0 / 3);
+
+  SUBCASE("on a lattice point: one texture (view 0, light 4)") {
+    const engine::BtfView v = viewFrom(0, 0, 90);
+    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    CHECK(codeAt(image, v, centroid, 0) == doctest::Approx(48).epsilon(0.02));
+    CHECK(codeAt(image, v, centroid, 2) == doctest::Approx(128).epsilon(0.02));
+  }
+  SUBCASE("halfway between two view samples: their mean (views 0 and 2)") {
+    const engine::BtfView v = viewFrom(45, 0, 90);
+    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    CHECK(codeAt(image, v, centroid, 0) == doctest::Approx(68).epsilon(0.02));
+  }
+  SUBCASE("the turntable turns the object frame: 90 degrees on, the same texture as the first case") {
+    const engine::BtfView v = viewFrom(90, 90, 180);
+    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    CHECK(codeAt(image, v, centroid, 0) == doctest::Approx(48).epsilon(0.02));
+  }
+  SUBCASE("texels interpolate across the triangle's lattice") {
+    const engine::BtfView v = viewFrom(0, 0, 90);
+    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    // green = 100 + 50 s0, s0 the weight of corner 1.
+    CHECK(codeAt(image, v, centroid, 1) == doctest::Approx(100 + 50.0 / 3).epsilon(0.02));
+    CHECK(codeAt(image, v, blend(0.1, 0.8, 0.1), 1) == doctest::Approx(140).epsilon(0.02));
+    CHECK(codeAt(image, v, blend(0.8, 0.1, 0.1), 1) == doctest::Approx(105).epsilon(0.02));
+    // Off the triangle: the background.
+    CHECK(codeAt(image, v, {0.9, 0.5, 0}, 0) < 2.0);
+  }
+}
