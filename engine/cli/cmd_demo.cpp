@@ -154,8 +154,8 @@ Command addDemoCommand(CLI::App& root) {
             }
             writeFileAtomic(out / "report.csv", std::as_bytes(std::span(report.data(), report.size())));
             std::printf("wrote %s: capture/ (and capture-truth/), table2.csv, lit_mesh.png, report.csv\n", out.c_str());
-            std::printf("not yet in the demo: acquisition of the capture into a BTF database (issue 4) and rendering of\n"
-                        "compressed models on their mesh (issue 6); each joins this command as it lands.\n");
+            std::printf("not yet in the demo: acquisition of the capture into a BTF database (issue 4), and with it\n"
+                        "rendering the captured object's compressed model (btfx render); they join this command as they land.\n");
             if (device->validationMessageCount() != 0)
               throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
           }};

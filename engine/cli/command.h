@@ -22,6 +22,7 @@ Command addDiffCommand(CLI::App& root);
 Command addDeviceCommand(CLI::App& root);
 Command addSynthCommand(CLI::App& root);
 Command addViewCommand(CLI::App& root);
+Command addRenderCommand(CLI::App& root);
 Command addCompressCommand(CLI::App& root);
 Command addInspectCommand(CLI::App& root);
 Command addBenchCommand(CLI::App& root);

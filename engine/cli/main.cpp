@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       cli::addDeviceCommand(root),
       cli::addSynthCommand(root),
       cli::addViewCommand(root),
+      cli::addRenderCommand(root),
       cli::addCompressCommand(root),
       cli::addInspectCommand(root),
       cli::addBenchCommand(root),

@@ -53,3 +53,25 @@ add_test(NAME cli.view_under_xvfb
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|--validate|--frames|5|--size|200|150"
                  -DEXPECT_RC=0 "-DEXPECT_STDOUT=5 frames in" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.view_under_xvfb PROPERTIES LABELS "gpu;window" ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
+# btfx render end to end: a synthetic raw database, compressed by 3D TPE, rendered from a scene file,
+# and compared with its reference image.
+btfx_cli_test(render_help RC 0 STDOUT "Usage:" ARGS render --help)
+btfx_cli_test(render_make_db RC 0 ARGS bench compress --polygons 4 --write-db ${scratch}/strip.btfdb)
+btfx_cli_test(render_make_model RC 0 STDOUT "4 polygons" ARGS compress ${scratch}/strip.btfdb -o ${scratch}/strip.btfm --method tpe3)
+btfx_cli_test(render_strip RC 0 STDOUT "rendered" LABELS gpu
+              ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/strip.btfm -o ${scratch}/strip.png --validate)
+btfx_cli_test(render_strip_matches_reference RC 0 STDOUT "pass"
+              ARGS diff ${scratch}/strip.png ${PROJECT_SOURCE_DIR}/tests/references/synthetic_strip.png)
+set_tests_properties(cli.render_make_db PROPERTIES FIXTURES_SETUP strip_db)
+set_tests_properties(cli.render_make_model PROPERTIES FIXTURES_REQUIRED strip_db FIXTURES_SETUP strip_model)
+set_tests_properties(cli.render_strip PROPERTIES FIXTURES_REQUIRED strip_model FIXTURES_SETUP strip_image)
+set_tests_properties(cli.render_strip_matches_reference PROPERTIES FIXTURES_REQUIRED strip_image)
+btfx_cli_test(render_missing_model RC 2 STDERR "no-such\\.btfm"
+              ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/no-such.btfm -o ${scratch}/x.png)
+file(WRITE ${scratch}/bad_scene.json "{\"camera\": {\"K\": [1, 2, 3]}}")
+btfx_cli_test(render_bad_scene RC 2 STDERR "bad_scene\\.json: camera\\.K: expected an array of 9 numbers"
+              ARGS render ${scratch}/bad_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
+file(WRITE ${scratch}/skewed_scene.json "{\"camera\": {\"K\": [250,0,159.5,0,250,119.5,0,0,1], \"world_to_camera\": [2,0,0,0,0,1,0,0,0,0,1,3,0,0,0,1], \"image_size\": [32, 24]}, \"light\": {\"direction\": [0,1,0]}}")
+btfx_cli_test(render_non_rigid_camera RC 2 STDERR "camera\\.world_to_camera: expected a rigid transform"
+              ARGS render ${scratch}/skewed_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)

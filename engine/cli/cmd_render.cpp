@@ -1,0 +1,42 @@
+// btfx render: one frame of a scene, headless, to PNG (8-bit sRGB) or EXR (linear float).
+#include <chrono>
+#include <cstdio>
+
+#include "compress/model_format.h"
+#include "engine/cli/command.h"
+#include "engine/device.h"
+#include "engine/scene.h"
+
+namespace btfx::cli {
+
+Command addRenderCommand(CLI::App& root) {
+  CLI::App* app = root.add_subcommand("render", "Render a scene (scenes/README.md) headless to a PNG or EXR image");
+  struct Options {
+    std::string scene, out, model;
+    bool validate = false;
+  };
+  auto o = std::make_shared<Options>();
+  app->add_option("scene", o->scene, "Scene file (JSON)")->required();
+  app->add_option("-o,--output", o->out, "Image to write: .png (8-bit sRGB) or .exr (linear float)")->required();
+  app->add_option("--model", o->model, "Compressed model to draw (overrides the scene's \"model\")");
+  app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
+  return {app, [o] {
+            const engine::Scene scene = engine::readScene(o->scene);
+            const std::filesystem::path modelPath = o->model.empty() ? scene.model : std::filesystem::path(o->model);
+            if (modelPath.empty()) throw Failure(inputError(o->scene, "model", "missing field (or give --model)"));
+            const compress::Model model = compress::readModel(modelPath).take();
+            engine::DeviceOptions options;
+            options.validation = o->validate || engine::kValidationByDefault;
+            auto device = engine::Device::create(options).take();
+            const auto t0 = std::chrono::steady_clock::now();
+            const engine::ImageData image = engine::renderBtfModel(*device, model, scene.view);
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            engine::writeImage(o->out, image);
+            std::printf("rendered %s (%zu polygons) %dx%d in %.1f ms: %s\n", modelPath.c_str(), model.polygonCount(),
+                        image.width, image.height, ms, o->out.c_str());
+            if (device->validationMessageCount() != 0)
+              throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
+          }};
+}
+
+} // namespace btfx::cli

@@ -1,0 +1,18 @@
+#pragma once
+// Scene files (scenes/README.md): a calibrated camera, a turntable angle, a directional light and the
+// compressed model to draw. Every bad field is an Input error naming the file and the field.
+#include <filesystem>
+#include <string>
+
+#include "engine/btf_model_pass.h"
+
+namespace btfx::engine {
+
+struct Scene {
+  BtfView view;
+  std::filesystem::path model; // resolved against the scene file's folder; empty if the scene names none
+};
+
+Scene readScene(const std::filesystem::path& path);
+
+} // namespace btfx::engine
