@@ -14,6 +14,7 @@ add_library(btfx_engine STATIC
   rotation_fit.cpp
   frame_plan.cpp
   btf_model_pass.cpp
+  deformation.cpp
   scene.cpp
   camera.cpp
   lit_mesh_pass.cpp

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "compress/synthetic_btf.h"
+#include "engine/deformation.h"
 #include "engine/device.h"
 #include "engine/render_target.h"
 
@@ -72,6 +73,12 @@ void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) cons
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }
 
+void BtfModelPass::setPositions(std::span<const float> positions) {
+  if (positions.size() * sizeof(float) != positions_.size())
+    throw Failure(runtimeError("setPositions: the deformed mesh has a different vertex count"));
+  positions_ = makeStorageBuffer<float>(*device_, positions);
+}
+
 ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view) {
   const compress::Grid& g = model.grid;
   const double radians = view.turntableDegrees * std::numbers::pi / 180.0;
@@ -83,9 +90,17 @@ ImageData renderBtfModel(const Device& device, const compress::Model& model, con
   c.lights = {int(g.lightTheta), model.stepDegrees[2], int(g.lightPhi), view.lightElevationStart, model.stepDegrees[3]};
   c.toCamera = worldToObject * view.camera.position();
   c.toLight = worldToObject * view.lightDirection;
+  std::vector<glm::dmat3> rotations;
+  if (!view.deformedPositions.empty()) {
+    rotations = vertexRotations(model.mesh, view.deformedPositions);
+    c.vertexRotations = rotations;
+  }
 
-  // Nine textures per polygon at most without deformation; room for a frame and its successor.
-  BtfModelPass pass(device, model, uint32_t(std::max<size_t>(64, model.polygonCount() * 9)));
+  // A polygon references at most nine textures when its corners share conditions (no deformation) and
+  // 27 when each corner has its own.
+  const size_t perPolygon = view.deformedPositions.empty() ? 9 : 27;
+  BtfModelPass pass(device, model, uint32_t(std::max<size_t>(64, model.polygonCount() * perPolygon)));
+  if (!view.deformedPositions.empty()) pass.setPositions(view.deformedPositions);
   RenderTarget target(device, uint32_t(view.camera.width), uint32_t(view.camera.height));
   const glm::mat4 objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
   device.submitAndWait([&](VkCommandBuffer cmd) {

@@ -29,6 +29,8 @@ public:
   // The per-frame buffers are rewritten: wait for the previous frame before calling again.
   const FramePlan& prepare(VkCommandBuffer cmd, const FrameConditions& conditions);
   void draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) const;
+  // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own.
+  void setPositions(std::span<const float> positions);
 
   const GpuModel& model() const { return gpuModel_; }
   VkDeviceSize cacheBytes() const { return cache_.size(); }
@@ -55,6 +57,9 @@ struct BtfView {
   glm::dvec3 lightDirection{0, 1, 0};
   double viewElevationStart = 0, lightElevationStart = -60;
   std::array<float, 4> background{0, 0, 0, 1};
+  // A deformed mesh (x y z per vertex, the model's topology); empty: undeformed. Conditions are looked
+  // up with the per-vertex rotations fitted from it (deformation.h).
+  std::vector<float> deformedPositions;
 };
 ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view);
 

@@ -42,6 +42,7 @@ Scene readScene(const std::filesystem::path& path) {
     const std::vector<double> b = root["background"].numbers(3);
     scene.view.background = {float(b[0]), float(b[1]), float(b[2]), 1.0f};
   }
+  if (root.has("twist_deg_per_unit")) scene.twistDegreesPerUnit = root["twist_deg_per_unit"].number();
   if (root.has("model")) scene.model = path.parent_path() / root["model"].string();
   return scene;
 }

@@ -11,6 +11,7 @@ namespace btfx::engine {
 struct Scene {
   BtfView view;
   std::filesystem::path model; // resolved against the scene file's folder; empty if the scene names none
+  double twistDegreesPerUnit = 0; // "twist_deg_per_unit": an analytic twist about +y (0: none)
 };
 
 Scene readScene(const std::filesystem::path& path);

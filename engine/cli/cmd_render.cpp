@@ -4,6 +4,7 @@
 
 #include "compress/model_format.h"
 #include "engine/cli/command.h"
+#include "engine/deformation.h"
 #include "engine/device.h"
 #include "engine/scene.h"
 
@@ -21,10 +22,12 @@ Command addRenderCommand(CLI::App& root) {
   app->add_option("--model", o->model, "Compressed model to draw (overrides the scene's \"model\")");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
-            const engine::Scene scene = engine::readScene(o->scene);
+            engine::Scene scene = engine::readScene(o->scene);
             const std::filesystem::path modelPath = o->model.empty() ? scene.model : std::filesystem::path(o->model);
             if (modelPath.empty()) throw Failure(inputError(o->scene, "model", "missing field (or give --model)"));
             const compress::Model model = compress::readModel(modelPath).take();
+            if (scene.twistDegreesPerUnit != 0)
+              scene.view.deformedPositions = engine::twistPositions(model.mesh.positions, scene.twistDegreesPerUnit);
             engine::DeviceOptions options;
             options.validation = o->validate || engine::kValidationByDefault;
             auto device = engine::Device::create(options).take();

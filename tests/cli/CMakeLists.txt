@@ -75,3 +75,9 @@ btfx_cli_test(render_bad_scene RC 2 STDERR "bad_scene\\.json: camera\\.K: expect
 file(WRITE ${scratch}/skewed_scene.json "{\"camera\": {\"K\": [250,0,159.5,0,250,119.5,0,0,1], \"world_to_camera\": [2,0,0,0,0,1,0,0,0,0,1,3,0,0,0,1], \"image_size\": [32, 24]}, \"light\": {\"direction\": [0,1,0]}}")
 btfx_cli_test(render_non_rigid_camera RC 2 STDERR "camera\\.world_to_camera: expected a rigid transform"
               ARGS render ${scratch}/skewed_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
+file(READ ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json strip_scene)
+string(REPLACE "\"turntable_deg\": 0" "\"turntable_deg\": 0, \"twist_deg_per_unit\": 20" twisted_scene "${strip_scene}")
+file(WRITE ${scratch}/twisted_strip.json "${twisted_scene}")
+btfx_cli_test(render_twisted RC 0 STDOUT "rendered" LABELS gpu
+              ARGS render ${scratch}/twisted_strip.json --model ${scratch}/strip.btfm -o ${scratch}/twisted.exr --validate)
+set_tests_properties(cli.render_twisted PROPERTIES FIXTURES_REQUIRED strip_model)

@@ -3,6 +3,7 @@ btfx_add_test_suite(btfx_engine_cpu_tests LABELS cpu SOURCES
   sampling_tests.cpp
   rotation_fit_tests.cpp
   frame_plan_tests.cpp
+  deformation_tests.cpp
   image_data_tests.cpp
   image_diff_tests.cpp
   mesh_tests.cpp

@@ -5,6 +5,7 @@
 
 #include "compress/polygon_compressor.h"
 #include "engine/btf_model_pass.h"
+#include "engine/image_diff.h"
 #include "support/gpu_fixture.h"
 
 using namespace btfx;
@@ -102,4 +103,22 @@ TEST_CASE("a compressed model renders the textures its conditions select") {
     // Off the triangle: the background.
     CHECK(codeAt(image, v, {0.9, 0.5, 0}, 0) < 2.0);
   }
+}
+
+TEST_CASE("deforming by a rigid turn looks the same as turning the turntable") {
+  // A deformation that turns the whole mesh by 90 degrees about +y moves the geometry and, through R_d,
+  // the lookup directions: the same picture as the object turned 90 degrees on the turntable.
+  test::GpuFixture gpu;
+  const compress::Model model = knownModel();
+  engine::BtfView turned = viewFrom(90, 90, 180);
+  engine::BtfView deformed = viewFrom(90, 0, 180);
+  for (size_t i = 0; i < model.mesh.positions.size(); i += 3)
+    deformed.deformedPositions.insert(deformed.deformedPositions.end(),
+                                      {model.mesh.positions[i + 2], model.mesh.positions[i + 1], -model.mesh.positions[i]});
+  const engine::ImageData a = engine::renderBtfModel(gpu.device(), model, turned);
+  const engine::ImageData b = engine::renderBtfModel(gpu.device(), model, deformed);
+  const engine::DiffReport r = engine::compareImages(b, a, {2, 0.002});
+  MESSAGE("deformed vs turned: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
+  CHECK(r.passed);
+  CHECK(codeAt(b, turned, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
 }
