@@ -13,13 +13,6 @@
 namespace btfx::engine {
 namespace {
 
-GraphicsState btfState() {
-  GraphicsState s;
-  s.colorFormats = {RenderTarget::kColorFormat};
-  s.depthFormat = RenderTarget::kDepthFormat;
-  return s;
-}
-
 uint32_t sideOf(size_t texels) {
   const size_t n = compress::triangleSide(texels);
   if (n == 0) throw Failure(runtimeError("model texel count " + std::to_string(texels) + " is not a triangle number"));
@@ -31,7 +24,7 @@ uint32_t sideOf(size_t texels) {
 BtfModelPass::BtfModelPass(const Device& device, const compress::Model& model, uint32_t cacheSlots)
     : device_(&device), gpuModel_(device, model), indices_(model.mesh.indices), side_(sideOf(model.grid.texels)),
       decode_(device), vertex_(device, "btf_model.vert"), fragment_(device, "btf_model.frag"),
-      pipeline_(Pipeline::graphics(device, vertex_, fragment_, btfState(), sizeof(gpu::BtfModelConstants))),
+      pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::BtfModelConstants))),
       positions_(makeStorageBuffer<float>(device, model.mesh.positions)),
       indexBuffer_(makeStorageBuffer<uint32_t>(device, model.mesh.indices)),
       cache_(device, VkDeviceSize(cacheSlots) * model.channels * model.grid.texels * sizeof(float),
@@ -53,15 +46,8 @@ const FramePlan& BtfModelPass::prepare(VkCommandBuffer cmd, const FrameCondition
     requests_ = makeStorageBuffer<gpu::DecodeRequest>(*device_, plan_.requests);
     decode_.record(cmd, gpuModel_, requests_, uint32_t(plan_.requests.size()), cache_);
   }
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-  barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  barrier.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   return plan_;
 }
 

@@ -42,8 +42,14 @@ private:
   void* mapped_ = nullptr;
 };
 
-// Records a barrier that makes compute-shader writes visible to host reads after the submission's fence.
-void recordComputeToHostBarrier(VkCommandBuffer cmd);
+// Records a global memory barrier (synchronization2) from one stage and access to another.
+void recordMemoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                         VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+// Makes compute-shader writes visible to host reads after the submission's fence.
+inline void recordComputeToHostBarrier(VkCommandBuffer cmd) {
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
 
 // A host-visible storage buffer filled with `data`.
 template <typename T>

@@ -4,20 +4,9 @@
 #include "engine/render_target.h"
 
 namespace btfx::engine {
-namespace {
-
-GraphicsState litMeshState() {
-  GraphicsState s;
-  s.colorFormats = {RenderTarget::kColorFormat};
-  s.depthFormat = RenderTarget::kDepthFormat;
-  return s;
-}
-
-} // namespace
-
 LitMeshPass::LitMeshPass(const Device& device, const Mesh& mesh)
     : vertex_(device, "lit_mesh.vert"), fragment_(device, "lit_mesh.frag"),
-      pipeline_(Pipeline::graphics(device, vertex_, fragment_, litMeshState(), sizeof(gpu::LitMeshConstants))),
+      pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::LitMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, mesh.vertices)),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
       indexCount_(uint32_t(mesh.indices.size())) {

@@ -6,6 +6,7 @@
 
 #include "engine/image.h"
 #include "engine/image_data.h"
+#include "engine/pipeline.h"
 
 namespace btfx::engine {
 
@@ -17,6 +18,13 @@ public:
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
   RenderTarget(const Device& device, uint32_t width, uint32_t height);
+  // The attachment formats every pass that draws into a RenderTarget builds its pipeline with.
+  static GraphicsState graphicsState() {
+    GraphicsState s;
+    s.colorFormats = {kColorFormat};
+    s.depthFormat = kDepthFormat;
+    return s;
+  }
 
   // Clears colour to `clear` (linear RGBA) and depth to 1, sets viewport and scissor to the whole frame.
   void begin(VkCommandBuffer cmd, std::array<float, 4> clear);
