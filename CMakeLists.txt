@@ -29,10 +29,11 @@ find_package(glm CONFIG REQUIRED)
 find_package(glfw3 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 
-# Dependency arrows point one way: compress <- capture, compress <- engine; the btfx command links all three.
+# Dependency arrows point one way: compress <- capture <- acquire, compress <- engine; the btfx command links all.
 add_subdirectory(shaders)
 add_subdirectory(compress)
 add_subdirectory(capture)
+add_subdirectory(acquire)
 add_subdirectory(engine)
 
 if(BTFX_TESTS)
