@@ -1,5 +1,6 @@
 #include "engine/btf_model_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -21,40 +22,93 @@ uint32_t sideOf(size_t texels) {
 
 } // namespace
 
-BtfModelPass::BtfModelPass(const Device& device, const compress::Model& model, uint32_t cacheSlots)
-    : device_(&device), gpuModel_(device, model), indices_(model.mesh.indices), side_(sideOf(model.grid.texels)),
-      decode_(device), vertex_(device, "btf_model.vert"), fragment_(device, "btf_model.frag"),
+const char* renderPathName(RenderPath path) { return path == RenderPath::Decode ? "decode" : "factored"; }
+
+BtfModelPass::BtfModelPass(const Device& device, const compress::Model& model, RenderPath path, uint32_t cacheSlots)
+    : device_(&device), path_(path), gpuModel_(device, model), indices_(model.mesh.indices),
+      side_(sideOf(model.grid.texels)), decode_(device), vertex_(device, "btf_model.vert"),
+      fragment_(device, path == RenderPath::Decode ? "btf_model.frag" : "btf_factored.frag"),
+      factorShader_(device, "factor_coefficients.comp"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::BtfModelConstants))),
+      factorPipeline_(Pipeline::compute(device, factorShader_, sizeof(gpu::FactorConstants))),
       positions_(makeStorageBuffer<float>(device, model.mesh.positions)),
       indexBuffer_(makeStorageBuffer<uint32_t>(device, model.mesh.indices)),
-      cache_(device, VkDeviceSize(cacheSlots) * model.channels * model.grid.texels * sizeof(float),
-             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal),
-      textureCache_(cacheSlots) {}
+      textureCache_(path == RenderPath::Decode ? cacheSlots : 1) {
+  const VkDeviceSize cacheFloats = path == RenderPath::Decode ? VkDeviceSize(cacheSlots) * model.channels * model.grid.texels : 1;
+  cache_ = Buffer(device, cacheFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+  const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_.coefficientCount() : 1;
+  coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+}
 
-const FramePlan& BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& conditions) {
-  plan_ = planFrame(indices_, conditions, textureCache_);
-  std::vector<gpu::TriangleSamples> triangles(plan_.samples.size() / 3);
+void BtfModelPass::upload(Buffer& buffer, const void* data, size_t bytes) {
+  if (buffer.size() < bytes || buffer.mapped() == nullptr)
+    buffer = Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
+  buffer.write(data, bytes);
+}
+
+FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& conditions) {
+  const FrameStats stats = path_ == RenderPath::Decode ? prepareDecode(cmd, conditions) : prepareFactored(cmd, conditions);
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  return stats;
+}
+
+FrameStats BtfModelPass::prepareDecode(VkCommandBuffer cmd, const FrameConditions& conditions) {
+  const FramePlan plan = planFrame(indices_, conditions, textureCache_);
+  std::vector<gpu::TriangleSamples> triangles(plan.samples.size() / 3);
   for (size_t t = 0; t < triangles.size(); ++t)
     for (size_t corner = 0; corner < 3; ++corner)
       for (size_t n = 0; n < 9; ++n) {
         const size_t e = corner * 9 + n;
-        triangles[t].slot[e / 4][int(e % 4)] = plan_.samples[t * 3 + corner].slot[n];
-        triangles[t].weight[e / 4][int(e % 4)] = plan_.samples[t * 3 + corner].weight[n];
+        triangles[t].slot[e / 4][int(e % 4)] = plan.samples[t * 3 + corner].slot[n];
+        triangles[t].weight[e / 4][int(e % 4)] = plan.samples[t * 3 + corner].weight[n];
       }
-  samples_ = makeStorageBuffer<gpu::TriangleSamples>(*device_, triangles);
-  if (!plan_.requests.empty()) {
-    requests_ = makeStorageBuffer<gpu::DecodeRequest>(*device_, plan_.requests);
-    decode_.record(cmd, gpuModel_, requests_, uint32_t(plan_.requests.size()), cache_);
+  upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
+  if (!plan.requests.empty()) {
+    upload(requests_, plan.requests.data(), plan.requests.size() * sizeof(gpu::DecodeRequest));
+    decode_.record(cmd, gpuModel_, requests_, uint32_t(plan.requests.size()), cache_);
   }
-  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-  return plan_;
+  return {plan.texturesUsed, plan.requests.size()};
+}
+
+FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditions& conditions) {
+  const std::vector<VertexSamples> samples = sampleCorners(indices_, conditions);
+  const uint32_t lights = uint32_t(gpuModel_.grid().lights());
+  std::vector<gpu::TriangleConditions> triangles(samples.size() / 3);
+  std::vector<uint64_t> used;
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (size_t corner = 0; corner < 3; ++corner)
+      for (size_t n = 0; n < 9; ++n) {
+        const size_t e = corner * 9 + n;
+        const VertexSamples& s = samples[t * 3 + corner];
+        triangles[t].texture[e / 4][int(e % 4)] = s.view[n] * lights + s.light[n];
+        triangles[t].weight[e / 4][int(e % 4)] = s.weight[n];
+        if (s.weight[n] > 0) used.push_back((uint64_t(t) << 32) | (s.view[n] * lights + s.light[n]));
+      }
+  std::sort(used.begin(), used.end());
+  const size_t distinct = size_t(std::unique(used.begin(), used.end()) - used.begin());
+  upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleConditions));
+
+  const compress::Grid& g = gpuModel_.grid();
+  const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_.channels(), uint32_t(g.views()),
+                                       uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_.polygons(), 0, 0};
+  factorPipeline_.bind(cmd);
+  factorPipeline_.pushBuffers(cmd, {gpuModel_.tensors().descriptor(), gpuModel_.quantized().descriptor(),
+                                    gpuModel_.floats().descriptor(), samples_.descriptor(), coefficients_.descriptor()});
+  factorPipeline_.pushConstants(cmd, constants);
+  const uint32_t tensors = gpuModel_.polygons() * gpuModel_.channels();
+  vkCmdDispatch(cmd, (tensors + factorPipeline_.localSizeX() - 1) / factorPipeline_.localSizeX(), 1, 1);
+  return {distinct, 0};
 }
 
 void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) const {
   const gpu::BtfModelConstants constants{objectToClip, uint32_t(gpuModel_.grid().texels), side_, gpuModel_.channels(), 0};
   pipeline_.bind(cmd);
-  pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.descriptor()});
+  if (path_ == RenderPath::Decode)
+    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.descriptor()});
+  else
+    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), gpuModel_.tensors().descriptor(),
+                                gpuModel_.quantized().descriptor(), coefficients_.descriptor()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }
@@ -65,34 +119,37 @@ void BtfModelPass::setPositions(std::span<const float> positions) {
   positions_ = makeStorageBuffer<float>(*device_, positions);
 }
 
-ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view) {
+ViewFrame::ViewFrame(const compress::Model& model, const BtfView& view) {
   const compress::Grid& g = model.grid;
   const double radians = view.turntableDegrees * std::numbers::pi / 180.0;
   const glm::dmat4 objectToWorld = glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0));
   const glm::dmat3 worldToObject = glm::transpose(glm::dmat3(objectToWorld));
-
-  FrameConditions c;
-  c.views = {int(g.viewTheta), model.stepDegrees[0], int(g.viewPhi), view.viewElevationStart, model.stepDegrees[1]};
-  c.lights = {int(g.lightTheta), model.stepDegrees[2], int(g.lightPhi), view.lightElevationStart, model.stepDegrees[3]};
-  c.toCamera = worldToObject * view.camera.position();
-  c.toLight = worldToObject * view.lightDirection;
-  std::vector<glm::dmat3> rotations;
+  conditions.views = {int(g.viewTheta), model.stepDegrees[0], int(g.viewPhi), view.viewElevationStart, model.stepDegrees[1]};
+  conditions.lights = {int(g.lightTheta), model.stepDegrees[2], int(g.lightPhi), view.lightElevationStart, model.stepDegrees[3]};
+  conditions.toCamera = worldToObject * view.camera.position();
+  conditions.toLight = worldToObject * view.lightDirection;
   if (!view.deformedPositions.empty()) {
     rotations = vertexRotations(model.mesh, view.deformedPositions);
-    c.vertexRotations = rotations;
+    conditions.vertexRotations = rotations;
   }
+  objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
+}
 
+uint32_t cacheSlotsFor(const compress::Model& model, bool deformed) {
   // A polygon references at most nine textures when its corners share conditions (no deformation) and
   // 27 when each corner has its own.
-  const size_t perPolygon = view.deformedPositions.empty() ? 9 : 27;
-  BtfModelPass pass(device, model, uint32_t(std::max<size_t>(64, model.polygonCount() * perPolygon)));
+  return uint32_t(std::max<size_t>(64, model.polygonCount() * (deformed ? 27 : 9)));
+}
+
+ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view) {
+  const ViewFrame frame(model, view);
+  BtfModelPass pass(device, model, view.path, cacheSlotsFor(model, !view.deformedPositions.empty()));
   if (!view.deformedPositions.empty()) pass.setPositions(view.deformedPositions);
   RenderTarget target(device, uint32_t(view.camera.width), uint32_t(view.camera.height));
-  const glm::mat4 objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
   device.submitAndWait([&](VkCommandBuffer cmd) {
-    pass.prepare(cmd, c);
+    pass.prepare(cmd, frame.conditions);
     target.begin(cmd, view.background);
-    pass.draw(cmd, objectToClip);
+    pass.draw(cmd, frame.objectToClip);
     target.end(cmd);
   });
   return target.readback();

@@ -1,9 +1,14 @@
 #pragma once
-// Renders a compressed model (paper section 5): each frame is planned on the CPU (frame_plan.h), the
-// textures it newly references are decoded by the compute pass into a texture cache, and a raster pass
-// blends the nine samples per corner and the three corners across each triangle.
-// prepare() records the decode outside any rendering; draw() records inside a RenderTarget frame, so
-// the model shares depth with whatever else the frame draws.
+// Renders a compressed model (paper section 5). Each frame's conditions are sampled on the CPU
+// (frame_plan.h): nine (view, light) samples per triangle corner. Two paths give the same picture:
+// - decode: the textures the frame newly references are decoded by a compute pass into a texture cache
+//   (reused across frames), and a raster pass blends nine samples per corner and the three corners
+//   across each triangle. Its per-fragment cost does not depend on the term count.
+// - factored: decoding is linear, so a compute pass blends each term's condition factor per corner
+//   (3 (K + 1) floats per channel tensor), and each fragment sums K terms against the texel mode. No
+//   cache; its cost grows with K.
+// prepare() records the compute work outside any rendering; draw() records inside a RenderTarget
+// frame, so the model shares depth with whatever else the frame draws.
 #include <memory>
 
 #include "compress/model_format.h"
@@ -20,32 +25,48 @@ namespace btfx::engine {
 
 class Device;
 
+enum class RenderPath { Decode, Factored };
+const char* renderPathName(RenderPath path);
+
+// What one frame asked of the compute pass.
+struct FrameStats {
+  size_t texturesUsed = 0;    // distinct (polygon, view, light) textures the frame references
+  size_t texturesDecoded = 0; // decode path: new textures decoded this frame (the rest were cached)
+};
+
 class BtfModelPass {
 public:
-  // cacheSlots bounds the decoded textures kept (each channels x texels floats).
-  BtfModelPass(const Device& device, const compress::Model& model, uint32_t cacheSlots);
+  // cacheSlots bounds the decoded textures kept (each channels x texels floats); unused by the factored path.
+  BtfModelPass(const Device& device, const compress::Model& model, RenderPath path, uint32_t cacheSlots);
 
-  // Plans the frame and records the decode of new textures plus the barrier before the fragment reads.
-  // The per-frame buffers are rewritten: wait for the previous frame before calling again.
-  const FramePlan& prepare(VkCommandBuffer cmd, const FrameConditions& conditions);
+  // Samples the frame's conditions and records the compute work plus the barrier before the fragment
+  // reads. The per-frame buffers are rewritten: wait for the previous frame before calling again.
+  FrameStats prepare(VkCommandBuffer cmd, const FrameConditions& conditions);
   void draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) const;
   // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own.
   void setPositions(std::span<const float> positions);
 
   const GpuModel& model() const { return gpuModel_; }
-  VkDeviceSize cacheBytes() const { return cache_.size(); }
+  RenderPath path() const { return path_; }
+  // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
+  VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.size() : coefficients_.size(); }
 
 private:
+  FrameStats prepareDecode(VkCommandBuffer cmd, const FrameConditions& conditions);
+  FrameStats prepareFactored(VkCommandBuffer cmd, const FrameConditions& conditions);
+  // A host-visible per-frame buffer that grows when needed and is otherwise reused.
+  void upload(Buffer& buffer, const void* data, size_t bytes);
+
   const Device* device_;
+  RenderPath path_;
   GpuModel gpuModel_;
   std::vector<uint32_t> indices_;
   uint32_t side_;
   ModelDecodePass decode_;
-  Shader vertex_, fragment_;
-  Pipeline pipeline_;
-  Buffer positions_, indexBuffer_, cache_, requests_, samples_;
+  Shader vertex_, fragment_, factorShader_;
+  Pipeline pipeline_, factorPipeline_;
+  Buffer positions_, indexBuffer_, cache_, coefficients_, requests_, samples_;
   TextureCache textureCache_;
-  FramePlan plan_;
 };
 
 // The model on its turntable at `turntableDegrees`, seen by `camera`, lit from `lightDirection` (world
@@ -60,7 +81,22 @@ struct BtfView {
   // A deformed mesh (x y z per vertex, the model's topology); empty: undeformed. Conditions are looked
   // up with the per-vertex rotations fitted from it (deformation.h).
   std::vector<float> deformedPositions;
+  RenderPath path = RenderPath::Decode;
 };
 ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view);
+
+// One view's per-frame inputs: the conditions (pointing into `rotations`, hence not copyable) and the
+// object-to-clip transform.
+struct ViewFrame {
+  ViewFrame(const compress::Model& model, const BtfView& view);
+  ViewFrame(const ViewFrame&) = delete;
+  ViewFrame& operator=(const ViewFrame&) = delete;
+  FrameConditions conditions;
+  std::vector<glm::dmat3> rotations;
+  glm::mat4 objectToClip{1.0f};
+};
+
+// Texture-cache slots that hold every texture one frame of the model can reference.
+uint32_t cacheSlotsFor(const compress::Model& model, bool deformed);
 
 } // namespace btfx::engine

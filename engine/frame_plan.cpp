@@ -46,11 +46,9 @@ uint32_t TextureCache::slotFor(uint32_t polygon, uint32_t view, uint32_t light, 
   return best;
 }
 
-FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c, TextureCache& cache) {
-  FramePlan plan;
-  cache.beginFrame();
+std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, const FrameConditions& c) {
   const size_t triangles = indices.size() / 3;
-  plan.samples.resize(triangles * 3);
+  std::vector<VertexSamples> samples(triangles * 3);
   const auto lightPhi = uint32_t(c.lights.elevationCount), viewPhi = uint32_t(c.views.elevationCount);
   for (size_t t = 0; t < triangles; ++t) {
     const auto polygon = uint32_t(t);
@@ -64,29 +62,39 @@ FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c,
       }
       const auto v = latticeNeighbours(c.views, toCamera);
       const auto l = latticeNeighbours(c.lights, toLight);
-      VertexSamples& out = plan.samples[t * 3 + corner];
+      VertexSamples& out = samples[t * 3 + corner];
       float total = 0;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          const int n = i * 3 + j;
-          const uint32_t view = uint32_t(v[size_t(i)].azimuth) * viewPhi + uint32_t(v[size_t(i)].elevation);
-          const uint32_t light = uint32_t(l[size_t(j)].azimuth) * lightPhi + uint32_t(l[size_t(j)].elevation);
-          float w = v[size_t(i)].weight * l[size_t(j)].weight;
-          // A zero-weight sample is never fetched: it takes no slot and no decode.
-          if (w < kNegligibleWeight || (c.present && !c.present(polygon, view, light))) {
-            out.weight[size_t(n)] = 0;
-            out.slot[size_t(n)] = 0;
-            continue;
-          }
-          bool fresh = false;
-          out.slot[size_t(n)] = cache.slotFor(polygon, view, light, fresh);
-          out.weight[size_t(n)] = w;
-          total += w;
-          if (fresh) plan.requests.push_back({polygon, view, light, out.slot[size_t(n)]});
+      for (size_t i = 0; i < 3; ++i)
+        for (size_t j = 0; j < 3; ++j) {
+          const size_t n = i * 3 + j;
+          out.view[n] = uint32_t(v[i].azimuth) * viewPhi + uint32_t(v[i].elevation);
+          out.light[n] = uint32_t(l[j].azimuth) * lightPhi + uint32_t(l[j].elevation);
+          const float w = v[i].weight * l[j].weight;
+          // A zero-weight sample is never fetched: it takes no slot, no decode and no coefficient work.
+          const bool used = w >= kNegligibleWeight && (!c.present || c.present(polygon, out.view[n], out.light[n]));
+          out.weight[n] = used ? w : 0.0f;
+          total += out.weight[n];
         }
       // Renormalise over the samples that exist; with none, the vertex contributes nothing.
       if (total > 0)
         for (float& w : out.weight) w /= total;
+    }
+  }
+  return samples;
+}
+
+FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c, TextureCache& cache) {
+  FramePlan plan;
+  plan.samples = sampleCorners(indices, c);
+  cache.beginFrame();
+  for (size_t i = 0; i < plan.samples.size(); ++i) {
+    VertexSamples& s = plan.samples[i];
+    const auto polygon = uint32_t(i / 3);
+    for (size_t n = 0; n < 9; ++n) {
+      if (s.weight[n] == 0) continue;
+      bool fresh = false;
+      s.slot[n] = cache.slotFor(polygon, s.view[n], s.light[n], fresh);
+      if (fresh) plan.requests.push_back({polygon, s.view[n], s.light[n], s.slot[n]});
     }
   }
   // Slots used this frame are pinned, so distinct slots are distinct textures.

@@ -30,9 +30,11 @@ struct FrameConditions {
   std::function<bool(uint32_t polygon, uint32_t view, uint32_t light)> present;
 };
 
-// The nine samples of one vertex of one triangle: the texture's cache slot and its weight.
+// The nine samples of one vertex of one triangle: view sample, light sample, weight (renormalised over
+// the samples that exist; 0 for a sample that is missing or negligible) and, in a FramePlan, the
+// texture's cache slot.
 struct VertexSamples {
-  std::array<uint32_t, 9> slot{};
+  std::array<uint32_t, 9> view{}, light{}, slot{};
   std::array<float, 9> weight{};
 };
 
@@ -65,8 +67,12 @@ struct FramePlan {
   size_t texturesUsed = 0;                   // distinct textures the frame references
 };
 
-// Plans one frame for a mesh given as vertex indices (three per triangle). Views are numbered
-// v = i_vtheta * N_vphi + i_vphi and lights l = i_ltheta * N_lphi + i_lphi, as in the model.
+// The samples of every triangle corner, [triangle * 3 + corner], for a mesh given as vertex indices
+// (three per triangle). Views are numbered v = i_vtheta * N_vphi + i_vphi and lights
+// l = i_ltheta * N_lphi + i_lphi, as in the model. The factored path needs only these.
+std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, const FrameConditions& conditions);
+
+// sampleCorners plus a cache slot for every sample that is used: the decode path's plan.
 FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& conditions, TextureCache& cache);
 
 } // namespace btfx::engine

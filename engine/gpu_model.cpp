@@ -33,10 +33,12 @@ GpuModel::GpuModel(const Device& device, const compress::Model& model)
     for (const auto& mode : t.terms.q) q.insert(q.end(), mode.begin(), mode.end());
     f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
     for (const auto& s : t.terms.scales) f.insert(f.end(), s.begin(), s.end());
+    const auto coefficients = uint32_t(coefficientCount_);
+    coefficientCount_ += 3 * (size_t(terms) + 1);
     if (t.dc.q.empty()) {
-      e.dc = {BTFX_NO_DC, 0, 0, 0};
+      e.dc = {BTFX_NO_DC, 0, coefficients, 0};
     } else {
-      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), 0, 0};
+      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), coefficients, 0};
       q.insert(q.end(), t.dc.q.begin(), t.dc.q.end());
     }
     table.push_back(e);
@@ -46,6 +48,7 @@ GpuModel::GpuModel(const Device& device, const compress::Model& model)
   checkRange(device, table.size() * sizeof(gpu::ModelTensor), "the tensor table");
   checkRange(device, q.size() * sizeof(int16_t), "the 16-bit factors");
   checkRange(device, f.size() * sizeof(float), "the scales");
+  checkRange(device, coefficientCount_ * sizeof(float), "the factored path's coefficients");
   tensors_ = makeStorageBuffer<gpu::ModelTensor>(device, table);
   quantized_ = makeStorageBuffer<int16_t>(device, q);
   floats_ = makeStorageBuffer<float>(device, f);

@@ -25,11 +25,14 @@ public:
   const compress::Grid& grid() const { return grid_; }
   uint32_t channels() const { return channels_; }
   uint32_t polygons() const { return polygons_; }
+  // Floats the factored path's coefficient buffer needs: 3 (K + 1) per channel tensor (layout.h).
+  size_t coefficientCount() const { return coefficientCount_; }
   VkDeviceSize bytes() const { return tensors_.size() + quantized_.size() + floats_.size(); }
 
 private:
   compress::Grid grid_;
   uint32_t channels_ = 0, polygons_ = 0;
+  size_t coefficientCount_ = 0;
   Buffer tensors_, quantized_, floats_;
 };
 

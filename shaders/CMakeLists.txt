@@ -9,6 +9,8 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   decode_model.comp.glsl
   btf_model.vert.glsl
   btf_model.frag.glsl
+  factor_coefficients.comp.glsl
+  btf_factored.frag.glsl
 )
 
 # The layout header shared by GLSL and C++ (shaders/layout.h).

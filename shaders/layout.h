@@ -47,7 +47,8 @@ BTFX_STRUCT(DecodeConstants) {
 // Offsets count elements of the model's int16 array (factors, DC) or float array (alpha, scales).
 BTFX_STRUCT(ModelTensor) {
   uvec4 header; // method (0 svd, 1 tpe3, 2 tpe4), terms K, factor offset (int16), scale offset (float)
-  uvec4 dc;     // DC offset (int16; BTFX_NO_DC when absent), DC scale as float bits, unused, unused
+  uvec4 dc;     // DC offset (int16; BTFX_NO_DC when absent), DC scale as float bits,
+                // offset of the tensor's 3 (K + 1) floats in the factored path's coefficient buffer, unused
 };
 #define BTFX_NO_DC 0xffffffffu
 
@@ -80,7 +81,28 @@ BTFX_STRUCT(TriangleSamples) {
   vec4 weight[7];
 };
 
-// Push constants of btf_model.*.glsl.
+// The factored path's input for one triangle (factor_coefficients.comp.glsl): entry corner * 9 + n holds
+// the texture (view sample * lights + light sample) and weight of sample n at the corner.
+BTFX_STRUCT(TriangleConditions) {
+  uvec4 texture[7]; // 28 entries, the last unused
+  vec4 weight[7];
+};
+
+// Push constants of factor_coefficients.comp.glsl. It writes, per channel tensor, the coefficient of
+// term k at corner m, coefficients[offset + 3 k + m], with every factor but the texel mode's int16
+// values folded in, and the blended DC at [offset + 3 K + m]: a fragment then sums K terms.
+BTFX_STRUCT(FactorConstants) {
+  uint texels;
+  uint channels;
+  uint views;      // N_vtheta * N_vphi
+  uint lightTheta; // N_ltheta
+  uint lightPhi;   // N_lphi
+  uint polygons;
+  uint pad0;
+  uint pad1;
+};
+
+// Push constants of btf_model.*.glsl and btf_factored.frag.glsl.
 BTFX_STRUCT(BtfModelConstants) {
   mat4 objectToClip; // object (turntable) frame to Vulkan clip space
   uint texels;       // Nt = n (n + 1) / 2
@@ -91,6 +113,8 @@ BTFX_STRUCT(BtfModelConstants) {
 
 #ifdef __cplusplus
 static_assert(sizeof(TriangleSamples) == 224);
+static_assert(sizeof(TriangleConditions) == 224);
+static_assert(sizeof(FactorConstants) == 32);
 static_assert(sizeof(BtfModelConstants) == 80);
 static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
 static_assert(sizeof(DecodeRequest) == 16);

@@ -1,6 +1,7 @@
 // btfx render: one frame of a scene, headless, to PNG (8-bit sRGB) or EXR (linear float).
 #include <chrono>
 #include <cstdio>
+#include <map>
 
 #include "compress/model_format.h"
 #include "engine/cli/command.h"
@@ -14,12 +15,16 @@ Command addRenderCommand(CLI::App& root) {
   CLI::App* app = root.add_subcommand("render", "Render a scene (scenes/README.md) headless to a PNG or EXR image");
   struct Options {
     std::string scene, out, model;
+    engine::RenderPath path = engine::RenderPath::Decode;
     bool validate = false;
   };
   auto o = std::make_shared<Options>();
   app->add_option("scene", o->scene, "Scene file (JSON)")->required();
   app->add_option("-o,--output", o->out, "Image to write: .png (8-bit sRGB) or .exr (linear float)")->required();
   app->add_option("--model", o->model, "Compressed model to draw (overrides the scene's \"model\")");
+  app->add_option("--path", o->path, "decode: textures decoded into a cache, then blended; factored: each fragment sums the terms")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, engine::RenderPath>{{"decode", engine::RenderPath::Decode},
+                                                                                    {"factored", engine::RenderPath::Factored}}));
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
             engine::Scene scene = engine::readScene(o->scene);
@@ -28,6 +33,7 @@ Command addRenderCommand(CLI::App& root) {
             const compress::Model model = compress::readModel(modelPath).take();
             if (scene.twistDegreesPerUnit != 0)
               scene.view.deformedPositions = engine::twistPositions(model.mesh.positions, scene.twistDegreesPerUnit);
+            scene.view.path = o->path;
             engine::DeviceOptions options;
             options.validation = o->validate || engine::kValidationByDefault;
             auto device = engine::Device::create(options).take();
@@ -35,8 +41,8 @@ Command addRenderCommand(CLI::App& root) {
             const engine::ImageData image = engine::renderBtfModel(*device, model, scene.view);
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             engine::writeImage(o->out, image);
-            std::printf("rendered %s (%zu polygons) %dx%d in %.1f ms: %s\n", modelPath.c_str(), model.polygonCount(),
-                        image.width, image.height, ms, o->out.c_str());
+            std::printf("rendered %s (%zu polygons) %dx%d through the %s path in %.1f ms: %s\n", modelPath.c_str(),
+                        model.polygonCount(), image.width, image.height, engine::renderPathName(o->path), ms, o->out.c_str());
             if (device->validationMessageCount() != 0)
               throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
           }};

@@ -5,6 +5,7 @@
 
 #include "compress/polygon_compressor.h"
 #include "engine/btf_model_pass.h"
+#include "engine/deformation.h"
 #include "engine/image_diff.h"
 #include "support/gpu_fixture.h"
 
@@ -22,7 +23,7 @@ const glm::dvec3 kCorners[3] = {{-0.5, -0.4, 0}, {0.5, -0.4, 0}, {0, 0.5, 0}}; /
 // One triangle whose textures are known in closed form: red = 40 + 20 v + 2 l (the condition only),
 // green = 100 + 50 s0 (a texel gradient along corner 0 to corner 1), blue = 128. Lattice: views 4 x 2
 // (90 degrees apart, elevations 0 and 30), lights 4 x 3 (elevations -30, 0, 30), 6 texels (side 3).
-compress::Model knownModel() {
+compress::Model knownModel(compress::Method method = compress::Method::Tpe3) {
   compress::PolygonTextures p;
   p.grid = {6, 4, 2, 4, 3};
   p.channels = 3;
@@ -38,7 +39,7 @@ compress::Model knownModel() {
           p.values[(1 * T + tex) * 6 + i] = float(100.0 + 50.0 * double(c) / double(n - 1));
           p.values[(2 * T + tex) * 6 + i] = 128.0f;
         }
-  compress::ChannelOptions options = compress::paperChannelOptions(compress::Method::Tpe3);
+  compress::ChannelOptions options = compress::paperChannelOptions(method);
   options.rule.rssPerTexture = 0.01; // near exact: this test checks rendering, not compression
   compress::Model m;
   m.grid = p.grid;
@@ -121,4 +122,29 @@ TEST_CASE("deforming by a rigid turn looks the same as turning the turntable") {
   MESSAGE("deformed vs turned: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
   CHECK(r.passed);
   CHECK(codeAt(b, turned, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
+}
+
+TEST_CASE("the factored path draws the decode path's picture, for every method") {
+  // Both paths compute the same linear function of the stored numbers in a different order, so they
+  // agree to float round-off: within 1 code (8-bit sRGB) everywhere.
+  test::GpuFixture gpu;
+  for (const compress::Method method : {compress::Method::Svd, compress::Method::Tpe3, compress::Method::Tpe4}) {
+    const std::string name(compress::methodName(method));
+    CAPTURE(name);
+    const compress::Model model = knownModel(method);
+    for (engine::BtfView v : {viewFrom(0, 0, 90), viewFrom(37, 20, 130), viewFrom(-30, 10, 300)}) {
+      for (const bool deformed : {false, true}) {
+        if (deformed) v.deformedPositions = engine::twistPositions(model.mesh.positions, 60.0);
+        v.path = engine::RenderPath::Decode;
+        const engine::ImageData a = engine::renderBtfModel(gpu.device(), model, v);
+        v.path = engine::RenderPath::Factored;
+        const engine::ImageData b = engine::renderBtfModel(gpu.device(), model, v);
+        const engine::DiffReport r = engine::compareImages(b, a, {1, 0.0});
+        MESSAGE("factored vs decode: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
+        CHECK(r.passed);
+        // The triangle covers part of the frame: the comparison is not of two empty images.
+        CHECK(codeAt(a, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) > 100);
+      }
+    }
+  }
 }
