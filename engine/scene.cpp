@@ -43,6 +43,9 @@ Scene readScene(const std::filesystem::path& path) {
     scene.view.background = {float(b[0]), float(b[1]), float(b[2]), 1.0f};
   }
   if (root.has("twist_deg_per_unit")) scene.twistDegreesPerUnit = root["twist_deg_per_unit"].number();
+  if (root.has("deformed_mesh")) scene.deformedMesh = path.parent_path() / root["deformed_mesh"].string();
+  if (root.has("twist_deg_per_unit") && root.has("deformed_mesh"))
+    root["deformed_mesh"].fail("give either twist_deg_per_unit or deformed_mesh, not both");
   if (root.has("model")) scene.model = path.parent_path() / root["model"].string();
   return scene;
 }

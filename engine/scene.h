@@ -12,6 +12,9 @@ struct Scene {
   BtfView view;
   std::filesystem::path model; // resolved against the scene file's folder; empty if the scene names none
   double twistDegreesPerUnit = 0; // "twist_deg_per_unit": an analytic twist about +y (0: none)
+  // "deformed_mesh": a mesh file with the model's topology, the deformed surface to draw (relative to the
+  // scene file; empty: none). Read by the command (any format acquire::readMesh reads).
+  std::filesystem::path deformedMesh;
 };
 
 Scene readScene(const std::filesystem::path& path);

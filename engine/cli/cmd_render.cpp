@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <map>
 
+#include "acquire/mesh_io.h"
 #include "compress/model_format.h"
 #include "engine/cli/command.h"
 #include "engine/deformation.h"
@@ -10,6 +11,31 @@
 #include "engine/scene.h"
 
 namespace btfx::cli {
+namespace {
+
+// The vertex positions of a deformed copy of the model's mesh read from a file, which must have the
+// model's topology: the same vertex count and the same triangles, corner for corner.
+std::vector<float> readDeformedPositions(const std::filesystem::path& path, const compress::Model& model) {
+  const capture::Mesh mesh = acquire::readMesh(path).take();
+  const std::string file = path.string();
+  if (mesh.positions.size() != model.mesh.vertexCount())
+    throw Failure(inputError(file, "vertex", std::to_string(mesh.positions.size()) + " vertices, the model has " +
+                                                 std::to_string(model.mesh.vertexCount()) + ": not the model's topology"));
+  if (mesh.triangles.size() != model.mesh.triangleCount())
+    throw Failure(inputError(file, "face", std::to_string(mesh.triangles.size()) + " triangles, the model has " +
+                                               std::to_string(model.mesh.triangleCount()) + ": not the model's topology"));
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (size_t c = 0; c < 3; ++c)
+      if (mesh.triangles[t][c] != model.mesh.indices[t * 3 + c])
+        throw Failure(inputError(file, "face " + std::to_string(t), "its vertices differ from the model's triangle " +
+                                                                        std::to_string(t) + ": not the model's topology"));
+  std::vector<float> positions;
+  positions.reserve(mesh.positions.size() * 3);
+  for (const capture::Vec3& p : mesh.positions) positions.insert(positions.end(), {p.x, p.y, p.z});
+  return positions;
+}
+
+} // namespace
 
 Command addRenderCommand(CLI::App& root) {
   CLI::App* app = root.add_subcommand("render", "Render a scene (scenes/README.md) headless to a PNG or EXR image");
@@ -33,6 +59,7 @@ Command addRenderCommand(CLI::App& root) {
             const compress::Model model = compress::readModel(modelPath).take();
             if (scene.twistDegreesPerUnit != 0)
               scene.view.deformedPositions = engine::twistPositions(model.mesh.positions, scene.twistDegreesPerUnit);
+            if (!scene.deformedMesh.empty()) scene.view.deformedPositions = readDeformedPositions(scene.deformedMesh, model);
             scene.view.path = o->path;
             engine::DeviceOptions options;
             options.validation = o->validate || engine::kValidationByDefault;

@@ -81,3 +81,57 @@ file(WRITE ${scratch}/twisted_strip.json "${twisted_scene}")
 btfx_cli_test(render_twisted RC 0 STDOUT "rendered" LABELS gpu
               ARGS render ${scratch}/twisted_strip.json --model ${scratch}/strip.btfm -o ${scratch}/twisted.exr --validate)
 set_tests_properties(cli.render_twisted PROPERTIES FIXTURES_REQUIRED strip_model)
+
+# A deformed mesh from a file (scene "deformed_mesh"): the strip's own positions render exactly the
+# undeformed reference; a bent strip renders; a mesh of another topology is refused, naming the file.
+function(btfx_strip_ply name header_faces)
+  set(ply "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n")
+  string(APPEND ply "element face ${header_faces}\nproperty list uchar int vertex_indices\nend_header\n")
+  foreach(v RANGE 5)
+    math(EXPR x "${v} / 2")
+    math(EXPR y "${v} % 2")
+    list(GET ARGN ${v} z)
+    string(APPEND ply "${x} ${y} ${z}\n")
+  endforeach()
+  file(WRITE ${scratch}/${name}.ply "${ply}")
+endfunction()
+btfx_strip_ply(strip_same 4 0 0 0 0 0 0)
+file(APPEND ${scratch}/strip_same.ply "3 0 1 2\n3 1 3 2\n3 2 3 4\n3 3 5 4\n")
+btfx_strip_ply(strip_bent 4 0 0 0.2 0.2 0.8 0.8)
+file(APPEND ${scratch}/strip_bent.ply "3 0 1 2\n3 1 3 2\n3 2 3 4\n3 3 5 4\n")
+btfx_strip_ply(strip_other 4 0 0 0 0 0 0)
+file(APPEND ${scratch}/strip_other.ply "3 0 1 2\n3 1 3 2\n3 2 3 4\n3 4 3 5\n")
+foreach(mesh strip_same strip_bent strip_other)
+  string(REPLACE "\"turntable_deg\": 0" "\"turntable_deg\": 0, \"deformed_mesh\": \"${mesh}.ply\"" scene "${strip_scene}")
+  file(WRITE ${scratch}/${mesh}.json "${scene}")
+endforeach()
+btfx_cli_test(render_deformed_file_identity RC 0 STDOUT "rendered" LABELS gpu
+              ARGS render ${scratch}/strip_same.json --model ${scratch}/strip.btfm -o ${scratch}/strip_same.png --validate)
+btfx_cli_test(render_deformed_file_identity_matches RC 0 STDOUT "pass"
+              ARGS diff ${scratch}/strip_same.png ${PROJECT_SOURCE_DIR}/tests/references/synthetic_strip.png)
+btfx_cli_test(render_deformed_file_bent RC 0 STDOUT "rendered" LABELS gpu
+              ARGS render ${scratch}/strip_bent.json --model ${scratch}/strip.btfm -o ${scratch}/strip_bent.png --validate)
+btfx_cli_test(render_deformed_file_bent_differs RC 1 STDOUT "fail"
+              ARGS diff ${scratch}/strip_bent.png ${PROJECT_SOURCE_DIR}/tests/references/synthetic_strip.png)
+btfx_cli_test(render_deformed_file_wrong_topology RC 2 STDERR "strip_other\\.ply: face 3: .*not the model's topology"
+              ARGS render ${scratch}/strip_other.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
+set_tests_properties(cli.render_deformed_file_identity cli.render_deformed_file_bent cli.render_deformed_file_wrong_topology
+                     PROPERTIES FIXTURES_REQUIRED strip_model)
+set_tests_properties(cli.render_deformed_file_identity PROPERTIES FIXTURES_SETUP strip_same_image)
+set_tests_properties(cli.render_deformed_file_identity_matches PROPERTIES FIXTURES_REQUIRED strip_same_image)
+set_tests_properties(cli.render_deformed_file_bent PROPERTIES FIXTURES_SETUP strip_bent_image)
+set_tests_properties(cli.render_deformed_file_bent_differs PROPERTIES FIXTURES_REQUIRED strip_bent_image)
+
+# The factored path draws the decode path's picture of the strip (the reference was made by the decode path).
+btfx_cli_test(render_factored RC 0 STDOUT "factored path" LABELS gpu
+              ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/strip.btfm --path factored
+                   -o ${scratch}/strip_factored.png --validate)
+btfx_cli_test(render_factored_matches RC 0 STDOUT "pass"
+              ARGS diff ${scratch}/strip_factored.png ${PROJECT_SOURCE_DIR}/tests/references/synthetic_strip.png)
+set_tests_properties(cli.render_factored PROPERTIES FIXTURES_REQUIRED strip_model FIXTURES_SETUP strip_factored_image)
+set_tests_properties(cli.render_factored_matches PROPERTIES FIXTURES_REQUIRED strip_factored_image)
+
+# The frame-time benchmark runs (its timings are printed, never checked).
+btfx_cli_test(bench_render RC 0 STDOUT "factored moving" LABELS gpu
+              ARGS bench render ${scratch}/strip.btfm --size 64 48 --frames 2 --warmup 0 --terms 2 --validate)
+set_tests_properties(cli.bench_render PROPERTIES FIXTURES_REQUIRED strip_model)
