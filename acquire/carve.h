@@ -17,7 +17,7 @@
 namespace btfx::acquire {
 
 struct CarveOptions {
-  int resolution = 128; // finest cells along the hull's bounding cube; rounded up to a power of two in [8, 1024]
+  int resolution = 64;  // finest cells along the hull's bounding cube; rounded up to a power of two in [8, 1024]
   int threads = 0;      // 0: one per core; the result does not depend on it
 };
 

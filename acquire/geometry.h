@@ -16,7 +16,8 @@
 namespace btfx::acquire {
 
 struct GeometryOptions {
-  int hullResolution = 128;    // finest octree cells along the hull's bounding cube (power of two)
+  int hullResolution = 64;     // finest octree cells along the hull's bounding cube (power of two); the
+                               // sub-voxel surface makes the hull view-limited, not grid-limited, from about 32 up
   int targetPolygons = 5000;   // the paper's
   std::filesystem::path scan;  // a scan to use instead of the capture set's scan.ply (empty: that one, if any)
   bool useScan = true;         // false: the hull is the geometry even when a scan exists

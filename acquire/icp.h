@@ -19,7 +19,7 @@ struct IcpOptions {
   int maxIterations = 100;      // the fine stage
   int coarseSamples = 600;      // per start candidate
   int coarseIterations = 12;
-  double tolerance = 1e-6;      // converged when an update moves points less than this x target radius
+  double tolerance = 1e-5;      // converged when an update moves points less than this x target radius
   double tukey = 4.685;         // biweight cut-off in robust sigmas (95% efficiency under Gaussian noise)
   double inlierSigmas = 3;      // residuals below this many robust sigmas count as inliers in the report,
   double inlierBand = 0.05;     // but never beyond this x target radius (when most points are far, sigma is)

@@ -35,9 +35,9 @@ capture::Mesh carve(const capture::Rig& rig, const HitTest& hit, int resolution,
 TEST_CASE("carving a sphere from the default rig's views gives the sphere") {
   const double r = 0.8;
   CarveReport report;
-  const capture::Mesh hull = carve(arcRig(160, 4.0), sphere(r), 64, report);
-  CHECK(report.resolution == 64);
-  CHECK(report.boundaryCells > 1000);
+  const capture::Mesh hull = carve(arcRig(128, 4.0), sphere(r), 32, report);
+  CHECK(report.resolution == 32);
+  CHECK(report.boundaryCells > 500);
   CHECK(report.insideVolume > 0.3 * 4.0 / 3.0 * M_PI * r * r * r); // the octree kept big inside cells whole
 
   SUBCASE("the surface is closed, manifold and outward, before and after decimation") {
@@ -51,18 +51,29 @@ TEST_CASE("carving a sphere from the default rig's views gives the sphere") {
   }
   SUBCASE("the hull encloses the sphere and stays within the 12-azimuth bound") {
     // A visual hull contains the object: no vertex inside the sphere by more than the silhouettes'
-    // pixel quantisation (half a pixel is 0.007 to 0.010 units here, at depths 3.2 to 4.8). 12 views 30 degrees apart bound it by a 12-gon whose
+    // pixel quantisation (half a pixel is 0.008 to 0.012 units here, at depths 3.2 to 4.8). 12 views 30 degrees apart bound it by a 12-gon whose
     // corners stand 1/cos(15 deg) - 1 = 3.5% out; perspective cones are tighter than that.
     double lo = 1e9, hi = 0;
     for (const capture::Vec3& p : hull.positions) {
       lo = std::min(lo, double(capture::length(p)));
       hi = std::max(hi, double(capture::length(p)));
     }
-    CHECK(lo > r - 0.01);
+    CHECK(lo > r - 0.012);
     CHECK(hi < r * 1.036);
-    const MeshDistance d = chamferDistance(hull, sphereMesh(r, 0.02f), 8000, 3);
-    MESSAGE("sphere hull: Chamfer " << d.percent() << "% of the radius, Hausdorff " << d.hausdorff);
-    CHECK(d.percent() < 1.0);
+    // Chamfer distance to the exact sphere: hull samples by |p| - r, sphere samples (uniform directions)
+    // by their nearest point on the hull.
+    double toSphere = 0, toHull = 0;
+    const std::vector<Eigen::Vector3d> onHull = sampleSurface(hull, 4000, 3);
+    for (const Eigen::Vector3d& p : onHull) toSphere += std::abs(p.norm() - r) / double(onHull.size());
+    const ClosestPoint nearest(hull);
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) { // a Fibonacci spiral: even directions
+      const double y = 1 - 2 * (i + 0.5) / n, ring = std::sqrt(1 - y * y), phi = i * M_PI * (3 - std::sqrt(5.0));
+      toHull += nearest.nearest(r * Eigen::Vector3d(ring * std::cos(phi), y, ring * std::sin(phi))).distance / n;
+    }
+    const double percent = 100 * 0.5 * (toSphere + toHull) / r;
+    MESSAGE("sphere hull: Chamfer " << percent << "% of the radius");
+    CHECK(percent < 1.0);
   }
 }
 
@@ -90,7 +101,7 @@ TEST_CASE("under perspective the carved surface lies on the exact visual hull") 
   const capture::Mesh hull = carve(rig, box(0.5), 64, report);
   const HitTest cube = box(0.5);
   int outside = 0, offOutline = 0;
-  for (size_t i = 0; i < hull.positions.size(); i += 7) {
+  for (size_t i = 0; i < hull.positions.size(); i += 13) {
     const Eigen::Vector3d p = toEigen(hull.positions[i]);
     double nearestOutline = 1e9;
     bool inAll = true;

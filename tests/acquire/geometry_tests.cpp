@@ -68,7 +68,7 @@ TEST_CASE("geometry of the small-rig post box, with and without its scan") {
   const Fixture& f = postbox();
   const capture::Mesh truth = readMesh(capture::truthFolderFor(f.dir) / "mesh.ply").take();
   GeometryOptions options;
-  options.hullResolution = 64;
+  options.hullResolution = 32;
   options.targetPolygons = 1500;
 
   SUBCASE("the hull alone") {
@@ -112,7 +112,7 @@ TEST_CASE("the bear's scan is registered in its true pose") {
   const Fixture& f = bear();
   const capture::Mesh truth = readMesh(capture::truthFolderFor(f.dir) / "mesh.ply").take();
   GeometryOptions options;
-  options.hullResolution = 64;
+  options.hullResolution = 32;
   options.targetPolygons = 1500;
   const Geometry g = acquireGeometry(f.set, f.silhouettes, options).take();
   REQUIRE(g.report.scanUsed);
