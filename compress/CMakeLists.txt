@@ -15,6 +15,7 @@ add_library(btfx_compress STATIC
   quantize.cpp
   packing.cpp
   channel_compressor.cpp
+  missing.cpp
   synthetic_btf.cpp
   crc32.cpp
   mesh.cpp

@@ -26,6 +26,8 @@ std::string infoProblem(const DatabaseInfo& i) {
   if (recordSize(i) > kMaxRecordBytes) return "polygon record too large";
   for (float s : i.stepDegrees)
     if (!std::isfinite(s) || s <= 0) return "sampling interval not positive";
+  if (!elevationStartValid(i.viewElevationStartDeg) || !elevationStartValid(i.lightElevationStartDeg))
+    return "elevation start not in [-90, 90]";
   if (i.format != SampleFormat::U8 && i.format != SampleFormat::F32) return "unknown sample format";
   return meshProblem(i.mesh);
 }
@@ -44,6 +46,8 @@ std::vector<std::byte> headerBytes(const DatabaseInfo& i) {
   w.put(uint32_t(i.polygonCount()));
   w.put(uint32_t(i.mesh.vertexCount()));
   for (float s : i.stepDegrees) w.put(s);
+  w.put(i.viewElevationStartDeg);
+  w.put(i.lightElevationStartDeg);
   while (w.size() < kHeaderBytes) w.put(uint8_t(0)); // reserved, then the CRC at 124
   w.putArray(std::span<const float>(i.mesh.positions));
   w.putArray(std::span<const uint32_t>(i.mesh.indices));
@@ -136,6 +140,8 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   r.get(vertices);
   DatabaseInfo info;
   for (float& s : info.stepDegrees) r.get(s);
+  r.get(info.viewElevationStartDeg);
+  r.get(info.lightElevationStartDeg);
   if (flags & ~kFlagAlpha) return inputError(file, "flags", "unknown flags set");
   if (format > 1) return inputError(file, "sample format", "unknown sample format " + std::to_string(format));
   info.hasAlpha = flags & kFlagAlpha;
@@ -172,6 +178,10 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   m.getArray(info.mesh.indices, size_t(polygons) * 3);
   for (float s : info.stepDegrees)
     if (!std::isfinite(s) || s <= 0) return inputError(file, "sampling interval", "not positive");
+  if (!elevationStartValid(info.viewElevationStartDeg))
+    return inputError(file, "view elevation start", "not in [-90, 90] degrees");
+  if (!elevationStartValid(info.lightElevationStartDeg))
+    return inputError(file, "light elevation start", "not in [-90, 90] degrees");
   if (const std::string problem = meshProblem(info.mesh); !problem.empty()) return inputError(file, "mesh", problem);
 
   DatabaseReader reader;

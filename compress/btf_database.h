@@ -14,7 +14,7 @@
 
 namespace btfx::compress {
 
-constexpr uint32_t kDatabaseVersion = 1;
+constexpr uint32_t kDatabaseVersion = 2; // 2: lattice elevation starts
 
 enum class SampleFormat : uint32_t {
   U8 = 0,  // 0..255, rounded and clamped on write (an 8-bit camera)
@@ -27,9 +27,16 @@ struct DatabaseInfo {
   SampleFormat format = SampleFormat::U8;
   bool hasAlpha = false;
   float stepDegrees[4] = {30, 30, 30, 30}; // sampling intervals: view theta, view phi, light theta, light phi
+  // The lattice's first elevation (phi index 0), degrees in [-90, 90]; the defaults are the default rig's
+  // (the small rig: views 0, lights -30). Azimuth (theta) index 0 is always azimuth 0.
+  float viewElevationStartDeg = 0;
+  float lightElevationStartDeg = -60;
   Mesh mesh;                               // polygon i is triangle i; triangleCount() = polygon count
   size_t polygonCount() const { return mesh.triangleCount(); }
 };
+
+// A lattice's first elevation must be a finite angle in [-90, 90] degrees.
+inline bool elevationStartValid(float degrees) { return degrees >= -90.0f && degrees <= 90.0f; }
 
 // Limits a reader accepts; each keeps an allocation bounded whatever the header claims.
 constexpr uint32_t kMaxTexels = 1u << 16;

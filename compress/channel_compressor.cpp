@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "compress/cpu_time.h"
+#include "compress/missing.h"
 #include "compress/refine.h"
 #include "compress/subspace.h"
 #include "compress/svd_baseline.h"
@@ -25,8 +27,24 @@ void checkFinite(std::span<const float> values, const char* where) {
 
 // The power method on the full tensor or on its projected core, continuing `core` (expansion in the
 // space it was found in) down to `target`; returns the expansion in the full space.
+// Adds the CPU time since the last mark to a phase.
+class PhaseClock {
+public:
+  explicit PhaseClock(ChannelStats& s) : stats_(s), last_(threadCpuSeconds()) {}
+  void mark(Phase p) {
+    const double now = threadCpuSeconds();
+    stats_.phaseSeconds[p] += now - last_;
+    last_ = now;
+  }
+
+private:
+  ChannelStats& stats_;
+  double last_;
+};
+
 Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target, size_t maxTerms,
-                    const ChannelOptions& options, bool refine, Expansion& core, ChannelStats& stats) {
+                    const ChannelOptions& options, bool refine, Expansion& core, ChannelStats& stats,
+                    PhaseClock& clock) {
   PowerStats ps;
   const Tensor& space = p ? p->core : ac;
   const double spaceTarget = p ? std::max(target - p->truncationSquared, 0.0) : target;
@@ -35,25 +53,34 @@ Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target
   stats.powerIterations += ps.iterations;
   stats.nonConverged += ps.nonConverged;
   stats.restarts += ps.restarts;
+  clock.mark(PhaseExpand);
   return p ? liftExpansion(*p, core) : core;
 }
 
 } // namespace
 
 ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
-                              const char* where) {
+                              const char* where, std::span<const uint8_t> present) {
   checkFinite(values, where);
+  if (options.missing == MissingMode::Weighted && !present.empty() &&
+      std::find(present.begin(), present.end(), uint8_t(0)) != present.end())
+    return compressWeighted(grid, values, present, options);
   return compressPacked(pack(options.method, grid, values), grid.textures(), options);
 }
 
 ChannelResult compressPacked(Tensor ac, size_t textures, const ChannelOptions& options) {
+  const double data = squaredNorm(ac.data);
+  return compressPackedTo(std::move(ac), options.rule.targetSquared(data, textures), options);
+}
+
+ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOptions& options) {
   ChannelResult r;
   r.method = options.method;
   r.dims = ac.dims;
   ChannelStats& stats = r.stats;
+  PhaseClock clock(stats);
   stats.dataSquared = squaredNorm(ac.data);
-  stats.targetSquared =
-      std::max(options.rule.targetSquared(stats.dataSquared, textures), kRoundoffEnergy * stats.dataSquared);
+  stats.targetSquared = std::max(targetSquared, kRoundoffEnergy * stats.dataSquared);
   const double target = stats.targetSquared;
   const size_t maxTerms = options.rule.maxTerms;
 
@@ -62,6 +89,7 @@ ChannelResult compressPacked(Tensor ac, size_t textures, const ChannelOptions& o
     subtractDc(ac, dequantizeDc(r.dc)); // the DC's rounding stays in the AC part, which is checked
   }
 
+  clock.mark(PhasePrepare);
   SubspaceProjection projection;
   const bool project = options.project && options.method != Method::Svd;
   if (project) {
@@ -73,6 +101,7 @@ ChannelResult compressPacked(Tensor ac, size_t textures, const ChannelOptions& o
     ac.makeSingle();
   }
 
+  clock.mark(PhaseProject);
   Expansion core(project ? projection.core.dims : ac.dims);
   double tpeTarget = target;
   for (size_t round = 0; round < kMaxVerifyRounds; ++round) {
@@ -80,12 +109,16 @@ ChannelResult compressPacked(Tensor ac, size_t textures, const ChannelOptions& o
     Expansion full;
     if (options.method == Method::Svd) {
       full = truncatedSvd(ac, target, maxTerms, round).expansion;
+      clock.mark(PhaseExpand);
     } else {
       full = expandTpe(ac, project ? &projection : nullptr, tpeTarget, maxTerms, options, options.refine && round == 0,
-                       core, stats);
+                       core, stats, clock);
     }
     r.terms = quantize(full);
-    stats.residualSquared = residualSquared(ac, dequantize(r.terms), r.terms.terms());
+    const Expansion stored = dequantize(r.terms);
+    clock.mark(PhaseQuantize);
+    stats.residualSquared = residualSquared(ac, stored, r.terms.terms());
+    clock.mark(PhaseVerify);
     stats.metTarget = stats.residualSquared <= target;
     if (stats.metTarget || r.terms.terms() >= maxTerms) break;
     // Quantisation (or the projection's estimate) left the rule unmet by a hair: aim lower and go on.

@@ -2,6 +2,7 @@
 // Compression of one polygon's texture set for one colour channel: packing, DC separation, expansion by
 // the chosen method, 16-bit quantisation, and a check of the stopping rule on what the file will hold.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -13,8 +14,16 @@
 
 namespace btfx::compress {
 
+// How missing textures (occluded lamps, invisible views) enter the fit (issue 5 item 6b).
+enum class MissingMode : uint32_t {
+  Dc,       // the paper: their samples are 0 and count like captured ones
+  Weighted, // missing entries: weight 0 in the fit, filled by EM imputation (missing.h)
+};
+
 struct ChannelOptions {
   Method method = Method::Tpe3;
+  MissingMode missing = MissingMode::Dc;
+  size_t emRounds = 3; // Weighted: fit-and-refill rounds
   StoppingRule rule = paperStoppingRule();
   // DC separation (paper section 4) for TPE; the paper's SVD figures (Table 2) have none.
   bool separateDc = true;
@@ -31,7 +40,12 @@ struct ChannelOptions {
   bool singleSearch = false;
 };
 
+// Phases of compressPacked, timed on the thread's CPU clock (the speed profile of issue 5 item 12).
+enum Phase : size_t { PhasePrepare, PhaseProject, PhaseExpand, PhaseQuantize, PhaseVerify, kPhaseCount };
+constexpr const char* kPhaseNames[kPhaseCount] = {"prepare", "project", "expand", "lift+quantise", "verify"};
+
 struct ChannelStats {
+  double phaseSeconds[kPhaseCount] = {};
   double dataSquared = 0;     // ||A||^2 of the packed data, DC included
   double targetSquared = 0;   // the stopping rule's bound on ||R||^2
   double residualSquared = 0; // ||A - decode(stored)||^2, from the residual after quantisation
@@ -52,13 +66,17 @@ struct ChannelResult {
 
 // Compresses texture-major samples (values[texture * texels + texel]) of one channel.
 // Throws Failure(Input) naming `where` if a value is NaN or infinite.
+// `present` (one flag per texture, may be empty = all present) matters only with MissingMode::Weighted;
+// then the rule counts, and stats report, the present textures only.
 ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
-                              const char* where = "");
+                              const char* where = "", std::span<const uint8_t> present = {});
 
 // The same for an already packed, finite tensor whose mode 0 is the texel and whose other modes flatten
 // to `textures` stopping-rule units (a texture, or a texture and colour): the colour-as-a-mode packing
 // uses it. options.method picks SVD (order 2) or TPE (any order).
 ChannelResult compressPacked(Tensor a, size_t textures, const ChannelOptions& options);
+// The same with the rule's bound on ||R||^2 given directly.
+ChannelResult compressPackedTo(Tensor a, double targetSquared, const ChannelOptions& options);
 
 // Decodes a channel back into texture-major samples (for checks and tools).
 std::vector<double> decodeChannel(const Grid& grid, const ChannelResult& r);

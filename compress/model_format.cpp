@@ -13,10 +13,12 @@ namespace btfx::compress {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'T', 'F', 'X', 'M', 'D', 'L', '\0'};
-constexpr size_t kHeaderBytes = 96;
+constexpr size_t kHeaderBytes = 128;
 constexpr size_t kEntryBytes = 64;
 constexpr size_t kAlign = 16;
 constexpr uint32_t kEntryHasDc = 1;
+constexpr uint32_t kEntryOpaque = 2; // alpha entries only: the polygon has no alpha (no terms, no arrays)
+constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
 
 uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
 
@@ -45,19 +47,42 @@ Error bad(const std::string& file, const std::string& field, const std::string& 
 
 } // namespace
 
+std::vector<uint32_t> presenceBits(std::span<const uint8_t> present) {
+  std::vector<uint32_t> words((present.size() + 31) / 32, 0);
+  for (size_t t = 0; t < present.size(); ++t)
+    if (present[t]) words[t / 32] |= 1u << (t % 32);
+  return words;
+}
+
 std::vector<std::byte> encodeModel(const Model& model) {
   const Grid& g = model.grid;
   if (!meshProblem(model.mesh).empty()) throw Failure(inputError({}, "mesh", meshProblem(model.mesh)));
   if (model.tensors.size() != model.polygonCount() * model.channels)
     throw Failure(inputError({}, "tensors", "count does not match polygons x channels"));
+  if (!model.alpha.empty() && model.alpha.size() != model.polygonCount())
+    throw Failure(inputError({}, "alpha", "count does not match polygons"));
+  const uint64_t words = model.presenceWords();
+  if (!model.presence.empty() && model.presence.size() != model.polygonCount() * words)
+    throw Failure(inputError({}, "presence", "size does not match polygons x presence words"));
+  if (!elevationStartValid(model.viewElevationStartDeg) || !elevationStartValid(model.lightElevationStartDeg))
+    throw Failure(inputError({}, "elevation start", "not in [-90, 90] degrees"));
+
+  // Every entry of the table: colour tensors, then one alpha entry per polygon (null = opaque).
+  std::vector<const ModelChannel*> entries;
+  for (const ModelChannel& t : model.tensors) entries.push_back(&t);
+  for (const auto& a : model.alpha) entries.push_back(a ? &*a : nullptr);
+
   const uint64_t meshBytes = model.mesh.positions.size() * 4 + model.mesh.indices.size() * 4;
   const uint64_t tableOffset = kHeaderBytes + meshBytes;
-  const uint64_t payloadOffset = alignUp(tableOffset + model.tensors.size() * kEntryBytes, kAlign);
+  const uint64_t payloadOffset = alignUp(tableOffset + entries.size() * kEntryBytes, kAlign);
 
-  std::vector<Layout> layouts(model.tensors.size());
-  uint64_t cursor = 0;
-  for (size_t i = 0; i < model.tensors.size(); ++i) {
-    const ModelChannel& t = model.tensors[i];
+  const uint64_t presenceBytes = model.polygonCount() * words * 4;
+  const uint64_t presenceOffset = placeBlock(0, presenceBytes);
+  std::vector<Layout> layouts(entries.size());
+  uint64_t cursor = presenceOffset + presenceBytes;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i]) continue;
+    const ModelChannel& t = *entries[i];
     const std::vector<size_t> dims = packedDims(t.method, g);
     if (t.terms.dims != dims || t.terms.terms() > kMaxModelTerms)
       throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
@@ -73,7 +98,7 @@ std::vector<std::byte> encodeModel(const Model& model) {
   ByteWriter w;
   w.putArray(std::span<const char>(kMagic, 8));
   w.put(kModelVersion);
-  w.put(uint32_t(0)); // flags
+  w.put(uint32_t(model.alpha.empty() ? 0 : kFlagAlpha));
   w.put(uint32_t(model.polygonCount()));
   w.put(uint32_t(model.mesh.vertexCount()));
   w.put(model.channels);
@@ -81,11 +106,22 @@ std::vector<std::byte> encodeModel(const Model& model) {
   for (float s : model.stepDegrees) w.put(s);
   w.put(payloadOffset);
   w.put(payloadBytes);
+  w.put(model.viewElevationStartDeg);
+  w.put(model.lightElevationStartDeg);
+  w.put(presenceOffset);
+  w.put(uint32_t(words));
   w.padTo(kHeaderBytes);
   w.putArray(std::span<const float>(model.mesh.positions));
   w.putArray(std::span<const uint32_t>(model.mesh.indices));
-  for (size_t i = 0; i < model.tensors.size(); ++i) {
-    const ModelChannel& t = model.tensors[i];
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i]) { // an opaque polygon's alpha entry: no arrays
+      w.put(uint32_t(Method::Svd));
+      w.put(uint32_t(0));
+      w.put(kEntryOpaque);
+      for (int k = 0; k < 13; ++k) w.put(uint32_t(0));
+      continue;
+    }
+    const ModelChannel& t = *entries[i];
     w.put(uint32_t(t.method));
     w.put(uint32_t(t.terms.terms()));
     w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc));
@@ -101,8 +137,19 @@ std::vector<std::byte> encodeModel(const Model& model) {
   w.padTo(kAlign);
   std::vector<std::byte>& bytes = w.bytes();
   bytes.resize(payloadOffset + payloadBytes + 4, std::byte{0});
-  for (size_t i = 0; i < model.tensors.size(); ++i) {
-    const ModelChannel& t = model.tensors[i];
+  std::byte* presence = bytes.data() + payloadOffset + presenceOffset;
+  if (model.presence.empty()) { // every texture present: all T bits set, none beyond
+    std::vector<uint32_t> all = presenceBits(std::vector<uint8_t>(g.textures(), 1));
+    for (size_t p = 0; p < model.polygonCount(); ++p) std::memcpy(presence + p * words * 4, all.data(), words * 4);
+  } else {
+    for (size_t p = 0; p < model.polygonCount(); ++p)
+      if (const uint32_t last = model.presence[(p + 1) * words - 1]; g.textures() % 32 && last >> (g.textures() % 32))
+        throw Failure(inputError({}, "presence", "bits set beyond the last texture"));
+    std::memcpy(presence, model.presence.data(), presenceBytes);
+  }
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i]) continue;
+    const ModelChannel& t = *entries[i];
     std::byte* f = bytes.data() + payloadOffset + layouts[i].factors;
     for (const std::vector<int16_t>& q : t.terms.q) {
       std::memcpy(f, q.data(), q.size() * 2);
@@ -131,7 +178,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   if (std::memcmp(bytes.data(), kMagic, 8) != 0) return bad(file, "magic", "not a btfx compressed model");
   ByteReader r(bytes);
   r.skip(8);
-  uint32_t version = 0, flags = 0, polygons = 0, vertices = 0, channels = 0, dims[5] = {};
+  uint32_t version = 0, flags = 0, polygons = 0, vertices = 0, channels = 0, dims[5] = {}, words = 0;
   r.get(version);
   if (version != kModelVersion)
     return bad(file, "version",
@@ -143,10 +190,14 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   for (uint32_t& d : dims) r.get(d);
   Model model;
   for (float& s : model.stepDegrees) r.get(s);
-  uint64_t payloadOffset = 0, payloadBytes = 0;
+  uint64_t payloadOffset = 0, payloadBytes = 0, presenceOffset = 0;
   r.get(payloadOffset);
   r.get(payloadBytes);
-  if (flags != 0) return bad(file, "flags", "unknown flags set");
+  r.get(model.viewElevationStartDeg);
+  r.get(model.lightElevationStartDeg);
+  r.get(presenceOffset);
+  r.get(words);
+  if (flags & ~kFlagAlpha) return bad(file, "flags", "unknown flags set");
   if (polygons == 0 || polygons > kMaxPolygons) return bad(file, "polygon count", "out of range");
   if (vertices > kMaxVertices) return bad(file, "vertex count", "out of range");
   if (channels == 0 || channels > kMaxChannels) return bad(file, "channels", "out of range");
@@ -156,10 +207,18 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   model.grid = {dims[0], dims[1], dims[2], dims[3], dims[4]};
   if (model.grid.textures() > kMaxTextures) return bad(file, "textures", "too many per polygon");
   model.channels = channels;
+  for (float s : model.stepDegrees)
+    if (!std::isfinite(s) || s <= 0) return bad(file, "sampling interval", "not positive");
+  if (!elevationStartValid(model.viewElevationStartDeg))
+    return bad(file, "view elevation start", "not in [-90, 90] degrees");
+  if (!elevationStartValid(model.lightElevationStartDeg))
+    return bad(file, "light elevation start", "not in [-90, 90] degrees");
+  if (words != model.presenceWords()) return bad(file, "presence words", "do not match the texture count");
   // Section sizes, all bounded above, so none of these sums overflows.
   const uint64_t meshBytes = uint64_t(vertices) * 12 + uint64_t(polygons) * 12;
   const uint64_t tensors = uint64_t(polygons) * channels;
-  const uint64_t tableEnd = kHeaderBytes + meshBytes + tensors * kEntryBytes;
+  const uint64_t entries = tensors + ((flags & kFlagAlpha) ? polygons : 0);
+  const uint64_t tableEnd = kHeaderBytes + meshBytes + entries * kEntryBytes;
   if (tableEnd > bytes.size()) return bad(file, "table", "truncated");
   if (payloadOffset != alignUp(tableEnd, kAlign) || payloadBytes > bytes.size() ||
       payloadOffset > bytes.size() - payloadBytes || payloadOffset + payloadBytes + 4 != bytes.size())
@@ -173,12 +232,25 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   r.getArray(model.mesh.indices, size_t(polygons) * 3);
   if (const std::string problem = meshProblem(model.mesh); !problem.empty()) return bad(file, "mesh", problem);
   const std::span<const std::byte> payload = bytes.subspan(payloadOffset, payloadBytes);
+  auto fits = [&](uint64_t off, uint64_t size) { return off <= payload.size() && size <= payload.size() - off; };
+
+  const uint64_t presenceBytes = uint64_t(polygons) * words * 4;
+  if (presenceOffset % 4 || !fits(presenceOffset, presenceBytes)) return bad(file, "presence", "array outside the payload");
+  ByteReader pr(payload.subspan(presenceOffset, presenceBytes));
+  pr.getArray(model.presence, size_t(polygons) * words);
+  if (const size_t tail = model.grid.textures() % 32; tail)
+    for (uint64_t p = 0; p < polygons; ++p)
+      if (model.presence[(p + 1) * words - 1] >> tail)
+        return bad(file, "presence", "bits set beyond the last texture (polygon " + std::to_string(p) + ")");
+
   model.tensors.resize(tensors);
-  for (uint64_t i = 0; i < tensors; ++i) {
-    const std::string field = "tensor " + std::to_string(i);
+  if (flags & kFlagAlpha) model.alpha.resize(polygons);
+  for (uint64_t i = 0; i < entries; ++i) {
+    const bool isAlpha = i >= tensors;
+    const std::string field = isAlpha ? "alpha entry " + std::to_string(i - tensors) : "tensor " + std::to_string(i);
     uint32_t method = 0, terms = 0, entryFlags = 0, iterations = 0;
     uint64_t factors = 0, scales = 0, dc = 0;
-    ModelChannel& t = model.tensors[i];
+    ModelChannel t;
     r.get(method);
     r.get(terms);
     r.get(entryFlags);
@@ -190,6 +262,10 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     r.get(t.seconds);
     r.get(t.residualSquared);
     r.get(t.targetSquared);
+    if (isAlpha && entryFlags == kEntryOpaque) {
+      if (terms != 0) return bad(file, field, "an opaque polygon's entry has terms");
+      continue; // alpha[p] stays nullopt
+    }
     if (method > uint32_t(Method::Tpe4)) return bad(file, field, "unknown method " + std::to_string(method));
     if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
     if (entryFlags & ~kEntryHasDc) return bad(file, field, "unknown flags");
@@ -197,8 +273,8 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     t.powerIterations = iterations;
     const std::vector<size_t> mdims = packedDims(t.method, model.grid);
     const uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms), db = model.grid.textures() * 2;
-    auto fits = [&](uint64_t off, uint64_t size) { return off % 2 == 0 && off <= payload.size() && size <= payload.size() - off; };
-    if (!fits(factors, fb) || !fits(scales, sb) || scales % 4 || ((entryFlags & kEntryHasDc) && !fits(dc, db)))
+    if (!fits(factors, fb) || factors % 2 || !fits(scales, sb) || scales % 4 ||
+        ((entryFlags & kEntryHasDc) && (!fits(dc, db) || dc % 2)))
       return bad(file, field, "array outside the payload");
     ByteReader f(payload.subspan(factors, fb)), s(payload.subspan(scales, sb));
     t.terms.dims = mdims;
@@ -217,6 +293,8 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       d.getArray(t.dc.q, model.grid.textures());
       if (!std::isfinite(t.dc.scale)) return bad(file, field, "DC scale not finite");
     }
+    if (isAlpha) model.alpha[i - tensors] = std::move(t);
+    else model.tensors[i] = std::move(t);
   }
   return model;
 }

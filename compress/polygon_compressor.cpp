@@ -1,6 +1,7 @@
 #include "compress/polygon_compressor.h"
 
 #include <chrono>
+#include <iterator>
 #include <mutex>
 
 #include "compress/parallel.h"
@@ -14,24 +15,78 @@ ChannelOptions paperChannelOptions(Method method) {
   return o;
 }
 
+namespace {
+
+ModelChannel compressOne(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
+                         const std::string& label, std::span<const uint8_t> present) {
+  const auto start = std::chrono::steady_clock::now();
+  ChannelResult r = compressChannel(grid, values, options, label.c_str(), present);
+  ModelChannel m;
+  m.method = r.method;
+  m.dc = std::move(r.dc);
+  m.terms = std::move(r.terms);
+  m.powerIterations = uint32_t(r.stats.powerIterations);
+  m.residualSquared = r.stats.residualSquared;
+  m.targetSquared = r.stats.targetSquared;
+  m.seconds = std::chrono::duration<float>(std::chrono::steady_clock::now() - start).count();
+  return m;
+}
+
+// Keeps whichever of the two meets the rule in fewer stored bytes; the time is both's.
+void keepBetter(ModelChannel& best, ModelChannel&& got) {
+  const bool met = got.residualSquared <= got.targetSquared;
+  const bool bestMet = best.residualSquared <= best.targetSquared;
+  const float seconds = best.seconds + got.seconds;
+  if ((met && !bestMet) || (met == bestMet && storedBytes(got) < storedBytes(best))) best = std::move(got);
+  best.seconds = seconds; // the choice costs all of them
+}
+
+ChannelOptions withMethod(const ChannelOptions& options, Method m) {
+  ChannelOptions o = options;
+  o.method = m;
+  o.separateDc = m != Method::Svd;
+  return o;
+}
+
+constexpr Method kAllMethods[] = {Method::Svd, Method::Tpe3, Method::Tpe4};
+
+} // namespace
+
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
                                           const std::string& where) {
   std::vector<ModelChannel> out;
-  for (size_t c = 0; c < p.channels; ++c) {
-    const auto start = std::chrono::steady_clock::now();
-    const std::string label = where + " channel " + std::to_string(c);
-    ChannelResult r = compressChannel(p.grid, p.channel(c), options, label.c_str());
-    ModelChannel m;
-    m.method = r.method;
-    m.dc = std::move(r.dc);
-    m.terms = std::move(r.terms);
-    m.powerIterations = uint32_t(r.stats.powerIterations);
-    m.residualSquared = r.stats.residualSquared;
-    m.targetSquared = r.stats.targetSquared;
-    m.seconds = std::chrono::duration<float>(std::chrono::steady_clock::now() - start).count();
-    out.push_back(std::move(m));
-  }
+  for (size_t c = 0; c < p.channels; ++c)
+    out.push_back(compressOne(p.grid, p.channel(c), options, where + " channel " + std::to_string(c), p.present));
   return out;
+}
+
+std::vector<float> alphaSamples(const PolygonTextures& p) {
+  if (p.alpha.empty()) return {};
+  const size_t texels = p.grid.texels;
+  bool translucent = false;
+  for (size_t t = 0; t < p.grid.textures() && !translucent; ++t)
+    if (p.present[t])
+      for (size_t i = 0; i < texels && !translucent; ++i) translucent = p.alpha[t * texels + i] < kOpaqueAlpha;
+  if (!translucent) return {};
+  std::vector<float> a = p.alpha;
+  for (size_t t = 0; t < p.grid.textures(); ++t)
+    if (!p.present[t]) std::fill_n(a.begin() + std::ptrdiff_t(t * texels), texels, 0.0f); // as colour samples
+  return a;
+}
+
+std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const ChannelOptions& options, bool best,
+                                          const std::string& where) {
+  const std::vector<float> a = alphaSamples(p);
+  if (a.empty()) return std::nullopt;
+  ChannelOptions o = options;
+  // Alpha is in [0, 1]: the per-texture RSS target is read in 8-bit units, as for u8 colour samples.
+  if (o.rule.rssPerTexture) *o.rule.rssPerTexture /= 255.0;
+  const std::string label = where + " alpha";
+  if (!best) return compressOne(p.grid, a, o, label, p.present);
+  ModelChannel chosen = compressOne(p.grid, a, withMethod(o, kAllMethods[0]), label, p.present);
+  for (size_t k = 1; k < std::size(kAllMethods); ++k)
+    keepBetter(chosen, compressOne(p.grid, a, withMethod(o, kAllMethods[k]), label, p.present));
+  return chosen;
 }
 
 size_t storedBytes(const ModelChannel& c) {
@@ -42,23 +97,10 @@ size_t storedBytes(const ModelChannel& c) {
 
 std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,
                                               const std::string& where) {
-  std::vector<ModelChannel> best;
-  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
-    ChannelOptions o = options;
-    o.method = m;
-    o.separateDc = m != Method::Svd;
-    std::vector<ModelChannel> got = compressPolygon(p, o, where);
-    if (best.empty()) {
-      best = std::move(got);
-      continue;
-    }
-    for (size_t c = 0; c < got.size(); ++c) {
-      const bool met = got[c].residualSquared <= got[c].targetSquared;
-      const bool bestMet = best[c].residualSquared <= best[c].targetSquared;
-      const float seconds = best[c].seconds + got[c].seconds;
-      if ((met && !bestMet) || (met == bestMet && storedBytes(got[c]) < storedBytes(best[c]))) best[c] = std::move(got[c]);
-      best[c].seconds = seconds; // the choice costs all three
-    }
+  std::vector<ModelChannel> best = compressPolygon(p, withMethod(options, kAllMethods[0]), where);
+  for (size_t k = 1; k < std::size(kAllMethods); ++k) {
+    std::vector<ModelChannel> got = compressPolygon(p, withMethod(options, kAllMethods[k]), where);
+    for (size_t c = 0; c < got.size(); ++c) keepBetter(best[c], std::move(got[c]));
   }
   return best;
 }
@@ -69,8 +111,13 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
   model.grid = info.grid;
   model.channels = info.channels;
   std::copy(std::begin(info.stepDegrees), std::end(info.stepDegrees), model.stepDegrees);
+  model.viewElevationStartDeg = info.viewElevationStartDeg;
+  model.lightElevationStartDeg = info.lightElevationStartDeg;
   model.mesh = info.mesh;
   model.tensors.resize(info.polygonCount() * info.channels);
+  const size_t words = model.presenceWords();
+  model.presence.resize(info.polygonCount() * words);
+  if (info.hasAlpha) model.alpha.resize(info.polygonCount());
   std::mutex readMutex; // one file stream; reading is a small share of the work
   parallelFor(info.polygonCount(), options.threads, [&](size_t i) {
     PolygonTextures p = [&] {
@@ -81,6 +128,9 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
     std::vector<ModelChannel> channels =
         options.best ? compressPolygonBest(p, options.channel, where) : compressPolygon(p, options.channel, where);
     for (size_t c = 0; c < channels.size(); ++c) model.tensors[i * info.channels + c] = std::move(channels[c]);
+    const std::vector<uint32_t> bits = presenceBits(p.present);
+    std::copy(bits.begin(), bits.end(), model.presence.begin() + std::ptrdiff_t(i * words));
+    if (info.hasAlpha) model.alpha[i] = compressAlpha(p, options.channel, options.best, where);
     if (onPolygon) onPolygon();
   });
   return model;

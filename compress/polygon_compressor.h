@@ -3,6 +3,7 @@
 // assume) and of a whole raw database into a Model, polygons in parallel.
 #include <cstddef>
 #include <functional>
+#include <optional>
 
 #include "compress/btf_database.h"
 #include "compress/channel_compressor.h"
@@ -19,6 +20,19 @@ struct CompressOptions {
 // The model channels of one polygon, channel by channel, with timing.
 // Throws Failure(Input) for non-finite samples.
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
+                                          const std::string& where);
+
+// Alpha at or above this is opaque: the 8-bit database's 255 (alpha is stored as u8).
+constexpr float kOpaqueAlpha = 254.5f / 255.0f;
+
+// The alpha samples a polygon's alpha channel compresses, texture-major: empty when the polygon has no
+// alpha or is opaque in every present texture; missing textures' alpha is 0, as their colour samples.
+std::vector<float> alphaSamples(const PolygonTextures& p);
+
+// Paper 5.2: the polygon's alpha as one more channel, with the options' method (with `best`, the
+// per-tensor choice), the per-texture RSS target read in 8-bit units (rssPerTexture / 255, as alpha is
+// in [0, 1]). nullopt for an opaque polygon.
+std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const ChannelOptions& options, bool best,
                                           const std::string& where);
 
 // Beyond the paper (issue 5 item 6d): each channel tensor compressed by svd, tpe3 and tpe4, keeping

@@ -20,6 +20,11 @@ Matrix modeGram(const Tensor& t, size_t m) {
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
   for (size_t k = m + 1; k < t.order(); ++k) after *= t.dims[k];
   Matrix g = Matrix::Zero(Eigen::Index(n), Eigen::Index(n));
+  if (after == 1) { // the last mode: the unfolding is one (before x n) row-major matrix X, G = X^T X
+    Eigen::Map<const RowMatrix> x(t.data.data(), Eigen::Index(before), Eigen::Index(n));
+    g.selfadjointView<Eigen::Lower>().rankUpdate(x.transpose());
+    return g.selfadjointView<Eigen::Lower>();
+  }
   for (size_t p = 0; p < before; ++p) {
     Eigen::Map<const RowMatrix> slice(t.data.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
     g.selfadjointView<Eigen::Lower>().rankUpdate(slice);

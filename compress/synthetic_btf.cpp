@@ -36,11 +36,36 @@ Vec3 direction(double azimuthDeg, double elevationDeg) {
 }
 
 constexpr double kStepDeg = 30.0;      // the paper's sampling interval
-constexpr double kViewElev0 = 15.0;    // view elevations 15, 45, 75
-constexpr double kLightElev0 = 10.0;   // light elevations 10, 40, ..., 160 (over the zenith)
+constexpr double kViewElev0 = kSyntheticViewElevationStartDeg;   // view elevations 15, 45, 75
+constexpr double kLightElev0 = kSyntheticLightElevationStartDeg; // light elevations 10, 40, ..., 160 (over the zenith)
 constexpr double kAmbient = 0.08;      // light reaching shadowed texels
 constexpr double kDiffuseScale = 190;  // 8-bit levels for a white texel lit head-on
 constexpr double kSpecularScale = 255; // 8-bit levels of a full highlight
+
+// A silhouette polygon's alpha: an edge at a view-dependent offset, 1.5 texels soft, alpha 8-bit rounded.
+void addAlpha(const SyntheticBtfOptions& o, uint64_t index, size_t side, PolygonTextures& p) {
+  const Grid& g = p.grid;
+  p.alpha.assign(g.textures() * g.texels, 1.0f);
+  Rng rng{o.seed * 0x9E3779B97F4A7C15ULL + index * 0x2545F4914F6CDD1DULL + 7};
+  if (rng.uniform() >= o.alphaFraction) return;
+  const double edgeAngle = rng.range(0, 2 * std::numbers::pi), edgeAz = rng.range(0, 360);
+  for (size_t view = 0; view < g.views(); ++view) {
+    const double az = double(view / g.viewPhi) * kStepDeg - edgeAz;
+    const double offset = 0.45 + 0.25 * std::cos(az * std::numbers::pi / 180);
+    std::vector<float> a(g.texels);
+    for (size_t i = 0, row = 0, col = 0; i < g.texels; ++i) {
+      const double s = (double(col) + 0.5) / double(side), t = (double(row) + 0.5) / double(side);
+      const double d = (s * std::cos(edgeAngle) + t * std::sin(edgeAngle) - offset) * double(side) / 1.5;
+      a[i] = float(std::round(std::clamp(0.5 + d, 0.0, 1.0) * 255) / 255);
+      if (++col > row) {
+        col = 0;
+        ++row;
+      }
+    }
+    for (size_t light = 0; light < g.lights(); ++light)
+      std::copy(a.begin(), a.end(), p.alpha.begin() + std::ptrdiff_t((view * g.lights() + light) * g.texels));
+  }
+}
 
 } // namespace
 
@@ -138,6 +163,7 @@ PolygonTextures syntheticPolygon(const SyntheticBtfOptions& o, uint64_t index) {
           }
         }
     }
+  if (o.alphaFraction > 0) addAlpha(o, index, side, p);
   return p;
 }
 

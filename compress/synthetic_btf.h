@@ -21,7 +21,14 @@ struct SyntheticBtfOptions {
   double misregistration = 0.0;  // per-view texture shift, in texels (paper: polygon localisation error)
   bool occludedDiagonal = true;
   bool quantize8 = true; // round to 0..255 like an 8-bit camera
+  // Share of polygons on the silhouette with per-texel alpha (paper 5.2): a soft edge across the
+  // triangle that moves with the view; the others get alpha 1. 0 = no alpha at all (alpha stays empty).
+  double alphaFraction = 0;
 };
+
+// The synthetic lattice's first elevations (views 15, 45, 75; lights 10, 40, ... at 30 degree steps).
+constexpr double kSyntheticViewElevationStartDeg = 15;
+constexpr double kSyntheticLightElevationStartDeg = 10;
 
 // The textures of polygon `index`; the same (options, index) always gives the same data.
 PolygonTextures syntheticPolygon(const SyntheticBtfOptions& options, uint64_t index);

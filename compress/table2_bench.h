@@ -16,6 +16,13 @@ struct BenchOptions {
   size_t plainPolygons = 10; // unprojected TPE runs (slow) on the first this many, to compare
   size_t threads = 0;        // polygons in parallel; 0 = all cores
   SyntheticBtfOptions data;
+  // Row names to run (formatTable2 lists them); empty = all. The best-of and @N rows need svd, tpe3, tpe4.
+  std::vector<std::string> methods;
+  // Runs of each row; terms/s/core is the median run's (a shared machine is noisy), with min and max.
+  size_t repeats = 1;
+  // A raw database to benchmark instead of the synthetic BTF (its first `polygons` polygons; the
+  // database's grid and channels replace data's).
+  std::string database;
 };
 
 struct BenchRow {
@@ -33,6 +40,10 @@ struct BenchRow {
   double residualToTarget = 0;   // mean ||R||^2 / target after quantisation (<= 1 when met)
   double approximationRate = 0;  // mean ||R|| / ||A|| (the paper's "about 0.01")
   double wallSeconds = 0;        // whole row, all threads
+  double rateMin = 0, rateMax = 0; // terms/s/core over the repeats (median in termsPerSecondPerCore)
+  double phaseMs[5] = {};          // CPU ms per tensor in each compressPacked phase (kPhaseNames)
+  double presentRmse = 0;          // RMSE over the captured textures' samples (both missing treatments)
+  std::string note;                // a row's own detail (e.g. lum/chroma terms per channel)
 };
 
 // Runs every method over the same polygons. `progress(done, total)` may be empty.

@@ -1,8 +1,10 @@
 // btfx bench compress: the paper's Table 2 on a synthetic BTF (compress/table2_bench.h), printed and as
 // CSV; --write-db also writes the synthetic polygons as a raw database for `btfx compress`.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "compress/base/atomic_file.h"
 #include "compress/base/progress.h"
@@ -33,6 +35,10 @@ Command addBenchCommand(CLI::App& root) {
     size_t polygons = 100, plainPolygons = 10, threads = 0;
     std::string csv, database;
     uint64_t seed = 2002;
+    double alphaFraction = 0;
+    std::vector<std::string> methods;
+    size_t repeats = 1;
+    std::string sourceDb;
   };
   auto o = std::make_shared<Options>();
   CLI::App* bench = root.add_subcommand("bench", "Benchmarks (timings, not tests)");
@@ -43,17 +49,38 @@ Command addBenchCommand(CLI::App& root) {
   app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
   app->add_option("--seed", o->seed, "synthetic data seed");
   app->add_option("--csv", o->csv, "also write the table as CSV here");
+  app->add_option("--methods", o->methods, "rows to run (default all): svd svd+dc tpe3 tpe3-plain tpe4 tpe4-plain "
+                                         "tpe3-f32 tpe4-f32 tpe3+refine tpe4+refine tpe3+colour tpe3+lumchroma tpe3+weighted tpe4+weighted")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"svd", "svd+dc", "tpe3", "tpe3-plain", "tpe4", "tpe4-plain", "tpe3-f32", "tpe4-f32",
+                             "tpe3+refine", "tpe4+refine", "tpe3+colour", "tpe3+lumchroma", "tpe3+weighted", "tpe4+weighted"}));
+  app->add_option("--repeats", o->repeats, "runs per row; terms/s/core is the median run's")->check(CLI::Range(1, 100));
+  app->add_option("--db", o->sourceDb, "benchmark a raw BTF database (e.g. from btfx acquire) instead of synthetic data");
   app->add_option("--write-db", o->database, "write the synthetic polygons as a raw database and stop");
+  app->add_option("--alpha", o->alphaFraction, "with --write-db: share of polygons with a soft alpha edge (paper 5.2)")
+      ->check(CLI::Range(0.0, 1.0));
   return {app, [o] {
             compress::BenchOptions options;
             options.polygons = o->polygons;
             options.plainPolygons = o->plainPolygons;
             options.threads = o->threads;
             options.data.seed = o->seed;
+            options.methods = o->methods;
+            options.repeats = o->repeats;
+            if (!o->sourceDb.empty()) {
+              // Opened here first so that a bad database is an input error before any work.
+              const compress::DatabaseReader db = compress::DatabaseReader::open(o->sourceDb).take();
+              options.database = o->sourceDb;
+              options.polygons = std::min(options.polygons, db.info().polygonCount());
+            }
             if (!o->database.empty()) {
+              options.data.alphaFraction = o->alphaFraction;
               compress::DatabaseInfo info;
               info.grid = options.data.grid;
               info.channels = uint32_t(options.data.channels);
+              info.hasAlpha = o->alphaFraction > 0;
+              info.viewElevationStartDeg = float(compress::kSyntheticViewElevationStartDeg);
+              info.lightElevationStartDeg = float(compress::kSyntheticLightElevationStartDeg);
               info.mesh = stripMesh(o->polygons);
               compress::DatabaseWriter writer(o->database, info);
               for (size_t i = 0; i < o->polygons; ++i) writer.write(compress::syntheticPolygon(options.data, i));

@@ -14,7 +14,7 @@ namespace btfx::cli {
 
 Command addCompressCommand(CLI::App& root) {
   struct Options {
-    std::string database, output, method = "tpe3";
+    std::string database, output, method = "tpe3", missing = "dc";
     double rssPerTexture = 0, eps = 0;
     size_t maxTerms = 256, threads = 0;
     bool refine = false;
@@ -31,6 +31,9 @@ Command addCompressCommand(CLI::App& root) {
   rss->excludes(eps);
   app->add_option("--max-terms", o->maxTerms, "most terms per channel tensor")->check(CLI::Range(1, 4096));
   app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
+  app->add_option("--missing", o->missing,
+                  "missing textures: dc (the paper: zeros that count) | weighted (missing entries, EM-filled)")
+      ->check(CLI::IsMember({"dc", "weighted"}));
   app->add_flag("--refine", o->refine, "refine the terms jointly by ALS and keep the fewest that meet the rule");
   return {app, [o, rss, eps] {
             compress::CompressOptions options;
@@ -39,6 +42,7 @@ Command addCompressCommand(CLI::App& root) {
             options.channel = compress::paperChannelOptions(method);
             options.best = o->method == "best";
             options.channel.refine = o->refine;
+            options.channel.missing = o->missing == "weighted" ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
             options.channel.rule.maxTerms = o->maxTerms;
             if (rss->count()) options.channel.rule.rssPerTexture = o->rssPerTexture;
             if (eps->count()) {
@@ -58,9 +62,20 @@ Command addCompressCommand(CLI::App& root) {
               terms += t.terms.terms();
               unmet += t.residualSquared > t.targetSquared ? 1 : 0;
             }
-            std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s\n", o->output.c_str(),
+            size_t alphaTensors = 0, alphaTerms = 0;
+            for (size_t p = 0; p < model.polygonCount(); ++p)
+              if (const compress::ModelChannel* a = model.alphaChannel(p)) {
+                ++alphaTensors;
+                alphaTerms += a->terms.terms();
+                unmet += a->residualSquared > a->targetSquared ? 1 : 0;
+              }
+            const std::string alpha =
+                alphaTensors ? ", alpha on " + std::to_string(alphaTensors) + " polygons (" +
+                                   std::to_string(double(alphaTerms) / double(alphaTensors)).substr(0, 5) + " terms)"
+                             : "";
+            std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s%s\n", o->output.c_str(),
                         model.polygonCount(), model.channels, o->method.c_str(),
-                        double(terms) / double(model.tensors.size()),
+                        double(terms) / double(model.tensors.size()), alpha.c_str(),
                         unmet ? (", " + std::to_string(unmet) + " tensors stopped by --max-terms").c_str() : "");
           }};
 }

@@ -135,3 +135,41 @@ set_tests_properties(cli.render_factored_matches PROPERTIES FIXTURES_REQUIRED st
 btfx_cli_test(bench_render RC 0 STDOUT "factored moving" LABELS gpu
               ARGS bench render ${scratch}/strip.btfm --size 64 48 --frames 2 --warmup 0 --terms 2 --validate)
 set_tests_properties(cli.bench_render PROPERTIES FIXTURES_REQUIRED strip_model)
+
+# btfx compress and btfx inspect (issue 5 item 9): a small synthetic database with alpha on some
+# polygons, compressed and inspected; missing, truncated and bad input exit 2 naming the file, and a
+# failed compression leaves no model behind.
+btfx_cli_test(compress_help RC 0 STDOUT "--rss-per-texture" ARGS compress --help)
+btfx_cli_test(inspect_help RC 0 STDOUT "Usage:" ARGS inspect --help)
+btfx_cli_test(compress_make_db RC 0 STDOUT "3 synthetic polygons"
+              ARGS bench compress --polygons 3 --alpha 0.7 --seed 5 --write-db ${scratch}/cz.btfdb)
+btfx_cli_test(compress_tpe3 RC 0 STDOUT "cz\\.btfm: 3 polygons x 3 channels, tpe3, [0-9.]+ terms per tensor, alpha on [1-3] polygons"
+              ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz.btfm --method tpe3 --threads 2)
+btfx_cli_test(inspect_tpe3 RC 0
+              STDOUT "version 2, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*tpe3 +9 .*alpha:tpe3 "
+              ARGS inspect ${scratch}/cz.btfm)
+btfx_cli_test(compress_best RC 0 STDOUT "3 polygons x 3 channels, best"
+              ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-best.btfm --method best --max-terms 64)
+add_test(NAME cli.compress_make_truncated
+         COMMAND sh -c "head -c 5000 '${scratch}/cz.btfdb' > '${scratch}/cz-cut.btfdb' && head -c 3000 '${scratch}/cz.btfm' > '${scratch}/cz-cut.btfm' && rm -f '${scratch}/cz-cut-out.btfm'")
+set_tests_properties(cli.compress_make_truncated PROPERTIES LABELS cpu)
+btfx_cli_test(compress_truncated_db RC 2 STDERR "cz-cut\\.btfdb: size: truncated"
+              ARGS compress ${scratch}/cz-cut.btfdb -o ${scratch}/cz-cut-out.btfm)
+add_test(NAME cli.compress_failure_leaves_no_model COMMAND sh -c "test ! -e '${scratch}/cz-cut-out.btfm'")
+set_tests_properties(cli.compress_failure_leaves_no_model PROPERTIES LABELS cpu)
+btfx_cli_test(inspect_truncated_model RC 2 STDERR "cz-cut\\.btfm: [a-z]+: .*(truncated|size does not match)"
+              ARGS inspect ${scratch}/cz-cut.btfm)
+btfx_cli_test(compress_missing_db RC 2 STDERR "no-such\\.btfdb: cannot open"
+              ARGS compress ${scratch}/no-such.btfdb -o ${scratch}/x.btfm)
+btfx_cli_test(inspect_missing_model RC 2 STDERR "no-such\\.btfm: cannot open" ARGS inspect ${scratch}/no-such.btfm)
+btfx_cli_test(inspect_not_a_model RC 2 STDERR "cz\\.btfdb: magic: not a btfx compressed model" ARGS inspect ${scratch}/cz.btfdb)
+btfx_cli_test(compress_bad_method RC 2 STDERR "--method" ARGS compress ${scratch}/cz.btfdb -o ${scratch}/x.btfm --method nope)
+btfx_cli_test(compress_bad_max_terms RC 2 STDERR "--max-terms" ARGS compress ${scratch}/cz.btfdb -o ${scratch}/x.btfm --max-terms 0)
+btfx_cli_test(bench_missing_db RC 2 STDERR "no-such\\.btfdb: cannot open" ARGS bench compress --db ${scratch}/no-such.btfdb)
+set_tests_properties(cli.compress_make_db PROPERTIES FIXTURES_SETUP cz_db)
+set_tests_properties(cli.compress_tpe3 cli.compress_best PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_model)
+set_tests_properties(cli.inspect_tpe3 cli.inspect_not_a_model PROPERTIES FIXTURES_REQUIRED "cz_db;cz_model")
+set_tests_properties(cli.compress_make_truncated PROPERTIES FIXTURES_REQUIRED "cz_db;cz_model" FIXTURES_SETUP cz_cut)
+set_tests_properties(cli.compress_truncated_db cli.inspect_truncated_model PROPERTIES FIXTURES_REQUIRED cz_cut)
+set_tests_properties(cli.compress_truncated_db PROPERTIES FIXTURES_SETUP cz_cut_out)
+set_tests_properties(cli.compress_failure_leaves_no_model PROPERTIES FIXTURES_REQUIRED cz_cut_out)

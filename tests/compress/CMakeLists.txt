@@ -9,4 +9,5 @@ btfx_add_test_suite(btfx_compress_tests LABELS cpu SOURCES
   model_format_tests.cpp
   polygon_compressor_tests.cpp
   refine_tests.cpp
+  missing_tests.cpp
   LIBS btfx_compress)

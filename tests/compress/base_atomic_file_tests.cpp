@@ -18,8 +18,10 @@ fs::path freshDir(const char* name) {
   return dir;
 }
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  // Sized read: GCC 12 -O2 flags istreambuf_iterator with -Wnull-dereference.
+  std::string s(fs::file_size(p), '\0');
+  std::ifstream(p, std::ios::binary).read(s.data(), std::streamsize(s.size()));
+  return s;
 }
 size_t entries(const fs::path& dir) { return size_t(std::distance(fs::directory_iterator(dir), {})); }
 } // namespace

@@ -1,9 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <iterator>
 
 #include "compress/btf_database.h"
+#include "compress/crc32.h"
 #include "compress/synthetic_btf.h"
 #include "test_data.h"
 
@@ -39,8 +42,10 @@ fs::path writeDb(const fs::path& path, size_t polygons, SampleFormat format, boo
 }
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  // Sized read: GCC 12 -O2 flags istreambuf_iterator with -Wnull-dereference.
+  std::string s(fs::file_size(p), '\0');
+  std::ifstream(p, std::ios::binary).read(s.data(), std::streamsize(s.size()));
+  return s;
 }
 void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
@@ -91,7 +96,7 @@ TEST_CASE("corrupt, wrong-version and hostile raw databases give clear errors") 
   SUBCASE("wrong magic") { CHECK(openWith(0, 'X').error().field == "magic"); }
   SUBCASE("wrong version") {
     const auto r = openWith(8, 9);
-    CHECK(r.error().describe() == bad.string() + ": version: version 9 (this btfx reads 1)");
+    CHECK(r.error().describe() == bad.string() + ": version: version 9 (this btfx reads 2)");
   }
   SUBCASE("hostile texel count: no huge allocation, a size error") { CHECK(openWith(27, char(0x7f)).error().field == "texel count"); }
   SUBCASE("hostile polygon count") { CHECK_FALSE(openWith(47, char(0x01)).ok()); }
@@ -124,4 +129,32 @@ TEST_CASE("the writer refuses inconsistent polygons and leaves no file when aban
   }
   CHECK_FALSE(fs::exists(dir / "db.btfdb"));
   CHECK(std::distance(fs::directory_iterator(dir), {}) == 0);
+}
+
+TEST_CASE("the lattice's first elevations round-trip, and bad ones are refused by writer and reader") {
+  const fs::path dir = test::freshDir("btf_database_elevation");
+  DatabaseInfo info = smallInfo(1, SampleFormat::U8, false);
+  CHECK(info.viewElevationStartDeg == 0.0f); // the default rig's, so existing writers need no change
+  CHECK(info.lightElevationStartDeg == -60.0f);
+  info.lightElevationStartDeg = -30; // the small rig
+  {
+    DatabaseWriter w(dir / "db.btfdb", info);
+    w.write(polygon(0, false));
+    w.commit();
+  }
+  CHECK(DatabaseReader::open(dir / "db.btfdb").take().info().lightElevationStartDeg == -30.0f);
+  CHECK(DatabaseReader::open(dir / "db.btfdb").take().info().viewElevationStartDeg == 0.0f);
+
+  info.viewElevationStartDeg = 95;
+  CHECK_THROWS_AS(DatabaseWriter(dir / "bad.btfdb", info), Failure);
+  // A hostile header with a valid checksum: the reader names the field.
+  std::string b = slurp(dir / "db.btfdb");
+  const float hostile = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(b.data() + 72, &hostile, 4);
+  const size_t meshBytes = 12 * info.mesh.vertexCount() + 12 * info.mesh.triangleCount();
+  const auto* bytes = reinterpret_cast<const std::byte*>(b.data());
+  const uint32_t crc = crc32(std::span(bytes + 128, meshBytes), crc32(std::span(bytes, 124)));
+  std::memcpy(b.data() + 124, &crc, 4);
+  spit(dir / "hostile.btfdb", b);
+  CHECK(DatabaseReader::open(dir / "hostile.btfdb").error().field == "light elevation start");
 }

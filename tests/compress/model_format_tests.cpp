@@ -1,7 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 
+#include "compress/crc32.h"
 #include "compress/model_format.h"
 #include "compress/polygon_compressor.h"
 #include "test_data.h"
@@ -12,19 +14,41 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Two polygons, three channels, methods mixed per polygon (the format allows a per-polygon choice).
+// Two polygons, three channels, methods mixed per polygon (the format allows a per-polygon choice);
+// presence from the data; alpha on polygon 0 only (polygon 1 is opaque).
 Model smallModel() {
-  const SyntheticBtfOptions data = test::smallBtf();
+  SyntheticBtfOptions data = test::smallBtf();
   Model m;
   m.grid = data.grid;
   m.channels = 3;
   m.mesh = test::fanMesh(2);
+  m.lightElevationStartDeg = -30;
   for (size_t i = 0; i < 2; ++i) {
-    const PolygonTextures p = syntheticPolygon(data, i);
-    for (ModelChannel& c : compressPolygon(p, paperChannelOptions(i == 0 ? Method::Tpe3 : Method::Svd), "p"))
-      m.tensors.push_back(std::move(c));
+    data.alphaFraction = i == 0 ? 1.0 : 0.0;
+    PolygonTextures p = syntheticPolygon(data, i);
+    if (i == 1) p.alpha.assign(p.grid.textures() * p.grid.texels, 1.0f);
+    const ChannelOptions options = paperChannelOptions(i == 0 ? Method::Tpe3 : Method::Svd);
+    for (ModelChannel& c : compressPolygon(p, options, "p")) m.tensors.push_back(std::move(c));
+    const std::vector<uint32_t> bits = presenceBits(p.present);
+    m.presence.insert(m.presence.end(), bits.begin(), bits.end());
+    m.alpha.push_back(compressAlpha(p, options, false, "p"));
   }
   return m;
+}
+
+// Rewrites a u32 at `offset` and fixes the checksum, as a hostile writer would.
+std::vector<std::byte> withValidCrc(std::vector<std::byte> b, size_t offset, uint32_t value) {
+  std::memcpy(b.data() + offset, &value, 4);
+  const uint32_t crc = crc32(std::span<const std::byte>(b).first(b.size() - 4));
+  std::memcpy(b.data() + b.size() - 4, &crc, 4);
+  return b;
+}
+
+template <typename T>
+T at(const std::vector<std::byte>& b, size_t offset) {
+  T v;
+  std::memcpy(&v, b.data() + offset, sizeof(T));
+  return v;
 }
 
 } // namespace
@@ -62,7 +86,7 @@ TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
     std::memcpy(b.data() + offset, &value, 4);
     return decodeModel(b, "m.btfm");
   };
-  CHECK(with(8, 2).error().describe() == "m.btfm: version: version 2 (this btfx reads 1)");
+  CHECK(with(8, 1).error().describe() == "m.btfm: version: version 1 (this btfx reads 2)");
   CHECK(with(16, 0xFFFFFFFFu).error().field == "polygon count");
   CHECK(with(28, 0x7FFFFFFFu).error().field == "texel count");
   CHECK_FALSE(with(20, 1000000).ok()); // vertex count that the file cannot hold
@@ -80,4 +104,68 @@ TEST_CASE("factor arrays are 16-byte aligned in the payload") {
   uint64_t payloadOffset = 0;
   std::memcpy(&payloadOffset, bytes.data() + 64, 8);
   CHECK(payloadOffset % 16 == 0);
+}
+
+TEST_CASE("elevation starts, presence and alpha round-trip; alpha decodes within its rule") {
+  const Model m = smallModel();
+  REQUIRE(m.alphaChannel(0) != nullptr);
+  CHECK(m.alphaChannel(1) == nullptr);
+  const Model back = decodeModel(encodeModel(m)).take();
+  CHECK(back.viewElevationStartDeg == 0.0f);
+  CHECK(back.lightElevationStartDeg == -30.0f);
+  CHECK(back.presence == m.presence);
+  const PolygonTextures p0 = syntheticPolygon(test::smallBtf(), 0);
+  size_t missing = 0;
+  for (size_t t = 0; t < m.grid.textures(); ++t) {
+    CHECK(back.present(0, t) == bool(p0.present[t]));
+    missing += p0.present[t] ? 0 : 1;
+  }
+  CHECK(missing > 0); // the data has missing textures, so the mask is exercised
+  CHECK(back.presenceOf(1).size() == back.presenceWords());
+  REQUIRE(back.hasAlpha());
+  REQUIRE(back.alphaChannel(0) != nullptr);
+  CHECK(back.alphaChannel(1) == nullptr);
+  // The alpha channel decodes by the colour path, in [0, 1] units, within its (8-bit) rule.
+  SyntheticBtfOptions data = test::smallBtf();
+  data.alphaFraction = 1;
+  const std::vector<float> want = alphaSamples(syntheticPolygon(data, 0));
+  const ModelChannel& alpha0 = *back.alpha[0];
+  const std::vector<double> got = decodeModelChannel(back.grid, alpha0);
+  REQUIRE(got.size() == want.size());
+  double rss = 0;
+  for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - want[k]) * (got[k] - want[k]);
+  CHECK(rss <= alpha0.targetSquared * 1.0001);
+  CHECK(std::sqrt(alpha0.targetSquared) == doctest::Approx(15.0 / 255 * std::sqrt(double(m.grid.textures()))));
+  // A model without presence or alpha (older callers) writes every texture present and no alpha.
+  Model plain = m;
+  plain.presence.clear();
+  plain.alpha.clear();
+  const Model plainBack = decodeModel(encodeModel(plain)).take();
+  CHECK_FALSE(plainBack.hasAlpha());
+  for (size_t t = 0; t < m.grid.textures(); ++t) CHECK(plainBack.present(1, t));
+}
+
+TEST_CASE("hostile presence, alpha and elevation fields are refused even with a valid checksum") {
+  const Model m = smallModel();
+  const std::vector<std::byte> good = encodeModel(m);
+  const uint64_t payload = at<uint64_t>(good, 64), presence = at<uint64_t>(good, 88);
+  const uint32_t words = at<uint32_t>(good, 96);
+  CHECK(words == m.presenceWords());
+  CHECK(decodeModel(withValidCrc(good, 96, words + 1), "m").error().field == "presence words");
+  CHECK(decodeModel(withValidCrc(good, 80, 0x7FC00000u), "m").error().field == "view elevation start"); // NaN
+  CHECK(decodeModel(withValidCrc(good, 84, 0x42C80000u), "m").error().field == "light elevation start"); // 100
+  CHECK(decodeModel(withValidCrc(good, 12, 6), "m").error().field == "flags");
+  // A bit beyond the last texture (216 textures: bits 24..31 of word 6 are unused).
+  const size_t lastWord = payload + presence + 4 * (words - 1);
+  CHECK(decodeModel(withValidCrc(good, lastWord, at<uint32_t>(good, lastWord) | 0x80000000u), "m").error().field ==
+        "presence");
+  CHECK(decodeModel(withValidCrc(good, 88, 0x7FFFFFF0u), "m").error().field == "presence");
+  // Polygon 1's alpha entry (the last of the table) is opaque: giving it terms is refused.
+  const size_t meshBytes = 12 * m.mesh.vertexCount() + 12 * m.mesh.triangleCount();
+  const size_t alpha1 = 128 + meshBytes + 64 * (m.tensors.size() + 1);
+  CHECK(at<uint32_t>(good, alpha1 + 8) == 2u);
+  CHECK(decodeModel(withValidCrc(good, alpha1 + 4, 3), "m").error().field == "alpha entry 1");
+  // Polygon 0's alpha entry with an offset outside the payload.
+  const size_t alpha0 = alpha1 - 64;
+  CHECK(decodeModel(withValidCrc(good, alpha0 + 16, 0xFFFFFF00u), "m").error().field == "alpha entry 0");
 }
