@@ -16,6 +16,7 @@ add_library(btfx_compress STATIC
   packing.cpp
   channel_compressor.cpp
   missing.cpp
+  tucker.cpp
   synthetic_btf.cpp
   crc32.cpp
   mesh.cpp

@@ -91,7 +91,7 @@ ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOpt
 
   clock.mark(PhasePrepare);
   SubspaceProjection projection;
-  const bool project = options.project && options.method != Method::Svd;
+  const bool project = options.project && options.method != Method::Svd && options.method != Method::Tucker;
   if (project) {
     projection = projectLeadingSubspaces(ac, options.projectionBudget * target);
     stats.coreDims = projection.core.dims;
@@ -102,6 +102,20 @@ ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOpt
   }
 
   clock.mark(PhaseProject);
+  if (options.method == Method::Tucker) {
+    TuckerStats ts;
+    r.tucker = compressTucker(ac, target, ts);
+    r.terms.dims = ac.dims;
+    r.terms.q.resize(ac.order());
+    r.terms.scales.resize(ac.order());
+    stats.residualSquared = ts.residualSquared;
+    stats.truncationSquared = ts.truncationSquared;
+    stats.verifyRounds = ts.rounds;
+    stats.coreDims = r.tucker.ranks;
+    stats.metTarget = stats.residualSquared <= target;
+    clock.mark(PhaseExpand);
+    return r;
+  }
   Expansion core(project ? projection.core.dims : ac.dims);
   double tpeTarget = target;
   for (size_t round = 0; round < kMaxVerifyRounds; ++round) {
@@ -129,7 +143,8 @@ ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOpt
 
 std::vector<double> decodeChannel(const Grid& grid, const ChannelResult& r) {
   Tensor t(r.dims);
-  accumulate(dequantize(r.terms), r.terms.terms(), 1.0, t);
+  if (r.method == Method::Tucker) t = decodeTucker(r.tucker);
+  else accumulate(dequantize(r.terms), r.terms.terms(), 1.0, t);
   const size_t textures = grid.textures();
   std::vector<double> dc = r.dc.q.empty() ? std::vector<double>(textures, 0.0) : dequantizeDc(r.dc);
   std::vector<double> out(textures * grid.texels);

@@ -11,6 +11,7 @@
 #include "compress/power_method.h"
 #include "compress/quantize.h"
 #include "compress/stopping_rule.h"
+#include "compress/tucker.h"
 
 namespace btfx::compress {
 
@@ -60,7 +61,8 @@ struct ChannelResult {
   Method method = Method::Tpe3;
   std::vector<size_t> dims; // packed mode sizes
   QuantizedDc dc;           // empty q when DC is not separated
-  QuantizedExpansion terms;
+  QuantizedExpansion terms; // rank-1 terms (svd, tpe3, tpe4); for tucker empty with the packed dims
+  QuantizedTucker tucker;   // tucker only
   ChannelStats stats;
 };
 

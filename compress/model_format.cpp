@@ -41,6 +41,35 @@ uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms) {
 }
 uint64_t scaleBytes(const std::vector<size_t>& dims, uint64_t terms) { return (dims.size() + 1) * terms * 4; }
 
+// Tucker arrays: factors U0, U1, U2 then the core (int16); scales start with u32 ranks r0, r1, r2, 0.
+constexpr uint64_t kTuckerRankBytes = 16;
+uint64_t tuckerFactorBytes(const std::vector<size_t>& dims, const uint64_t r[3]) {
+  return 2 * (dims[0] * r[0] + dims[1] * r[1] + dims[2] * r[2] + r[0] * r[1] * r[2]);
+}
+uint64_t tuckerScaleBytes(const uint64_t r[3]) { return kTuckerRankBytes + 4 * (2 * r[0] + r[1] + r[2]); }
+
+uint64_t entryFactorBytes(const ModelChannel& t, const std::vector<size_t>& dims) {
+  if (t.method != Method::Tucker) return factorBytes(dims, t.terms.terms());
+  const uint64_t r[3] = {t.tucker.ranks[0], t.tucker.ranks[1], t.tucker.ranks[2]};
+  return tuckerFactorBytes(dims, r);
+}
+uint64_t entryScaleBytes(const ModelChannel& t, const std::vector<size_t>& dims) {
+  if (t.method != Method::Tucker) return scaleBytes(dims, t.terms.terms());
+  const uint64_t r[3] = {t.tucker.ranks[0], t.tucker.ranks[1], t.tucker.ranks[2]};
+  return tuckerScaleBytes(r);
+}
+uint32_t entryTerms(const ModelChannel& t) {
+  return uint32_t(t.method == Method::Tucker ? t.tucker.ranks[0] : t.terms.terms());
+}
+
+// Whether a Tucker channel's arrays agree with its ranks and the grid's packed dims.
+bool tuckerConsistent(const QuantizedTucker& t, const std::vector<size_t>& dims) {
+  if (t.dims != dims || t.ranks.size() != 3 || t.q.size() != 3 || t.scales.size() != 3) return false;
+  for (size_t m = 0; m < 3; ++m)
+    if (t.ranks[m] > dims[m] || t.q[m].size() != t.ranks[m] * dims[m] || t.scales[m].size() != t.ranks[m]) return false;
+  return t.core.size() == t.coreSize() && t.coreScales.size() == t.ranks[0] && t.ranks[0] <= kMaxModelTerms;
+}
+
 Error bad(const std::string& file, const std::string& field, const std::string& message) {
   return inputError(file, field, message);
 }
@@ -84,12 +113,13 @@ std::vector<std::byte> encodeModel(const Model& model) {
     if (!entries[i]) continue;
     const ModelChannel& t = *entries[i];
     const std::vector<size_t> dims = packedDims(t.method, g);
-    if (t.terms.dims != dims || t.terms.terms() > kMaxModelTerms)
+    if (t.method == Method::Tucker ? !tuckerConsistent(t.tucker, dims)
+                                   : t.terms.dims != dims || t.terms.terms() > kMaxModelTerms)
       throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
-    layouts[i].factors = placeBlock(cursor, factorBytes(dims, t.terms.terms()));
-    cursor = layouts[i].factors + factorBytes(dims, t.terms.terms());
-    layouts[i].scales = placeBlock(cursor, scaleBytes(dims, t.terms.terms()));
-    cursor = layouts[i].scales + scaleBytes(dims, t.terms.terms());
+    layouts[i].factors = placeBlock(cursor, entryFactorBytes(t, dims));
+    cursor = layouts[i].factors + entryFactorBytes(t, dims);
+    layouts[i].scales = placeBlock(cursor, entryScaleBytes(t, dims));
+    cursor = layouts[i].scales + entryScaleBytes(t, dims);
     layouts[i].dc = placeBlock(cursor, g.textures() * 2);
     cursor = layouts[i].dc + (t.dc.q.empty() ? 0 : g.textures() * 2);
   }
@@ -123,7 +153,7 @@ std::vector<std::byte> encodeModel(const Model& model) {
     }
     const ModelChannel& t = *entries[i];
     w.put(uint32_t(t.method));
-    w.put(uint32_t(t.terms.terms()));
+    w.put(entryTerms(t));
     w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc));
     w.put(t.powerIterations);
     w.put(layouts[i].factors);
@@ -151,6 +181,25 @@ std::vector<std::byte> encodeModel(const Model& model) {
     if (!entries[i]) continue;
     const ModelChannel& t = *entries[i];
     std::byte* f = bytes.data() + payloadOffset + layouts[i].factors;
+    if (t.method == Method::Tucker) {
+      const QuantizedTucker& k = t.tucker;
+      for (const std::vector<int16_t>& q : k.q) {
+        std::memcpy(f, q.data(), q.size() * 2);
+        f += q.size() * 2;
+      }
+      std::memcpy(f, k.core.data(), k.core.size() * 2);
+      std::byte* s = bytes.data() + payloadOffset + layouts[i].scales;
+      const uint32_t ranks[4] = {uint32_t(k.ranks[0]), uint32_t(k.ranks[1]), uint32_t(k.ranks[2]), 0};
+      std::memcpy(s, ranks, kTuckerRankBytes);
+      s += kTuckerRankBytes;
+      for (const std::vector<float>& sc : k.scales) {
+        std::memcpy(s, sc.data(), sc.size() * 4);
+        s += sc.size() * 4;
+      }
+      std::memcpy(s, k.coreScales.data(), k.coreScales.size() * 4);
+      if (!t.dc.q.empty()) std::memcpy(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q.data(), t.dc.q.size() * 2);
+      continue;
+    }
     for (const std::vector<int16_t>& q : t.terms.q) {
       std::memcpy(f, q.data(), q.size() * 2);
       f += q.size() * 2;
@@ -266,17 +315,50 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       if (terms != 0) return bad(file, field, "an opaque polygon's entry has terms");
       continue; // alpha[p] stays nullopt
     }
-    if (method > uint32_t(Method::Tpe4)) return bad(file, field, "unknown method " + std::to_string(method));
+    if (method > uint32_t(kLastMethod)) return bad(file, field, "unknown method " + std::to_string(method));
     if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
     if (entryFlags & ~kEntryHasDc) return bad(file, field, "unknown flags");
     t.method = Method(method);
     t.powerIterations = iterations;
     const std::vector<size_t> mdims = packedDims(t.method, model.grid);
-    const uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms), db = model.grid.textures() * 2;
+    uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms), db = model.grid.textures() * 2;
+    uint64_t ranks[3] = {};
+    if (t.method == Method::Tucker) {
+      uint32_t rankHeader[4] = {};
+      if (scales % 4 || !fits(scales, kTuckerRankBytes)) return bad(file, field, "array outside the payload");
+      std::memcpy(rankHeader, payload.data() + scales, kTuckerRankBytes);
+      for (size_t m = 0; m < 3; ++m) ranks[m] = rankHeader[m];
+      const bool empty = ranks[0] == 0 && ranks[1] == 0 && ranks[2] == 0;
+      if (ranks[0] != terms || rankHeader[3] != 0 || (!empty && (ranks[1] == 0 || ranks[2] == 0)) ||
+          ranks[0] > mdims[0] || ranks[1] > mdims[1] || ranks[2] > mdims[2])
+        return bad(file, field, "tucker ranks out of range");
+      fb = tuckerFactorBytes(mdims, ranks);
+      sb = tuckerScaleBytes(ranks);
+    }
     if (!fits(factors, fb) || factors % 2 || !fits(scales, sb) || scales % 4 ||
         ((entryFlags & kEntryHasDc) && (!fits(dc, db) || dc % 2)))
       return bad(file, field, "array outside the payload");
     ByteReader f(payload.subspan(factors, fb)), s(payload.subspan(scales, sb));
+    if (t.method == Method::Tucker) {
+      QuantizedTucker& k = t.tucker;
+      k.dims = mdims;
+      k.ranks.assign(ranks, ranks + 3);
+      k.q.resize(3);
+      k.scales.resize(3);
+      for (size_t m = 0; m < 3; ++m) f.getArray(k.q[m], size_t(ranks[m] * mdims[m]));
+      f.getArray(k.core, size_t(ranks[0] * ranks[1] * ranks[2]));
+      s.skip(kTuckerRankBytes);
+      for (size_t m = 0; m < 3; ++m) s.getArray(k.scales[m], size_t(ranks[m]));
+      s.getArray(k.coreScales, size_t(ranks[0]));
+      for (const auto& sc : k.scales)
+        for (float v : sc)
+          if (!std::isfinite(v)) return bad(file, field, "scale not finite");
+      for (float v : k.coreScales)
+        if (!std::isfinite(v)) return bad(file, field, "core scale not finite");
+      t.terms.dims = mdims;
+      t.terms.q.resize(3);
+      t.terms.scales.resize(3);
+    } else {
     t.terms.dims = mdims;
     t.terms.q.resize(mdims.size());
     t.terms.scales.resize(mdims.size());
@@ -288,6 +370,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     for (const auto& sc : t.terms.scales)
       for (float v : sc)
         if (!std::isfinite(v)) return bad(file, field, "scale not finite");
+    }
     if (entryFlags & kEntryHasDc) {
       ByteReader d(payload.subspan(dc, db));
       d.getArray(t.dc.q, model.grid.textures());

@@ -16,7 +16,7 @@
 
 namespace btfx::compress {
 
-constexpr uint32_t kModelVersion = 2; // 2: elevation starts, presence, alpha
+constexpr uint32_t kModelVersion = 2; // 2: elevation starts, presence, alpha, tucker
 constexpr uint32_t kMaxModelTerms = 4096;             // per channel tensor; far above any rule in use
 constexpr uint64_t kStorageWindow = 128ull << 20;     // lavapipe's maxStorageBufferRange
 constexpr uint64_t kMaxModelBytes = 64ull << 30;      // readers refuse anything larger
@@ -24,7 +24,8 @@ constexpr uint64_t kMaxModelBytes = 64ull << 30;      // readers refuse anything
 struct ModelChannel {
   Method method = Method::Tpe3;
   QuantizedDc dc;           // q empty when the channel has no DC part
-  QuantizedExpansion terms; // dims = packedDims(method, grid)
+  QuantizedExpansion terms; // dims = packedDims(method, grid); no terms for tucker
+  QuantizedTucker tucker;   // method tucker only (FORMATS.md: core and bases)
   uint32_t powerIterations = 0;
   float seconds = 0;          // compression time of this channel tensor
   double residualSquared = 0; // ||A - decode||^2 measured after quantisation

@@ -14,9 +14,11 @@ enum class Method : uint32_t {
   Svd = 0,  // texel x condition matrix B, size Nt x (Nvt Nvp Nlt Nlp)   (eigentexture)
   Tpe3 = 1, // texel x view x light tensor A, Nt x (Nvt Nvp) x (Nlt Nlp) (paper eq. 3)
   Tpe4 = 2, // texel x view x light-theta x light-phi tensor A2, Nt x (Nvt Nvp) x Nlt x Nlp
+  Tucker = 3, // the 3D tensor by N-mode SVD (tucker.h): core and three bases, not rank-1 terms
 };
+constexpr Method kLastMethod = Method::Tucker;
 std::string_view methodName(Method m);
-// Parses "svd", "tpe3", "tpe4"; false for anything else.
+// Parses "svd", "tpe3", "tpe4", "tucker"; false for anything else.
 bool parseMethod(std::string_view name, Method& out);
 
 // The sampling grid of a texture set: texture index = ((vt * Nvp + vp) * Nlt + lt) * Nlp + lp.

@@ -25,6 +25,7 @@ ModelChannel compressOne(const Grid& grid, std::span<const float> values, const 
   m.method = r.method;
   m.dc = std::move(r.dc);
   m.terms = std::move(r.terms);
+  m.tucker = std::move(r.tucker);
   m.powerIterations = uint32_t(r.stats.powerIterations);
   m.residualSquared = r.stats.residualSquared;
   m.targetSquared = r.stats.targetSquared;
@@ -90,6 +91,7 @@ std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const Channe
 }
 
 size_t storedBytes(const ModelChannel& c) {
+  if (c.method == Method::Tucker) return tuckerBytes(c.tucker) + 16 + 2 * c.dc.q.size() + (c.dc.q.empty() ? 0 : 4);
   size_t dims = 0;
   for (size_t d : c.terms.dims) dims += d;
   return c.terms.terms() * (2 * dims + 4 * (c.terms.dims.size() + 1)) + 2 * c.dc.q.size() + (c.dc.q.empty() ? 0 : 4);
@@ -142,6 +144,7 @@ std::vector<double> decodeModelChannel(const Grid& grid, const ModelChannel& cha
   r.dims = packedDims(channel.method, grid);
   r.dc = channel.dc;
   r.terms = channel.terms;
+  r.tucker = channel.tucker;
   return decodeChannel(grid, r);
 }
 

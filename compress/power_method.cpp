@@ -15,6 +15,8 @@ namespace {
 constexpr double kDegenerateContraction = 1e-10;
 // Residual energy below this fraction of the data's is round-off left by DC separation or deflation.
 constexpr double kRoundoffEnergy = 1e-26;
+// A term whose energy is below this fraction of the data's is round-off, not structure.
+constexpr double kNegligibleTerm = 1e-24;
 // Fresh start vectors tried after a degenerate one before the expansion gives up.
 constexpr int kMaxRestarts = 4;
 
@@ -140,6 +142,52 @@ void contractFirstMode(const Tensor& t, const std::vector<double>& u, Tensor& m)
 constexpr double kInnerToleranceFactor = 0.01;
 constexpr size_t kInnerMaxIterations = 100;
 
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// Each explicit inner iteration costs a quarter of an implicit one, so it may run longer.
+constexpr size_t kMatrixMaxIterations = 4 * kInnerMaxIterations;
+
+// The 3D case's inner problem: the leading singular pair of the deflated matrix
+//   M' = M - sum_r w_r y_r z_r^T,
+// by the same alternating power updates (y from z, then z from y) as Hopm on M with the earlier terms
+// deflated implicitly, but with M' formed once (one small matrix product) so that each inner iteration
+// is two plain matrix-vector products instead of two contractions plus two deflation corrections
+// (issue 5 item 12: the inner iterations were most of the expansion's time). Returns the last norm, 0
+// when a contraction is round-off.
+class DeflatedMatrixPower {
+public:
+  double run(const Tensor& m, const Expansion& inner, std::vector<double>& y, std::vector<double>& z,
+             double tolerance, double floor) {
+    const auto n1 = Eigen::Index(m.dims[0]), n2 = Eigen::Index(m.dims[1]), k = Eigen::Index(inner.terms());
+    mp_ = Eigen::Map<const RowMatrix>(m.data.data(), n1, n2);
+    if (k > 0) {
+      const Eigen::Map<const Eigen::MatrixXd> ys(inner.factors[0].data(), n1, k), zs(inner.factors[1].data(), n2, k);
+      const Eigen::Map<const Eigen::VectorXd> w(inner.alpha.data(), k);
+      weighted_.noalias() = ys * w.asDiagonal();
+      mp_.noalias() -= weighted_ * zs.transpose();
+    }
+    Eigen::Map<Eigen::VectorXd> yv(y.data(), n1), zv(z.data(), n2);
+    double sigma = 0, previous = 0;
+    for (size_t it = 0; it < kMatrixMaxIterations; ++it) {
+      tmp1_.noalias() = mp_ * zv;
+      const double ny = tmp1_.norm();
+      if (!(ny > floor)) return 0;
+      yv = tmp1_ / ny;
+      tmp2_.noalias() = mp_.transpose() * yv;
+      sigma = tmp2_.norm();
+      if (!(sigma > floor)) return 0;
+      zv = tmp2_ / sigma;
+      if (std::abs(sigma - previous) <= tolerance * sigma) break;
+      previous = sigma;
+    }
+    return sigma;
+  }
+
+private:
+  RowMatrix mp_;
+  Eigen::MatrixXd weighted_;
+  Eigen::VectorXd tmp1_, tmp2_;
+};
+
 // One term by alternating optimisation: u (mode 0) from the other modes' vectors, then every other
 // mode jointly given u, by HOPM on the small tensor (t - e) x_0 u, whose earlier terms carry weights
 // alpha_r (u_r . u). Each outer iteration costs two passes over t instead of one per mode.
@@ -149,6 +197,7 @@ struct TermSearch {
   const PowerOptions& options;
   PowerStats& stats;
   std::vector<std::vector<double>> x;
+  DeflatedMatrixPower matrixPower;
 
   TermSearch(const Tensor& tensor, const Expansion& expansion, const PowerOptions& o, PowerStats& s)
       : a(tensor), e(expansion), options(o), stats(s), x(tensor.order()) {
@@ -181,14 +230,21 @@ struct TermSearch {
           contractFirstMode(a, x[0], m);
           for (size_t r = 0; r < e.terms(); ++r) inner.alpha[r] = e.alpha[r] * dot(e.factor(0, r), x[0]);
           for (size_t k = 1; k < d; ++k) y[k - 1] = x[k];
-          Hopm solve(m, inner);
-          solve.refreshDots(y);
-          size_t innerIterations = 0;
-          bool innerConverged = false;
-          if (!solve.run(y, 0, kInnerMaxIterations, options.tolerance * kInnerToleranceFactor, floor,
-                         innerIterations, innerConverged)) {
-            alpha = 0.0;
-            break;
+          if (d == 3) {
+            if (matrixPower.run(m, inner, y[0], y[1], options.tolerance * kInnerToleranceFactor, floor) == 0) {
+              alpha = 0.0;
+              break;
+            }
+          } else {
+            Hopm solve(m, inner);
+            solve.refreshDots(y);
+            size_t innerIterations = 0;
+            bool innerConverged = false;
+            if (!solve.run(y, 0, kInnerMaxIterations, options.tolerance * kInnerToleranceFactor, floor,
+                           innerIterations, innerConverged)) {
+              alpha = 0.0;
+              break;
+            }
           }
           for (size_t k = 1; k < d; ++k) x[k] = y[k - 1];
           outer.refreshDots(x);
@@ -260,7 +316,9 @@ double expandPowerMethod(const Tensor& a, double targetSquared, size_t maxTerms,
   TermSearch search(a, e, options, stats);
   while (e.terms() < maxTerms && residual > targetSquared && residual > kRoundoffEnergy * aSquared) {
     const std::optional<double> alpha = search.run(std::sqrt(std::max(residual, 0.0)));
-    if (!alpha) break;
+    // A term this small is round-off: the running residual (a norm identity) cancels near exhaustion,
+    // so it can stay above the round-off floor after the data is spent.
+    if (!alpha || *alpha * *alpha <= kNegligibleTerm * aSquared) break;
     e.append(*alpha, search.x);
     residual -= *alpha * *alpha;
   }

@@ -41,6 +41,11 @@ Tensor projectMode(const Tensor& t, size_t m, const Matrix& basis) {
   std::vector<size_t> dims = t.dims;
   dims[m] = r;
   Tensor out(dims);
+  if (after == 1) { // the last mode: one (before x n) by (n x r) product instead of `before` tiny ones
+    Eigen::Map<const RowMatrix> x(t.data.data(), Eigen::Index(before), Eigen::Index(n));
+    Eigen::Map<RowMatrix>(out.data.data(), Eigen::Index(before), Eigen::Index(r)).noalias() = x * basis;
+    return out;
+  }
   for (size_t p = 0; p < before; ++p) {
     Eigen::Map<const RowMatrix> slice(t.data.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
     Eigen::Map<RowMatrix> dst(out.data.data() + p * r * after, Eigen::Index(r), Eigen::Index(after));

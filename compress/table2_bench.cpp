@@ -36,6 +36,7 @@ constexpr Variant kVariants[] = {
     {"tpe4-f32", Method::Tpe4, true, true, false, false, true},
     {"tpe3+refine", Method::Tpe3, true, true, true, true},
     {"tpe4+refine", Method::Tpe4, true, true, true, true},
+    {"tucker", Method::Tucker, true, false, false},
     {"tpe3+weighted", Method::Tpe3, true, true, false, false, false, true},
     {"tpe4+weighted", Method::Tpe4, true, true, false, false, false, true},
 };
@@ -103,7 +104,7 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     co.refine = v.refine;
     co.singleSearch = v.single;
     co.missing = v.weighted ? MissingMode::Weighted : MissingMode::Dc;
-    const int choice = v.weighted || v.single || v.subset || v.separateDc != (v.method != Method::Svd) ? -1 : int(v.method);
+    const int choice = v.method == Method::Tucker || v.weighted || v.single || v.subset || v.separateDc != (v.method != Method::Svd) ? -1 : int(v.method);
     if (choice >= 0) {
       choiceBytes[size_t(choice)].assign(count * options.data.channels, 0.0);
       choiceSeconds[size_t(choice)].assign(count * options.data.channels, 0.0);
@@ -117,7 +118,7 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
       row.method = v.name;
       row.bytesPerTerm = bytesPerTerm;
       double terms = 0, seconds = 0, iterations = 0, ratio = 0, rate = 0, fileBytes = 0, bytes = 0;
-      double phases[kPhaseCount] = {}, presentSquared = 0, presentSamples = 0;
+      double phases[kPhaseCount] = {}, presentSquared = 0, presentSamples = 0, coreSum[3] = {};
       const auto start = std::chrono::steady_clock::now();
       parallelFor(count, options.threads, [&](size_t i) {
         const PolygonTextures p = source(i);
@@ -125,8 +126,13 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
           const double t0 = threadCpuSeconds();
           const ChannelResult r = compressChannel(p.grid, p.channel(c), co, "bench", p.present);
           const double s = threadCpuSeconds() - t0;
-          const double k = double(r.terms.terms());
+          const bool tucker = v.method == Method::Tucker;
+          // Tucker's "terms" are its texel basis size r0, the engine's K; its bytes are core and bases.
+          const double k = tucker ? double(r.tucker.ranks[0]) : double(r.terms.terms());
           const double dcBytes = r.dc.q.empty() ? 0.0 : 2.0 * double(g.textures());
+          const double factorBytes = tucker ? double(2 * r.tucker.core.size() + 2 * (r.tucker.q[0].size() + r.tucker.q[1].size() + r.tucker.q[2].size()))
+                                            : k * bytesPerTerm;
+          const double scaleBytes = tucker ? double(tuckerBytes(r.tucker)) - factorBytes + 16 : k * 4.0 * double(r.dims.size() + 1);
           // Error on the captured textures only, the measure both missing-texture treatments share.
           const double present = rep == 0 ? presentResidualSquared(g, p.channel(c), decodeChannel(g, r), p.present) : 0.0;
           const double captured = double(std::count(p.present.begin(), p.present.end(), uint8_t(1)));
@@ -142,13 +148,18 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
           row.unmet += r.stats.metTarget ? 0 : 1;
           ratio += r.stats.targetSquared > 0 ? r.stats.residualSquared / r.stats.targetSquared : 0.0;
           rate += r.stats.dataSquared > 0 ? std::sqrt(r.stats.residualSquared / r.stats.dataSquared) : 0.0;
-          bytes += k * bytesPerTerm + dcBytes;
+          bytes += factorBytes + dcBytes;
+          if (tucker) {
+            coreSum[0] += double(r.tucker.ranks[0]);
+            coreSum[1] += double(r.tucker.ranks[1]);
+            coreSum[2] += double(r.tucker.ranks[2]);
+          }
           if (choice >= 0 && rep == 0) {
             choiceBytes[size_t(choice)][i * p.channels + c] = r.stats.metTarget ? k * bytesPerTerm + dcBytes : 1e300;
             choiceSeconds[size_t(choice)][i * p.channels + c] = s;
             choiceTerms[size_t(choice)][i * p.channels + c] = k;
           }
-          fileBytes += k * (bytesPerTerm + 4.0 * double(r.dims.size() + 1)) + dcBytes + (dcBytes > 0 ? 4 : 0);
+          fileBytes += factorBytes + scaleBytes + dcBytes + (dcBytes > 0 ? 4 : 0);
         }
         std::lock_guard lock(mutex);
         if (progress && rep == 0) progress(++done, total);
@@ -165,6 +176,12 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
       row.approximationRate = rate / n;
       for (size_t ph = 0; ph < kPhaseCount; ++ph) row.phaseMs[ph] = 1000.0 * phases[ph] / n;
       row.presentRmse = presentSamples > 0 ? std::sqrt(presentSquared / presentSamples) : 0.0;
+      if (v.method == Method::Tucker) {
+        char note[160];
+        std::snprintf(note, sizeof note, "mean ranks %.1f x %.1f x %.1f (avg terms = r0, the engine's texel basis)",
+                      coreSum[0] / n, coreSum[1] / n, coreSum[2] / n);
+        row.note = note;
+      }
       runs.push_back(row);
     }
     // The median run by speed (results are identical between runs; only the timing differs).

@@ -23,8 +23,8 @@ Command addCompressCommand(CLI::App& root) {
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
   app->add_option("database", o->database, "raw BTF database (compress/FORMATS.md)")->required();
   app->add_option("-o,--output", o->output, "compressed model to write")->required();
-  app->add_option("--method", o->method, "svd | tpe3 | tpe4 | best (per channel tensor, fewest bytes)")
-      ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "best"}));
+  app->add_option("--method", o->method, "svd | tpe3 | tpe4 | tucker | best (per channel tensor, fewest bytes of svd, tpe3, tpe4)")
+      ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "tucker", "best"}));
   auto* rss = app->add_option("--rss-per-texture", o->rssPerTexture,
                               "stop at ||R|| <= RSS * sqrt(textures) per polygon (default 15, the paper's)");
   auto* eps = app->add_option("--eps", o->eps, "stop at (||R|| / ||A||)^2 < EPS");
@@ -59,7 +59,7 @@ Command addCompressCommand(CLI::App& root) {
             compress::writeModel(o->output, model);
             size_t terms = 0, unmet = 0;
             for (const compress::ModelChannel& t : model.tensors) {
-              terms += t.terms.terms();
+              terms += t.method == compress::Method::Tucker ? t.tucker.ranks[0] : t.terms.terms();
               unmet += t.residualSquared > t.targetSquared ? 1 : 0;
             }
             size_t alphaTensors = 0, alphaTerms = 0;

@@ -48,12 +48,15 @@ Command addInspectCommand(CLI::App& root) {
             auto add = [&](const compress::ModelChannel& t, const std::string& prefix) {
               Sum& s = byMethod[prefix + std::string(compress::methodName(t.method))];
               ++s.tensors;
-              s.terms += t.terms.terms();
-              s.maxTerms = std::max(s.maxTerms, t.terms.terms());
+              const bool tucker = t.method == compress::Method::Tucker;
+              const size_t terms = tucker ? t.tucker.ranks[0] : t.terms.terms(); // tucker: texel basis size
+              s.terms += terms;
+              s.maxTerms = std::max(s.maxTerms, terms);
               s.iterations += t.powerIterations;
               double dims = 0;
               for (size_t d : t.terms.dims) dims += double(d);
-              s.bytes += double(t.terms.terms()) * 2 * dims + 2.0 * double(t.dc.q.size());
+              s.bytes += (tucker ? double(compress::tuckerBytes(t.tucker)) : double(t.terms.terms()) * 2 * dims) +
+                         2.0 * double(t.dc.q.size());
               s.seconds += t.seconds;
               const double ratio = t.targetSquared > 0 ? t.residualSquared / t.targetSquared : 0;
               s.worstRatio = std::max(s.worstRatio, ratio);

@@ -10,4 +10,5 @@ btfx_add_test_suite(btfx_compress_tests LABELS cpu SOURCES
   polygon_compressor_tests.cpp
   refine_tests.cpp
   missing_tests.cpp
+  tucker_tests.cpp
   LIBS btfx_compress)

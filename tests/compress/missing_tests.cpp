@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "compress/missing.h"
+#include "compress/polygon_compressor.h"
 #include "compress/synthetic_btf.h"
 #include "test_data.h"
 

@@ -14,20 +14,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Two polygons, three channels, methods mixed per polygon (the format allows a per-polygon choice);
-// presence from the data; alpha on polygon 0 only (polygon 1 is opaque).
+// Three polygons (tpe3, svd, tucker), three channels, methods mixed per polygon (the format allows a per-polygon choice);
+// presence from the data; alpha on polygon 0 only (the others are opaque).
 Model smallModel() {
   SyntheticBtfOptions data = test::smallBtf();
   Model m;
   m.grid = data.grid;
   m.channels = 3;
-  m.mesh = test::fanMesh(2);
+  m.mesh = test::fanMesh(3);
   m.lightElevationStartDeg = -30;
-  for (size_t i = 0; i < 2; ++i) {
+  for (size_t i = 0; i < 3; ++i) {
     data.alphaFraction = i == 0 ? 1.0 : 0.0;
     PolygonTextures p = syntheticPolygon(data, i);
-    if (i == 1) p.alpha.assign(p.grid.textures() * p.grid.texels, 1.0f);
-    const ChannelOptions options = paperChannelOptions(i == 0 ? Method::Tpe3 : Method::Svd);
+    if (i != 0) p.alpha.assign(p.grid.textures() * p.grid.texels, 1.0f);
+    const Method methods[] = {Method::Tpe3, Method::Svd, Method::Tucker};
+    const ChannelOptions options = paperChannelOptions(methods[i]);
     for (ModelChannel& c : compressPolygon(p, options, "p")) m.tensors.push_back(std::move(c));
     const std::vector<uint32_t> bits = presenceBits(p.present);
     m.presence.insert(m.presence.end(), bits.begin(), bits.end());
@@ -62,6 +63,8 @@ TEST_CASE("a model round-trips and decodes to the same samples") {
   for (size_t i = 0; i < m.tensors.size(); ++i) {
     CHECK(back.tensors[i].method == m.tensors[i].method);
     CHECK(back.tensors[i].terms.q == m.tensors[i].terms.q);
+    CHECK(back.tensors[i].tucker.core == m.tensors[i].tucker.core);
+    CHECK(back.tensors[i].tucker.ranks == m.tensors[i].tucker.ranks);
     CHECK(back.tensors[i].dc.q == m.tensors[i].dc.q);
     CHECK(decodeModelChannel(back.grid, back.tensors[i]) == decodeModelChannel(m.grid, m.tensors[i]));
   }
@@ -168,4 +171,30 @@ TEST_CASE("hostile presence, alpha and elevation fields are refused even with a 
   // Polygon 0's alpha entry with an offset outside the payload.
   const size_t alpha0 = alpha1 - 64;
   CHECK(decodeModel(withValidCrc(good, alpha0 + 16, 0xFFFFFF00u), "m").error().field == "alpha entry 0");
+}
+
+TEST_CASE("a tucker entry decodes within its rule, and hostile ranks are refused") {
+  const Model m = smallModel();
+  const std::vector<std::byte> good = encodeModel(m);
+  const Model back = decodeModel(good).take();
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 2);
+  for (size_t c = 0; c < 3; ++c) {
+    const ModelChannel& t = back.tensors[2 * 3 + c];
+    REQUIRE(t.method == Method::Tucker);
+    CHECK(t.tucker.ranks[0] < m.grid.texels); // a real truncation
+    const std::vector<double> got = decodeModelChannel(back.grid, t);
+    double rss = 0;
+    for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - p.channel(c)[k]) * (got[k] - p.channel(c)[k]);
+    CHECK(rss == doctest::Approx(t.residualSquared).epsilon(1e-6));
+    CHECK(rss <= t.targetSquared);
+  }
+  // The rank header of polygon 2's first tensor: r0 no longer equal to the entry's K, then a rank over its mode.
+  const size_t meshBytes = 12 * m.mesh.vertexCount() + 12 * m.mesh.triangleCount();
+  const size_t entry = 128 + meshBytes + 64 * 6;
+  const size_t ranks = at<uint64_t>(good, 64) + at<uint64_t>(good, entry + 24);
+  const uint32_t r0 = at<uint32_t>(good, ranks);
+  CHECK(r0 == at<uint32_t>(good, entry + 4));
+  CHECK(decodeModel(withValidCrc(good, ranks, r0 + 1), "m").error().field == "tensor 6");
+  CHECK(decodeModel(withValidCrc(good, ranks + 4, 1000), "m").error().message == "tucker ranks out of range");
+  CHECK(decodeModel(withValidCrc(good, ranks + 12, 1), "m").error().field == "tensor 6");
 }
