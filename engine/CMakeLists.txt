@@ -21,6 +21,8 @@ add_library(btfx_engine STATIC
   decode_pass.cpp
   gpu_model.cpp
   model_decode_pass.cpp
+  texture_source.cpp
+  database_source.cpp
   window.cpp
 )
 target_include_directories(btfx_engine PUBLIC ${PROJECT_SOURCE_DIR})

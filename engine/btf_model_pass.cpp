@@ -24,19 +24,27 @@ uint32_t sideOf(size_t texels) {
 
 const char* renderPathName(RenderPath path) { return path == RenderPath::Decode ? "decode" : "factored"; }
 
-BtfModelPass::BtfModelPass(const Device& device, const compress::Model& model, RenderPath path, uint32_t cacheSlots)
-    : device_(&device), path_(path), gpuModel_(device, model), indices_(model.mesh.indices),
-      side_(sideOf(model.grid.texels)), decode_(device), vertex_(device, "btf_model.vert"),
+static const GpuModel* factorsFor(TextureSource& source, RenderPath path) {
+  if (path == RenderPath::Factored && source.gpuModel() == nullptr)
+    throw Failure(inputError("", "path", "the factored path needs a compressed model (a raw database has no factors)"));
+  return source.gpuModel();
+}
+
+BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots)
+    : device_(&device), source_(&source), path_(path), gpuModel_(factorsFor(source, path)), indices_(source.mesh().indices),
+      side_(sideOf(source.grid().texels)), vertex_(device, "btf_model.vert"),
       fragment_(device, path == RenderPath::Decode ? "btf_model.frag" : "btf_factored.frag"),
       factorShader_(device, "factor_coefficients.comp"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::BtfModelConstants))),
       factorPipeline_(Pipeline::compute(device, factorShader_, sizeof(gpu::FactorConstants))),
-      positions_(makeStorageBuffer<float>(device, model.mesh.positions)),
-      indexBuffer_(makeStorageBuffer<uint32_t>(device, model.mesh.indices)),
+      positions_(makeStorageBuffer<float>(device, source.mesh().positions)),
+      indexBuffer_(makeStorageBuffer<uint32_t>(device, source.mesh().indices)),
       textureCache_(path == RenderPath::Decode ? cacheSlots : 1) {
-  const VkDeviceSize cacheFloats = path == RenderPath::Decode ? VkDeviceSize(cacheSlots) * model.channels * model.grid.texels : 1;
-  cache_ = Buffer(device, cacheFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
-  const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_.coefficientCount() : 1;
+  const VkDeviceSize cacheFloats =
+      path == RenderPath::Decode ? VkDeviceSize(cacheSlots) * source.channels() * source.grid().texels : 1;
+  cache_ = Buffer(device, cacheFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                  MemoryUse::DeviceLocal);
+  const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
   coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
 }
 
@@ -46,9 +54,22 @@ void BtfModelPass::upload(Buffer& buffer, const void* data, size_t bytes) {
   buffer.write(data, bytes);
 }
 
+FrameConditions BtfModelPass::withPresence(const FrameConditions& conditions) {
+  FrameConditions c = conditions;
+  if (source_->hasMissing() && !c.present) {
+    const uint32_t lights = uint32_t(source_->grid().lights());
+    c.present = [this, lights](uint32_t polygon, uint32_t view, uint32_t light) {
+      return source_->present(polygon, view * lights + light);
+    };
+  }
+  return c;
+}
+
 FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& conditions) {
-  const FrameStats stats = path_ == RenderPath::Decode ? prepareDecode(cmd, conditions) : prepareFactored(cmd, conditions);
-  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+  const FrameConditions c = withPresence(conditions);
+  const FrameStats stats = path_ == RenderPath::Decode ? prepareDecode(cmd, c) : prepareFactored(cmd, c);
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   return stats;
 }
@@ -64,16 +85,13 @@ FrameStats BtfModelPass::prepareDecode(VkCommandBuffer cmd, const FrameCondition
         triangles[t].weight[e / 4][int(e % 4)] = plan.samples[t * 3 + corner].weight[n];
       }
   upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
-  if (!plan.requests.empty()) {
-    upload(requests_, plan.requests.data(), plan.requests.size() * sizeof(gpu::DecodeRequest));
-    decode_.record(cmd, gpuModel_, requests_, uint32_t(plan.requests.size()), cache_);
-  }
+  source_->record(cmd, plan.requests, cache_);
   return {plan.texturesUsed, plan.requests.size()};
 }
 
 FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditions& conditions) {
   const std::vector<VertexSamples> samples = sampleCorners(indices_, conditions);
-  const uint32_t lights = uint32_t(gpuModel_.grid().lights());
+  const uint32_t lights = uint32_t(source_->grid().lights());
   std::vector<gpu::TriangleConditions> triangles(samples.size() / 3);
   std::vector<uint64_t> used;
   for (size_t t = 0; t < triangles.size(); ++t)
@@ -89,26 +107,26 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
   const size_t distinct = size_t(std::unique(used.begin(), used.end()) - used.begin());
   upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleConditions));
 
-  const compress::Grid& g = gpuModel_.grid();
-  const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_.channels(), uint32_t(g.views()),
-                                       uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_.polygons(), 0, 0};
+  const compress::Grid& g = gpuModel_->grid();
+  const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_->channels(), uint32_t(g.views()),
+                                       uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_->polygons(), 0, 0};
   factorPipeline_.bind(cmd);
-  factorPipeline_.pushBuffers(cmd, {gpuModel_.tensors().descriptor(), gpuModel_.quantized().descriptor(),
-                                    gpuModel_.floats().descriptor(), samples_.descriptor(), coefficients_.descriptor()});
+  factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->quantized().descriptor(),
+                                    gpuModel_->floats().descriptor(), samples_.descriptor(), coefficients_.descriptor()});
   factorPipeline_.pushConstants(cmd, constants);
-  const uint32_t tensors = gpuModel_.polygons() * gpuModel_.channels();
+  const uint32_t tensors = gpuModel_->polygons() * gpuModel_->channels();
   vkCmdDispatch(cmd, (tensors + factorPipeline_.localSizeX() - 1) / factorPipeline_.localSizeX(), 1, 1);
   return {distinct, 0};
 }
 
 void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) const {
-  const gpu::BtfModelConstants constants{objectToClip, uint32_t(gpuModel_.grid().texels), side_, gpuModel_.channels(), 0};
+  const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(), 0};
   pipeline_.bind(cmd);
   if (path_ == RenderPath::Decode)
     pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.descriptor()});
   else
-    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), gpuModel_.tensors().descriptor(),
-                                gpuModel_.quantized().descriptor(), coefficients_.descriptor()});
+    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
+                                gpuModel_->quantized().descriptor(), coefficients_.descriptor()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }
@@ -119,31 +137,37 @@ void BtfModelPass::setPositions(std::span<const float> positions) {
   positions_ = makeStorageBuffer<float>(*device_, positions);
 }
 
-ViewFrame::ViewFrame(const compress::Model& model, const BtfView& view) {
-  const compress::Grid& g = model.grid;
+ViewFrame::ViewFrame(const TextureSource& source, const BtfView& view) {
+  const compress::Grid& g = source.grid();
+  const std::array<double, 4> step = source.stepDegrees();
   const double radians = view.turntableDegrees * std::numbers::pi / 180.0;
   const glm::dmat4 objectToWorld = glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0));
   const glm::dmat3 worldToObject = glm::transpose(glm::dmat3(objectToWorld));
-  conditions.views = {int(g.viewTheta), model.stepDegrees[0], int(g.viewPhi), view.viewElevationStart, model.stepDegrees[1]};
-  conditions.lights = {int(g.lightTheta), model.stepDegrees[2], int(g.lightPhi), view.lightElevationStart, model.stepDegrees[3]};
+  conditions.views = {int(g.viewTheta), step[0], int(g.viewPhi), view.viewElevationStart, step[1]};
+  conditions.lights = {int(g.lightTheta), step[2], int(g.lightPhi), view.lightElevationStart, step[3]};
   conditions.toCamera = worldToObject * view.camera.position();
   conditions.toLight = worldToObject * view.lightDirection;
   if (!view.deformedPositions.empty()) {
-    rotations = vertexRotations(model.mesh, view.deformedPositions);
+    rotations = vertexRotations(source.mesh(), view.deformedPositions);
     conditions.vertexRotations = rotations;
   }
   objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
 }
 
-uint32_t cacheSlotsFor(const compress::Model& model, bool deformed) {
+uint32_t cacheSlotsFor(const TextureSource& source, bool deformed) {
   // A polygon references at most nine textures when its corners share conditions (no deformation) and
   // 27 when each corner has its own.
-  return uint32_t(std::max<size_t>(64, model.polygonCount() * (deformed ? 27 : 9)));
+  return uint32_t(std::max<size_t>(64, source.mesh().triangleCount() * (deformed ? 27 : 9)));
 }
 
 ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view) {
-  const ViewFrame frame(model, view);
-  BtfModelPass pass(device, model, view.path, cacheSlotsFor(model, !view.deformedPositions.empty()));
+  ModelTextureSource source(device, model);
+  return renderView(device, source, view);
+}
+
+ImageData renderView(const Device& device, TextureSource& source, const BtfView& view) {
+  const ViewFrame frame(source, view);
+  BtfModelPass pass(device, source, view.path, cacheSlotsFor(source, !view.deformedPositions.empty()));
   if (!view.deformedPositions.empty()) pass.setPositions(view.deformedPositions);
   RenderTarget target(device, uint32_t(view.camera.width), uint32_t(view.camera.height));
   device.submitAndWait([&](VkCommandBuffer cmd) {

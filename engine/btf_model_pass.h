@@ -17,9 +17,9 @@
 #include "engine/frame_plan.h"
 #include "engine/gpu_model.h"
 #include "engine/image_data.h"
-#include "engine/model_decode_pass.h"
 #include "engine/pipeline.h"
 #include "engine/shader.h"
+#include "engine/texture_source.h"
 
 namespace btfx::engine {
 
@@ -36,8 +36,9 @@ struct FrameStats {
 
 class BtfModelPass {
 public:
-  // cacheSlots bounds the decoded textures kept (each channels x texels floats); unused by the factored path.
-  BtfModelPass(const Device& device, const compress::Model& model, RenderPath path, uint32_t cacheSlots);
+  // cacheSlots bounds the decoded textures kept (each channels x texels floats); unused by the factored
+  // path, which needs a source with factors (a compressed model). `source` must outlive the pass.
+  BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots);
 
   // Samples the frame's conditions and records the compute work plus the barrier before the fragment
   // reads. The per-frame buffers are rewritten: wait for the previous frame before calling again.
@@ -46,7 +47,6 @@ public:
   // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own.
   void setPositions(std::span<const float> positions);
 
-  const GpuModel& model() const { return gpuModel_; }
   RenderPath path() const { return path_; }
   // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
   VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.size() : coefficients_.size(); }
@@ -56,16 +56,18 @@ private:
   FrameStats prepareFactored(VkCommandBuffer cmd, const FrameConditions& conditions);
   // A host-visible per-frame buffer that grows when needed and is otherwise reused.
   void upload(Buffer& buffer, const void* data, size_t bytes);
+  // The conditions with the source's presence flags, when it has missing textures.
+  FrameConditions withPresence(const FrameConditions& conditions);
 
   const Device* device_;
+  TextureSource* source_;
   RenderPath path_;
-  GpuModel gpuModel_;
+  const GpuModel* gpuModel_; // null for sources without factors
   std::vector<uint32_t> indices_;
   uint32_t side_;
-  ModelDecodePass decode_;
   Shader vertex_, fragment_, factorShader_;
   Pipeline pipeline_, factorPipeline_;
-  Buffer positions_, indexBuffer_, cache_, coefficients_, requests_, samples_;
+  Buffer positions_, indexBuffer_, cache_, coefficients_, samples_;
   TextureCache textureCache_;
 };
 
@@ -84,11 +86,13 @@ struct BtfView {
   RenderPath path = RenderPath::Decode;
 };
 ImageData renderBtfModel(const Device& device, const compress::Model& model, const BtfView& view);
+// The same for any texture source (a raw database: DatabaseTextureSource).
+ImageData renderView(const Device& device, TextureSource& source, const BtfView& view);
 
 // One view's per-frame inputs: the conditions (pointing into `rotations`, hence not copyable) and the
 // object-to-clip transform.
 struct ViewFrame {
-  ViewFrame(const compress::Model& model, const BtfView& view);
+  ViewFrame(const TextureSource& source, const BtfView& view);
   ViewFrame(const ViewFrame&) = delete;
   ViewFrame& operator=(const ViewFrame&) = delete;
   FrameConditions conditions;
@@ -97,6 +101,6 @@ struct ViewFrame {
 };
 
 // Texture-cache slots that hold every texture one frame of the model can reference.
-uint32_t cacheSlotsFor(const compress::Model& model, bool deformed);
+uint32_t cacheSlotsFor(const TextureSource& source, bool deformed);
 
 } // namespace btfx::engine

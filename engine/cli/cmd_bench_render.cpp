@@ -108,9 +108,10 @@ Command addBenchRenderCommand(CLI::App& root) {
                                           4.0 / (1 << 20);
             for (const size_t k : termCounts) {
               const compress::Model model = k == 0 ? full : truncated(full, k);
+              engine::ModelTextureSource source(*device, model);
               for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored})
                 for (const bool moving : {false, true}) {
-                  engine::BtfModelPass pass(*device, model, path, engine::cacheSlotsFor(model, false));
+                  engine::BtfModelPass pass(*device, source, path, engine::cacheSlotsFor(source, false));
                   engine::RenderTarget target(*device, uint32_t(width), uint32_t(height));
                   std::vector<double> ms, used, decoded;
                   for (int f = 0; f < o->warmup + o->frames; ++f) {
@@ -120,7 +121,7 @@ Command addBenchRenderCommand(CLI::App& root) {
                                                        width, height);
                     view.lightDirection = direction(60, 40);
                     const auto t0 = std::chrono::steady_clock::now();
-                    const engine::ViewFrame frame(model, view);
+                    const engine::ViewFrame frame(source, view);
                     engine::FrameStats stats;
                     device->submitAndWait([&](VkCommandBuffer cmd) {
                       stats = pass.prepare(cmd, frame.conditions);

@@ -2,10 +2,13 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include "acquire/mesh_io.h"
 #include "compress/model_format.h"
 #include "engine/cli/command.h"
+#include "engine/database_source.h"
 #include "engine/deformation.h"
 #include "engine/device.h"
 #include "engine/scene.h"
@@ -15,18 +18,18 @@ namespace {
 
 // The vertex positions of a deformed copy of the model's mesh read from a file, which must have the
 // model's topology: the same vertex count and the same triangles, corner for corner.
-std::vector<float> readDeformedPositions(const std::filesystem::path& path, const compress::Model& model) {
+std::vector<float> readDeformedPositions(const std::filesystem::path& path, const compress::Mesh& model) {
   const capture::Mesh mesh = acquire::readMesh(path).take();
   const std::string file = path.string();
-  if (mesh.positions.size() != model.mesh.vertexCount())
+  if (mesh.positions.size() != model.vertexCount())
     throw Failure(inputError(file, "vertex", std::to_string(mesh.positions.size()) + " vertices, the model has " +
-                                                 std::to_string(model.mesh.vertexCount()) + ": not the model's topology"));
-  if (mesh.triangles.size() != model.mesh.triangleCount())
+                                                 std::to_string(model.vertexCount()) + ": not the model's topology"));
+  if (mesh.triangles.size() != model.triangleCount())
     throw Failure(inputError(file, "face", std::to_string(mesh.triangles.size()) + " triangles, the model has " +
-                                               std::to_string(model.mesh.triangleCount()) + ": not the model's topology"));
+                                               std::to_string(model.triangleCount()) + ": not the model's topology"));
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
     for (size_t c = 0; c < 3; ++c)
-      if (mesh.triangles[t][c] != model.mesh.indices[t * 3 + c])
+      if (mesh.triangles[t][c] != model.indices[t * 3 + c])
         throw Failure(inputError(file, "face " + std::to_string(t), "its vertices differ from the model's triangle " +
                                                                         std::to_string(t) + ": not the model's topology"));
   std::vector<float> positions;
@@ -40,7 +43,7 @@ std::vector<float> readDeformedPositions(const std::filesystem::path& path, cons
 Command addRenderCommand(CLI::App& root) {
   CLI::App* app = root.add_subcommand("render", "Render a scene (scenes/README.md) headless to a PNG or EXR image");
   struct Options {
-    std::string scene, out, model;
+    std::string scene, out, model, database;
     engine::RenderPath path = engine::RenderPath::Decode;
     bool validate = false;
   };
@@ -48,28 +51,44 @@ Command addRenderCommand(CLI::App& root) {
   app->add_option("scene", o->scene, "Scene file (JSON)")->required();
   app->add_option("-o,--output", o->out, "Image to write: .png (8-bit sRGB) or .exr (linear float)")->required();
   app->add_option("--model", o->model, "Compressed model to draw (overrides the scene's \"model\")");
+  app->add_option("--database", o->database, "Draw a raw BTF database instead, uncompressed (the reference; decode path only)")
+      ->excludes("--model");
   app->add_option("--path", o->path, "decode: textures decoded into a cache, then blended; factored: each fragment sums the terms")
       ->transform(CLI::CheckedTransformer(std::map<std::string, engine::RenderPath>{{"decode", engine::RenderPath::Decode},
                                                                                     {"factored", engine::RenderPath::Factored}}));
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
             engine::Scene scene = engine::readScene(o->scene);
-            const std::filesystem::path modelPath = o->model.empty() ? scene.model : std::filesystem::path(o->model);
-            if (modelPath.empty()) throw Failure(inputError(o->scene, "model", "missing field (or give --model)"));
-            const compress::Model model = compress::readModel(modelPath).take();
-            if (scene.twistDegreesPerUnit != 0)
-              scene.view.deformedPositions = engine::twistPositions(model.mesh.positions, scene.twistDegreesPerUnit);
-            if (!scene.deformedMesh.empty()) scene.view.deformedPositions = readDeformedPositions(scene.deformedMesh, model);
-            scene.view.path = o->path;
             engine::DeviceOptions options;
             options.validation = o->validate || engine::kValidationByDefault;
+            std::filesystem::path drawn;
+            std::optional<compress::Model> model;
+            if (!o->database.empty()) {
+              drawn = o->database;
+              if (o->path == engine::RenderPath::Factored)
+                throw Failure(inputError(o->database, "", "a raw database has no factors: the factored path needs a compressed model"));
+            } else {
+              drawn = o->model.empty() ? scene.model : std::filesystem::path(o->model);
+              if (drawn.empty()) throw Failure(inputError(o->scene, "model", "missing field (or give --model or --database)"));
+              model = compress::readModel(drawn).take();
+            }
             auto device = engine::Device::create(options).take();
+            std::unique_ptr<engine::TextureSource> source;
+            if (model)
+              source = std::make_unique<engine::ModelTextureSource>(*device, *model);
+            else
+              source = std::make_unique<engine::DatabaseTextureSource>(*device, drawn);
+            const compress::Mesh& mesh = source->mesh();
+            if (scene.twistDegreesPerUnit != 0)
+              scene.view.deformedPositions = engine::twistPositions(mesh.positions, scene.twistDegreesPerUnit);
+            if (!scene.deformedMesh.empty()) scene.view.deformedPositions = readDeformedPositions(scene.deformedMesh, mesh);
+            scene.view.path = o->path;
             const auto t0 = std::chrono::steady_clock::now();
-            const engine::ImageData image = engine::renderBtfModel(*device, model, scene.view);
+            const engine::ImageData image = engine::renderView(*device, *source, scene.view);
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             engine::writeImage(o->out, image);
-            std::printf("rendered %s (%zu polygons) %dx%d through the %s path in %.1f ms: %s\n", modelPath.c_str(),
-                        model.polygonCount(), image.width, image.height, engine::renderPathName(o->path), ms, o->out.c_str());
+            std::printf("rendered %s (%zu polygons) %dx%d through the %s path in %.1f ms: %s\n", drawn.c_str(),
+                        mesh.triangleCount(), image.width, image.height, engine::renderPathName(o->path), ms, o->out.c_str());
             if (device->validationMessageCount() != 0)
               throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
           }};

@@ -4,7 +4,9 @@
 #include <numbers>
 
 #include "compress/polygon_compressor.h"
+#include "compress/btf_database.h"
 #include "engine/btf_model_pass.h"
+#include "engine/database_source.h"
 #include "engine/deformation.h"
 #include "engine/image_diff.h"
 #include "support/gpu_fixture.h"
@@ -23,7 +25,7 @@ const glm::dvec3 kCorners[3] = {{-0.5, -0.4, 0}, {0.5, -0.4, 0}, {0, 0.5, 0}}; /
 // One triangle whose textures are known in closed form: red = 40 + 20 v + 2 l (the condition only),
 // green = 100 + 50 s0 (a texel gradient along corner 0 to corner 1), blue = 128. Lattice: views 4 x 2
 // (90 degrees apart, elevations 0 and 30), lights 4 x 3 (elevations -30, 0, 30), 6 texels (side 3).
-compress::Model knownModel(compress::Method method = compress::Method::Tpe3) {
+compress::PolygonTextures knownTextures() {
   compress::PolygonTextures p;
   p.grid = {6, 4, 2, 4, 3};
   p.channels = 3;
@@ -39,6 +41,18 @@ compress::Model knownModel(compress::Method method = compress::Method::Tpe3) {
           p.values[(1 * T + tex) * 6 + i] = float(100.0 + 50.0 * double(c) / double(n - 1));
           p.values[(2 * T + tex) * 6 + i] = 128.0f;
         }
+  return p;
+}
+
+compress::Mesh knownMesh() {
+  compress::Mesh mesh;
+  for (const glm::dvec3& c : kCorners) mesh.positions.insert(mesh.positions.end(), {float(c.x), float(c.y), float(c.z)});
+  mesh.indices = {0, 1, 2};
+  return mesh;
+}
+
+compress::Model knownModel(compress::Method method = compress::Method::Tpe3) {
+  const compress::PolygonTextures p = knownTextures();
   compress::ChannelOptions options = compress::paperChannelOptions(method);
   options.rule.rssPerTexture = 0.01; // near exact: this test checks rendering, not compression
   compress::Model m;
@@ -46,8 +60,7 @@ compress::Model knownModel(compress::Method method = compress::Method::Tpe3) {
   m.channels = 3;
   m.stepDegrees[0] = 90, m.stepDegrees[1] = 30, m.stepDegrees[2] = 90, m.stepDegrees[3] = 30;
   m.tensors = compress::compressPolygon(p, options, "test");
-  for (const glm::dvec3& c : kCorners) m.mesh.positions.insert(m.mesh.positions.end(), {float(c.x), float(c.y), float(c.z)});
-  m.mesh.indices = {0, 1, 2};
+  m.mesh = knownMesh();
   return m;
 }
 
@@ -147,4 +160,52 @@ TEST_CASE("the factored path draws the decode path's picture, for every method")
       }
     }
   }
+}
+
+TEST_CASE("a raw database renders through the same pass as its compressed model, and its missing textures drop out") {
+  test::GpuFixture gpu;
+  const std::filesystem::path dir = std::filesystem::path(BTFX_TEST_OUTPUT_DIR) / "btf_model";
+  std::filesystem::create_directories(dir);
+  auto writeDatabase = [&](const std::filesystem::path& path, const compress::PolygonTextures& p) {
+    compress::DatabaseInfo info;
+    info.grid = p.grid;
+    info.channels = 3;
+    info.format = compress::SampleFormat::U8;
+    const float steps[4] = {90, 30, 90, 30};
+    std::copy(steps, steps + 4, info.stepDegrees);
+    info.mesh = knownMesh();
+    compress::DatabaseWriter writer(path, info);
+    writer.write(p);
+    writer.commit();
+  };
+  compress::PolygonTextures p = knownTextures();
+  writeDatabase(dir / "known.btfdb", p);
+  const compress::Model model = knownModel();
+
+  const engine::BtfView between = viewFrom(45, 0, 90); // halfway between views 0 and 2, light 4
+  engine::DatabaseTextureSource database(gpu.device(), dir / "known.btfdb");
+  const engine::ImageData raw = engine::renderView(gpu.device(), database, between);
+  const engine::ImageData compressed = engine::renderBtfModel(gpu.device(), model, between);
+  const engine::DiffReport r = engine::compareImages(compressed, raw, {1, 0.0});
+  MESSAGE("compressed model vs raw database: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
+  CHECK(r.passed);
+  CHECK(codeAt(raw, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02));
+  CHECK(database.recordsRead() >= 1);
+
+  // View 2 (azimuth 90, elevation 0) under light 4 missing: the blend renormalises onto view 0 (red 48).
+  const size_t view2 = 1 * p.grid.viewPhi + 0, light4 = 4; // i_vtheta 1, i_vphi 0
+  const size_t missing = view2 * p.grid.lights() + light4;
+  p.present[missing] = 0;
+  for (size_t c = 0; c < 3; ++c)
+    for (size_t t = 0; t < p.grid.texels; ++t) p.values[(c * p.grid.textures() + missing) * p.grid.texels + t] = 0;
+  writeDatabase(dir / "known_missing.btfdb", p);
+  engine::DatabaseTextureSource holes(gpu.device(), dir / "known_missing.btfdb");
+  const engine::ImageData renormalised = engine::renderView(gpu.device(), holes, between);
+  CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
+  CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) == doctest::Approx(128).epsilon(0.02));
+
+  // A raw database has no factors: the factored path refuses it.
+  engine::BtfView factored = between;
+  factored.path = engine::RenderPath::Factored;
+  CHECK_THROWS_AS(engine::renderView(gpu.device(), database, factored), Failure);
 }

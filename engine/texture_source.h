@@ -1,0 +1,60 @@
+#pragma once
+// Where the decode path's textures come from: a compressed model decoded on the GPU (ModelTextureSource)
+// or a raw BTF database read on demand (DatabaseTextureSource, database_source.h). Both fill texture-cache
+// slots, [slot][channel][texel] floats in camera codes, with exactly the textures a frame requests, so
+// one fragment pass draws them all and their pictures can be compared image to image.
+#include <cstdint>
+#include <span>
+
+#include "compress/mesh.h"
+#include "compress/model_format.h"
+#include "compress/packing.h"
+#include "engine/buffer.h"
+#include "engine/gpu_model.h"
+#include "engine/model_decode_pass.h"
+#include "shaders/layout.h"
+
+namespace btfx::engine {
+
+class Device;
+
+class TextureSource {
+public:
+  virtual ~TextureSource() = default;
+  virtual const compress::Mesh& mesh() const = 0;
+  virtual const compress::Grid& grid() const = 0;
+  virtual uint32_t channels() const = 0;
+  // Sampling intervals: view theta, view phi, light theta, light phi (degrees).
+  virtual std::array<double, 4> stepDegrees() const = 0;
+  // Whether texture (view * lights + light) of the polygon was captured; hasMissing() false: all were.
+  virtual bool hasMissing() const = 0;
+  virtual bool present(uint32_t polygon, uint32_t texture) = 0;
+  // Records what fills the requested slots of `cache`, with its writes finished at the compute or
+  // transfer stage. The requests' storage must stay valid until the command buffer has run.
+  virtual void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) = 0;
+  // The factors on the GPU, for the factored path; null for a source that has none.
+  virtual const GpuModel* gpuModel() const { return nullptr; }
+};
+
+// A compressed model: its numbers on the GPU, decoded per request by the compute pass.
+class ModelTextureSource final : public TextureSource {
+public:
+  ModelTextureSource(const Device& device, const compress::Model& model);
+  const compress::Mesh& mesh() const override { return model_->mesh; }
+  const compress::Grid& grid() const override { return model_->grid; }
+  uint32_t channels() const override { return model_->channels; }
+  std::array<double, 4> stepDegrees() const override;
+  bool hasMissing() const override { return false; }
+  bool present(uint32_t, uint32_t) override { return true; }
+  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) override;
+  const GpuModel* gpuModel() const override { return &gpuModel_; }
+
+private:
+  const Device* device_;
+  const compress::Model* model_;
+  GpuModel gpuModel_;
+  ModelDecodePass decode_;
+  Buffer requests_;
+};
+
+} // namespace btfx::engine
