@@ -24,6 +24,12 @@ uint32_t sideOf(size_t texels) {
 
 const char* renderPathName(RenderPath path) { return path == RenderPath::Decode ? "decode" : "factored"; }
 
+static GraphicsState graphicsState(const TextureSource& source) {
+  GraphicsState state = RenderTarget::graphicsState();
+  state.alphaBlend = source.hasAlpha();
+  return state;
+}
+
 static const GpuModel* factorsFor(TextureSource& source, RenderPath path) {
   if (path == RenderPath::Factored && source.gpuModel() == nullptr)
     throw Failure(inputError("", "path", "the factored path needs a compressed model (a raw database has no factors)"));
@@ -35,13 +41,13 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
       side_(sideOf(source.grid().texels)), vertex_(device, "btf_model.vert"),
       fragment_(device, path == RenderPath::Decode ? "btf_model.frag" : "btf_factored.frag"),
       factorShader_(device, "factor_coefficients.comp"),
-      pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::BtfModelConstants))),
+      pipeline_(Pipeline::graphics(device, vertex_, fragment_, graphicsState(source), sizeof(gpu::BtfModelConstants))),
       factorPipeline_(Pipeline::compute(device, factorShader_, sizeof(gpu::FactorConstants))),
       positions_(makeStorageBuffer<float>(device, source.mesh().positions)),
       indexBuffer_(makeStorageBuffer<uint32_t>(device, source.mesh().indices)),
       textureCache_(path == RenderPath::Decode ? cacheSlots : 1) {
   const VkDeviceSize cacheFloats =
-      path == RenderPath::Decode ? VkDeviceSize(cacheSlots) * source.channels() * source.grid().texels : 1;
+      path == RenderPath::Decode ? VkDeviceSize(cacheSlots) * source.stride() * source.grid().texels : 1;
   cache_ = Buffer(device, cacheFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                   MemoryUse::DeviceLocal);
   const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
@@ -108,19 +114,21 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
   upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleConditions));
 
   const compress::Grid& g = gpuModel_->grid();
-  const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_->channels(), uint32_t(g.views()),
+  const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_->stride(), uint32_t(g.views()),
                                        uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_->polygons(), 0, 0};
   factorPipeline_.bind(cmd);
   factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->quantized().descriptor(),
                                     gpuModel_->floats().descriptor(), samples_.descriptor(), coefficients_.descriptor()});
   factorPipeline_.pushConstants(cmd, constants);
-  const uint32_t tensors = gpuModel_->polygons() * gpuModel_->channels();
+  const uint32_t tensors = gpuModel_->polygons() * gpuModel_->stride();
   vkCmdDispatch(cmd, (tensors + factorPipeline_.localSizeX() - 1) / factorPipeline_.localSizeX(), 1, 1);
   return {distinct, 0};
 }
 
-void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) const {
-  const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(), 0};
+void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool alpha) const {
+  const bool blend = alpha && source_->hasAlpha() && path_ == RenderPath::Decode;
+  const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(),
+                                         source_->stride(), blend ? source_->channels() : BTFX_NO_ALPHA, 0, 0, 0};
   pipeline_.bind(cmd);
   if (path_ == RenderPath::Decode)
     pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.descriptor()});
@@ -143,8 +151,9 @@ ViewFrame::ViewFrame(const TextureSource& source, const BtfView& view) {
   const double radians = view.turntableDegrees * std::numbers::pi / 180.0;
   const glm::dmat4 objectToWorld = glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0));
   const glm::dmat3 worldToObject = glm::transpose(glm::dmat3(objectToWorld));
-  conditions.views = {int(g.viewTheta), step[0], int(g.viewPhi), view.viewElevationStart, step[1]};
-  conditions.lights = {int(g.lightTheta), step[2], int(g.lightPhi), view.lightElevationStart, step[3]};
+  const std::array<double, 2> start = source.elevationStarts();
+  conditions.views = {int(g.viewTheta), step[0], int(g.viewPhi), view.viewElevationStart.value_or(start[0]), step[1]};
+  conditions.lights = {int(g.lightTheta), step[2], int(g.lightPhi), view.lightElevationStart.value_or(start[1]), step[3]};
   conditions.toCamera = worldToObject * view.camera.position();
   conditions.toLight = worldToObject * view.lightDirection;
   if (!view.deformedPositions.empty()) {
@@ -173,7 +182,7 @@ ImageData renderView(const Device& device, TextureSource& source, const BtfView&
   device.submitAndWait([&](VkCommandBuffer cmd) {
     pass.prepare(cmd, frame.conditions);
     target.begin(cmd, view.background);
-    pass.draw(cmd, frame.objectToClip);
+    pass.draw(cmd, frame.objectToClip, view.alpha);
     target.end(cmd);
   });
   return target.readback();

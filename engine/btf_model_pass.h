@@ -10,6 +10,7 @@
 // prepare() records the compute work outside any rendering; draw() records inside a RenderTarget
 // frame, so the model shares depth with whatever else the frame draws.
 #include <memory>
+#include <optional>
 
 #include "compress/model_format.h"
 #include "engine/buffer.h"
@@ -43,7 +44,9 @@ public:
   // Samples the frame's conditions and records the compute work plus the barrier before the fragment
   // reads. The per-frame buffers are rewritten: wait for the previous frame before calling again.
   FrameStats prepare(VkCommandBuffer cmd, const FrameConditions& conditions);
-  void draw(VkCommandBuffer cmd, const glm::mat4& objectToClip) const;
+  // alpha: apply the paper's alpha blend where the source has alpha (decode path; the factored path
+  // draws opaque).
+  void draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool alpha = true) const;
   // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own.
   void setPositions(std::span<const float> positions);
 
@@ -72,13 +75,15 @@ private:
 };
 
 // The model on its turntable at `turntableDegrees`, seen by `camera`, lit from `lightDirection` (world
-// frame, toward the light), with the model's lattice elevations starting at the given angles (the model
-// file does not record them yet). One frame, headless, read back linear.
+// frame, toward the light). One frame, headless, read back linear.
 struct BtfView {
   Camera camera;
   double turntableDegrees = 0;
   glm::dvec3 lightDirection{0, 1, 0};
-  double viewElevationStart = 0, lightElevationStart = -60;
+  // Overrides of where the lattice elevations start; unset: the model's (or database's) own.
+  std::optional<double> viewElevationStart, lightElevationStart;
+  // The paper's alpha blend (5.2) where the model has alpha; the decode path only.
+  bool alpha = true;
   std::array<float, 4> background{0, 0, 0, 1};
   // A deformed mesh (x y z per vertex, the model's topology); empty: undeformed. Conditions are looked
   // up with the per-vertex rotations fitted from it (deformation.h).

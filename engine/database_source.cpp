@@ -34,8 +34,8 @@ bool DatabaseTextureSource::present(uint32_t polygon, uint32_t texture) {
 void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) {
   if (requests.empty()) return;
   const compress::Grid& g = grid();
-  const size_t channels = this->channels(), texels = g.texels, textures = g.textures();
-  const size_t bytesPerTexture = channels * texels * sizeof(float);
+  const size_t channels = this->channels(), stride = this->stride(), texels = g.texels, textures = g.textures();
+  const size_t bytesPerTexture = stride * texels * sizeof(float);
   if (staging_.size() < requests.size() * bytesPerTexture)
     staging_ = Buffer(*device_, requests.size() * bytesPerTexture, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
   auto* out = static_cast<float*>(staging_.mapped());
@@ -53,8 +53,15 @@ void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::Dec
     if (r.polygon != loaded) record = readRecord(r.polygon), loaded = r.polygon;
     const size_t texture = size_t(r.view) * g.lights() + r.light;
     for (size_t c = 0; c < channels; ++c)
-      std::memcpy(out + (i * channels + c) * texels, record.values.data() + (c * textures + texture) * texels,
+      std::memcpy(out + (i * stride + c) * texels, record.values.data() + (c * textures + texture) * texels,
                   texels * sizeof(float));
+    if (stride > channels) { // alpha after the colour; a record without alpha is opaque
+      float* alpha = out + (i * stride + channels) * texels;
+      if (record.alpha.empty())
+        std::fill(alpha, alpha + texels, 1.0f);
+      else
+        std::memcpy(alpha, record.alpha.data() + texture * texels, texels * sizeof(float));
+    }
     copies.push_back({VkDeviceSize(i * bytesPerTexture), VkDeviceSize(r.slot) * bytesPerTexture, bytesPerTexture});
   }
   vkCmdCopyBuffer(cmd, staging_.handle(), cache.handle(), uint32_t(copies.size()), copies.data());

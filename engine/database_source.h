@@ -20,7 +20,11 @@ public:
   const compress::Mesh& mesh() const override { return reader_->info().mesh; }
   const compress::Grid& grid() const override { return reader_->info().grid; }
   uint32_t channels() const override { return reader_->info().channels; }
+  bool hasAlpha() const override { return reader_->info().hasAlpha; }
   std::array<double, 4> stepDegrees() const override;
+  std::array<double, 2> elevationStarts() const override {
+    return {reader_->info().viewElevationStartDeg, reader_->info().lightElevationStartDeg};
+  }
   bool hasMissing() const override { return true; }
   bool present(uint32_t polygon, uint32_t texture) override;
   void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) override;

@@ -19,12 +19,20 @@ void checkRange(const Device& device, size_t bytes, const char* what) {
 } // namespace
 
 GpuModel::GpuModel(const Device& device, const compress::Model& model)
-    : grid_(model.grid), channels_(model.channels), polygons_(uint32_t(model.polygonCount())) {
+    : grid_(model.grid), channels_(model.channels), stride_(model.channels + (model.hasAlpha() ? 1 : 0)),
+      polygons_(uint32_t(model.polygonCount())) {
   std::vector<gpu::ModelTensor> table;
   std::vector<int16_t> q;
   std::vector<float> f;
-  table.reserve(model.tensors.size());
-  for (const compress::ModelChannel& t : model.tensors) {
+  table.reserve(size_t(polygons_) * stride_);
+  // An opaque polygon's alpha: no terms, no DC, the constant 1.
+  const compress::ModelChannel opaque{};
+  for (size_t i = 0; i < size_t(polygons_) * stride_; ++i) {
+    const size_t polygon = i / stride_, channel = i % stride_;
+    const compress::ModelChannel* alpha = channel == channels_ ? model.alphaChannel(polygon) : nullptr;
+    const compress::ModelChannel& t =
+        channel < channels_ ? model.tensors[polygon * channels_ + channel] : (alpha != nullptr ? *alpha : opaque);
+    const float constant = channel == channels_ && alpha == nullptr ? 1.0f : 0.0f;
     const auto method = uint32_t(t.method);
     if (method > 2) throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
     const uint32_t terms = uint32_t(t.terms.terms());
@@ -36,9 +44,9 @@ GpuModel::GpuModel(const Device& device, const compress::Model& model)
     const auto coefficients = uint32_t(coefficientCount_);
     coefficientCount_ += 3 * (size_t(terms) + 1);
     if (t.dc.q.empty()) {
-      e.dc = {BTFX_NO_DC, 0, coefficients, 0};
+      e.dc = {BTFX_NO_DC, 0, coefficients, std::bit_cast<uint32_t>(constant)};
     } else {
-      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), coefficients, 0};
+      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), coefficients, std::bit_cast<uint32_t>(constant)};
       q.insert(q.end(), t.dc.q.begin(), t.dc.q.end());
     }
     table.push_back(e);

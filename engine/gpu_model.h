@@ -23,7 +23,10 @@ public:
   const Buffer& quantized() const { return quantized_; }
   const Buffer& floats() const { return floats_; }
   const compress::Grid& grid() const { return grid_; }
-  uint32_t channels() const { return channels_; }
+  uint32_t channels() const { return channels_; } // colour channels
+  // Tensors per polygon: the colour channels, then alpha when the model has it (layout.h ModelTensor).
+  uint32_t stride() const { return stride_; }
+  bool hasAlpha() const { return stride_ > channels_; }
   uint32_t polygons() const { return polygons_; }
   // Floats the factored path's coefficient buffer needs: 3 (K + 1) per channel tensor (layout.h).
   size_t coefficientCount() const { return coefficientCount_; }
@@ -31,7 +34,7 @@ public:
 
 private:
   compress::Grid grid_;
-  uint32_t channels_ = 0, polygons_ = 0;
+  uint32_t channels_ = 0, stride_ = 0, polygons_ = 0;
   size_t coefficientCount_ = 0;
   Buffer tensors_, quantized_, floats_;
 };

@@ -16,7 +16,10 @@ DiffReport compareImages(const ImageData& actual, const ImageData& reference, co
   double squared = 0; // long sum: double
   for (size_t i = 0; i < pixels; ++i) {
     int worst = 0;
-    for (int c = 0; c < 4; ++c) {
+    r.difference.rgba[i * 4 + 3] = 1.0f;
+    if (tolerance.coveredOnly && actual.rgba[i * 4 + 3] < 254.5f / 255.0f) continue;
+    ++r.comparedPixels;
+    for (int c = 0; c < (tolerance.coveredOnly ? 3 : 4); ++c) {
       const float a = actual.rgba[i * 4 + size_t(c)], b = reference.rgba[i * 4 + size_t(c)];
       const int ca = c < 3 ? linearToSrgb8(a) : int(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
       const int cb = c < 3 ? linearToSrgb8(b) : int(std::lround(std::clamp(b, 0.0f, 1.0f) * 255.0f));
@@ -27,14 +30,15 @@ DiffReport compareImages(const ImageData& actual, const ImageData& reference, co
         r.difference.rgba[i * 4 + size_t(c)] = srgbToLinear(std::min(1.0f, float(d) * 8.0f / 255.0f));
       }
     }
-    r.difference.rgba[i * 4 + 3] = 1.0f;
     r.maxDifference = std::max(r.maxDifference, worst);
     if (worst > tolerance.perChannel) ++r.failingPixels;
   }
-  const double mse = squared / double(pixels * 3);
+  const size_t n = r.comparedPixels;
+  const double mse = n ? squared / double(n * 3) : 0.0;
   r.psnr = mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
-  r.failingFraction = pixels ? double(r.failingPixels) / double(pixels) : 0.0;
-  r.passed = r.failingFraction <= tolerance.maxFailingFraction;
+  r.failingFraction = n ? double(r.failingPixels) / double(n) : 0.0;
+  // Nothing compared is no evidence of a match.
+  r.passed = n > 0 && r.failingFraction <= tolerance.maxFailingFraction && r.psnr >= tolerance.minPsnr;
   return r;
 }
 

@@ -10,13 +10,18 @@ namespace btfx::engine {
 
 struct DiffTolerance {
   int perChannel = 2;               // in 8-bit codes; lavapipe is deterministic, 2 absorbs rounding of other drivers
-  double maxFailingFraction = 0.001; // of all pixels
+  double maxFailingFraction = 0.001; // of all pixels (of the covered pixels with coveredOnly)
+  double minPsnr = 0;                // dB; 0: no bound
+  // Compare only pixels the actual image fully covers (alpha 1, e.g. a render over a transparent
+  // background), colour only: a render of an object against a photograph with a backdrop.
+  bool coveredOnly = false;
 };
 
 struct DiffReport {
   bool sameSize = false;
   double psnr = 0;            // over RGB codes, dB; infinity when identical
   int maxDifference = 0;      // largest channel difference, 8-bit codes
+  size_t comparedPixels = 0; // all pixels, or the covered ones with coveredOnly
   size_t failingPixels = 0;
   double failingFraction = 1;
   bool passed = false;

@@ -15,7 +15,7 @@ ModelDecodePass::ModelDecodePass(const Device& device)
 void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const Buffer& requests, uint32_t requestCount,
                              const Buffer& cache) const {
   const compress::Grid& g = model.grid();
-  const gpu::ModelDecodeConstants constants{uint32_t(g.texels), model.channels(), uint32_t(g.views()),
+  const gpu::ModelDecodeConstants constants{uint32_t(g.texels), model.stride(), uint32_t(g.views()),
                                             uint32_t(g.lightTheta), uint32_t(g.lightPhi), requestCount, 0, 0};
   pipeline_.bind(cmd);
   pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.quantized().descriptor(), model.floats().descriptor(),
@@ -33,7 +33,7 @@ std::vector<float> ModelDecodePass::decode(const GpuModel& model, std::span<cons
     slots = std::max(slots, r.slot + 1);
   }
   if (requests.empty()) return {};
-  const size_t count = size_t(slots) * model.channels() * g.texels;
+  const size_t count = size_t(slots) * model.stride() * g.texels;
   Buffer requestBuffer = makeStorageBuffer(*device_, requests);
   Buffer cache(*device_, count * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
   device_->submitAndWait([&](VkCommandBuffer cmd) {

@@ -1,6 +1,7 @@
 #pragma once
 // The compute pass that decodes exactly the requested (polygon, view sample, light sample) textures of
-// a GpuModel into slots of a texture cache: [slot][channel][texel] floats. Decoding only what a frame
+// a GpuModel into slots of a texture cache: [slot][channel][texel] floats, every channel of the stride
+// (colour, then alpha when the model has it). Decoding only what a frame
 // references is how btfx models only what a scene needs.
 #include <span>
 #include <vector>

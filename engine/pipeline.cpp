@@ -94,8 +94,18 @@ Pipeline Pipeline::graphics(const Device& device, const Shader& vertex, const Sh
   depth.depthWriteEnable = depth.depthTestEnable;
   depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   std::vector<VkPipelineColorBlendAttachmentState> blends(state.colorFormats.size());
-  for (auto& b : blends)
+  for (auto& b : blends) {
     b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (state.alphaBlend) {
+      b.blendEnable = VK_TRUE;
+      b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+      b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      b.colorBlendOp = VK_BLEND_OP_ADD;
+      b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      b.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+  }
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = uint32_t(blends.size());
   blend.pAttachments = blends.data();

@@ -19,6 +19,9 @@ struct GraphicsState {
   VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   bool depthTest = true;
+  // Straight-alpha "over" blending of colour (src alpha, 1 - src alpha); the frame's alpha accumulates
+  // coverage (1, 1 - src alpha). Off: the fragment replaces what is there.
+  bool alphaBlend = false;
 };
 
 class Pipeline {

@@ -35,12 +35,14 @@ Scene readScene(const std::filesystem::path& path) {
   const glm::dvec3 light(l[0], l[1], l[2]);
   if (std::abs(glm::length(light) - 1.0) > 1e-3) root["light"]["direction"].fail("expected a unit vector");
   scene.view.lightDirection = light;
-  // The model file does not record where its lattice elevations start (issue 5 note); a scene may say.
+  // Model files record where their lattice elevations start; a scene may override them.
   if (root.has("view_elevation_start_deg")) scene.view.viewElevationStart = root["view_elevation_start_deg"].number();
   if (root.has("light_elevation_start_deg")) scene.view.lightElevationStart = root["light_elevation_start_deg"].number();
   if (root.has("background")) {
-    const std::vector<double> b = root["background"].numbers(3);
-    scene.view.background = {float(b[0]), float(b[1]), float(b[2]), 1.0f};
+    // [r, g, b] linear, opaque; or [r, g, b, a] (a = 0: transparent, for compositing and `btfx diff --covered`).
+    const JsonField field = root["background"];
+    const std::vector<double> b = field.numbers(field.size() == 4 ? 4 : 3);
+    scene.view.background = {float(b[0]), float(b[1]), float(b[2]), b.size() == 4 ? float(b[3]) : 1.0f};
   }
   if (root.has("twist_deg_per_unit")) scene.twistDegreesPerUnit = root["twist_deg_per_unit"].number();
   if (root.has("deformed_mesh")) scene.deformedMesh = path.parent_path() / root["deformed_mesh"].string();

@@ -23,9 +23,14 @@ public:
   virtual ~TextureSource() = default;
   virtual const compress::Mesh& mesh() const = 0;
   virtual const compress::Grid& grid() const = 0;
-  virtual uint32_t channels() const = 0;
+  virtual uint32_t channels() const = 0; // colour channels
+  // Whether textures carry alpha (paper 5.2), filled into each slot after the colour channels.
+  virtual bool hasAlpha() const = 0;
+  uint32_t stride() const { return channels() + (hasAlpha() ? 1 : 0); }
   // Sampling intervals: view theta, view phi, light theta, light phi (degrees).
   virtual std::array<double, 4> stepDegrees() const = 0;
+  // The lattice's first elevations (phi index 0) for views and for lights (degrees).
+  virtual std::array<double, 2> elevationStarts() const = 0;
   // Whether texture (view * lights + light) of the polygon was captured; hasMissing() false: all were.
   virtual bool hasMissing() const = 0;
   virtual bool present(uint32_t polygon, uint32_t texture) = 0;
@@ -43,9 +48,13 @@ public:
   const compress::Mesh& mesh() const override { return model_->mesh; }
   const compress::Grid& grid() const override { return model_->grid; }
   uint32_t channels() const override { return model_->channels; }
+  bool hasAlpha() const override { return model_->hasAlpha(); }
   std::array<double, 4> stepDegrees() const override;
-  bool hasMissing() const override { return false; }
-  bool present(uint32_t, uint32_t) override { return true; }
+  std::array<double, 2> elevationStarts() const override {
+    return {model_->viewElevationStartDeg, model_->lightElevationStartDeg};
+  }
+  bool hasMissing() const override { return !model_->presence.empty(); }
+  bool present(uint32_t polygon, uint32_t texture) override { return model_->present(polygon, texture); }
   void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) override;
   const GpuModel* gpuModel() const override { return &gpuModel_; }
 

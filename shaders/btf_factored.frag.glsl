@@ -9,6 +9,8 @@
 // order. factor_coefficients.comp.glsl has blended each term's condition factor over the nine samples
 // of every corner; here the corners are blended with the Gouraud weights and each of the K terms is
 // multiplied by the texel mode interpolated on the triangle's lattice. Cost grows with K; no cache.
+// Alpha modulates each sample's weight by a second expansion, which does not factor: this path draws
+// opaque (the decode path does the paper's alpha blend).
 layout(std430, set = 0, binding = 2) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
 layout(std430, set = 0, binding = 3) readonly buffer Quantized { int16_t q[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Coefficients { float coefficients[]; };
@@ -22,7 +24,7 @@ void main() {
   LatticePoint p = latticePoint(inBary.yz, pc.side);
   vec3 color = vec3(0.0);
   for (uint ch = 0u; ch < min(pc.channels, 3u); ++ch) {
-    ModelTensor e = tensors[inTriangle * pc.channels + ch];
+    ModelTensor e = tensors[inTriangle * pc.stride + ch];
     uint terms = e.header.y, texels0 = e.header.z, o = e.dc.z;
     float sum = dot(inBary, vec3(coefficients[o + 3u * terms], coefficients[o + 3u * terms + 1u],
                                  coefficients[o + 3u * terms + 2u]));

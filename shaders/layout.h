@@ -44,11 +44,13 @@ BTFX_STRUCT(DecodeConstants) {
 };
 
 // One channel tensor of a compressed model, as decode_model.comp.glsl finds its arrays (engine/gpu_model.h).
+// A polygon has `stride` tensors: its colour channels, then its alpha when the model has alpha.
 // Offsets count elements of the model's int16 array (factors, DC) or float array (alpha, scales).
 BTFX_STRUCT(ModelTensor) {
   uvec4 header; // method (0 svd, 1 tpe3, 2 tpe4), terms K, factor offset (int16), scale offset (float)
   uvec4 dc;     // DC offset (int16; BTFX_NO_DC when absent), DC scale as float bits,
-                // offset of the tensor's 3 (K + 1) floats in the factored path's coefficient buffer, unused
+                // offset of the tensor's 3 (K + 1) floats in the factored path's coefficient buffer,
+                // a constant added to every value as float bits (1.0 for the alpha of an opaque polygon, else 0)
 };
 #define BTFX_NO_DC 0xffffffffu
 
@@ -64,7 +66,7 @@ BTFX_STRUCT(DecodeRequest) {
 // Push constants of decode_model.comp.glsl.
 BTFX_STRUCT(ModelDecodeConstants) {
   uint texels;
-  uint channels;
+  uint channels; // tensors per polygon (the stride), all decoded into each slot
   uint views;      // N_vtheta * N_vphi
   uint lightTheta; // N_ltheta
   uint lightPhi;   // N_lphi
@@ -93,7 +95,7 @@ BTFX_STRUCT(TriangleConditions) {
 // values folded in, and the blended DC at [offset + 3 K + m]: a fragment then sums K terms.
 BTFX_STRUCT(FactorConstants) {
   uint texels;
-  uint channels;
+  uint channels;   // tensors per polygon (the stride)
   uint views;      // N_vtheta * N_vphi
   uint lightTheta; // N_ltheta
   uint lightPhi;   // N_lphi
@@ -103,19 +105,24 @@ BTFX_STRUCT(FactorConstants) {
 };
 
 // Push constants of btf_model.*.glsl and btf_factored.frag.glsl.
+#define BTFX_NO_ALPHA 0xffffffffu
 BTFX_STRUCT(BtfModelConstants) {
   mat4 objectToClip; // object (turntable) frame to Vulkan clip space
   uint texels;       // Nt = n (n + 1) / 2
   uint side;         // n, texels along an edge of the triangle lattice
-  uint channels;
+  uint channels;     // colour channels (1 or 3)
+  uint stride;       // channels per cache slot and tensors per polygon: colour, then alpha if the model has it
+  uint alphaChannel; // where alpha is, or BTFX_NO_ALPHA to draw opaque (paper 5.2 blending off)
   uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(TriangleSamples) == 224);
 static_assert(sizeof(TriangleConditions) == 224);
 static_assert(sizeof(FactorConstants) == 32);
-static_assert(sizeof(BtfModelConstants) == 80);
+static_assert(sizeof(BtfModelConstants) == 96 && offsetof(BtfModelConstants, alphaChannel) == 80);
 static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
 static_assert(sizeof(DecodeRequest) == 16);
 static_assert(sizeof(ModelDecodeConstants) == 32);

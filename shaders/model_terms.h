@@ -49,9 +49,10 @@ float texelFactor(ModelTensor e, uint texels, uint k, uint t) {
   return f[e.header.w + e.header.y + k] * float(q[e.header.z + k * texels + t]) * kInvQuant;
 }
 
-// The texture's DC (its mean over texels), or 0 when the tensor has none.
+// The texture's DC (its mean over texels; 0 when the tensor has none) plus the tensor's constant.
 float textureDc(ModelTensor e, uint texture) {
-  return e.dc.x == BTFX_NO_DC ? 0.0 : uintBitsToFloat(e.dc.y) * float(q[e.dc.x + texture]) * kInvQuant;
+  float dc = e.dc.x == BTFX_NO_DC ? 0.0 : uintBitsToFloat(e.dc.y) * float(q[e.dc.x + texture]) * kInvQuant;
+  return dc + uintBitsToFloat(e.dc.w);
 }
 
 #endif

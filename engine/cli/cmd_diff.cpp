@@ -20,6 +20,9 @@ Command addDiffCommand(CLI::App& root) {
       ->capture_default_str()->check(CLI::Range(0, 255));
   app->add_option("--max-failing", o->tolerance.maxFailingFraction, "Largest fraction of failing pixels that still passes")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app->add_option("--min-psnr", o->tolerance.minPsnr, "Smallest PSNR (dB) that still passes")->check(CLI::Range(0.0, 200.0));
+  app->add_flag("--covered", o->tolerance.coveredOnly,
+                "Compare colour only where ACTUAL has alpha 1 (a render over a transparent background vs a photograph)");
   app->add_option("--difference", o->differenceOut, "Write the difference image here (x8, .png or .exr)");
   return {app, [o] {
             const engine::ImageData a = engine::readImage(o->actual), b = engine::readImage(o->reference);
@@ -28,8 +31,8 @@ Command addDiffCommand(CLI::App& root) {
               throw Failure(inputError(o->actual, "size",
                                        std::to_string(a.width) + "x" + std::to_string(a.height) + " but the reference is " +
                                            std::to_string(b.width) + "x" + std::to_string(b.height)));
-            std::printf("PSNR %.2f dB, largest difference %d, failing pixels %zu (%.4f%%): %s\n", r.psnr, r.maxDifference,
-                        r.failingPixels, 100.0 * r.failingFraction, r.passed ? "pass" : "FAIL");
+            std::printf("PSNR %.2f dB, largest difference %d, failing pixels %zu of %zu (%.4f%%): %s\n", r.psnr,
+                        r.maxDifference, r.failingPixels, r.comparedPixels, 100.0 * r.failingFraction, r.passed ? "pass" : "FAIL");
             if (!o->differenceOut.empty()) engine::writeImage(o->differenceOut, r.difference);
             if (!r.passed) throw Failure(runtimeError("images differ beyond the tolerance"));
           }};

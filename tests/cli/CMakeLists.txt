@@ -173,12 +173,12 @@ set_tests_properties(cli.compress_make_truncated PROPERTIES FIXTURES_REQUIRED "c
 set_tests_properties(cli.compress_truncated_db cli.inspect_truncated_model PROPERTIES FIXTURES_REQUIRED cz_cut)
 set_tests_properties(cli.compress_truncated_db PROPERTIES FIXTURES_SETUP cz_cut_out)
 set_tests_properties(cli.compress_failure_leaves_no_model PROPERTIES FIXTURES_REQUIRED cz_cut_out)
-# The raw database itself, uncompressed, through the same decode pass: near the compressed strip's image
-# (3D TPE at the paper's threshold), and the factored path refuses it (no factors).
+# The raw database itself, uncompressed, through the same decode pass: within 2 codes of the compressed
+# strip's image (3D TPE at the paper's threshold; measured 60.6 dB), and the factored path refuses it.
 btfx_cli_test(render_database RC 0 STDOUT "rendered .*strip\\.btfdb" LABELS gpu
               ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --database ${scratch}/strip.btfdb -o ${scratch}/strip_raw.png --validate)
 btfx_cli_test(render_database_near_model RC 0 STDOUT "pass"
-              ARGS diff ${scratch}/strip_raw.png ${PROJECT_SOURCE_DIR}/tests/references/synthetic_strip.png --tolerance 12 --max-failing 0.02)
+              ARGS diff ${scratch}/strip_raw.png ${PROJECT_SOURCE_DIR}/tests/references/synthetic_strip.png --tolerance 2)
 btfx_cli_test(render_database_factored_refused RC 2 STDERR "strip\\.btfdb: .*factored path needs a compressed model"
               ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --database ${scratch}/strip.btfdb --path factored -o ${scratch}/x.png)
 set_tests_properties(cli.render_database cli.render_database_factored_refused PROPERTIES FIXTURES_REQUIRED strip_db)

@@ -209,3 +209,59 @@ TEST_CASE("a raw database renders through the same pass as its compressed model,
   factored.path = engine::RenderPath::Factored;
   CHECK_THROWS_AS(engine::renderView(gpu.device(), database, factored), Failure);
 }
+
+TEST_CASE("alpha: background captured at the contour never bleeds in (paper 5.2)") {
+  // Views at azimuth 0 (i_vtheta 0) see the object: alpha 1. Views at azimuth 90 (i_vtheta 1) saw only
+  // background there: alpha 0 and a planted magenta. Halfway between them, without alpha the magenta
+  // is half the colour; with alpha it drops out and the polygon covers half the pixel.
+  test::GpuFixture gpu;
+  compress::PolygonTextures p = knownTextures();
+  const compress::Grid& g = p.grid;
+  p.alpha.assign(g.textures() * g.texels, 1.0f);
+  for (size_t vphi = 0; vphi < g.viewPhi; ++vphi)
+    for (size_t l = 0; l < g.lights(); ++l) {
+      const size_t texture = (1 * g.viewPhi + vphi) * g.lights() + l;
+      for (size_t t = 0; t < g.texels; ++t) {
+        p.alpha[texture * g.texels + t] = 0.0f;
+        p.values[(0 * g.textures() + texture) * g.texels + t] = 250.0f;
+        p.values[(1 * g.textures() + texture) * g.texels + t] = 0.0f;
+        p.values[(2 * g.textures() + texture) * g.texels + t] = 250.0f;
+      }
+    }
+  compress::ChannelOptions options = compress::paperChannelOptions(compress::Method::Tpe3);
+  options.rule.rssPerTexture = 0.01;
+  compress::Model model;
+  model.grid = g;
+  model.channels = 3;
+  model.stepDegrees[0] = 90, model.stepDegrees[1] = 30, model.stepDegrees[2] = 90, model.stepDegrees[3] = 30;
+  model.viewElevationStartDeg = 0, model.lightElevationStartDeg = -30;
+  model.tensors = compress::compressPolygon(p, options, "test");
+  model.alpha.push_back(compress::compressAlpha(p, options, false, "test"));
+  model.mesh = knownMesh();
+  REQUIRE(model.alphaChannel(0) != nullptr);
+
+  engine::BtfView v = viewFrom(45, 0, 90);
+  v.background = {0, 0, 0, 1};
+  const glm::dvec3 centroid = blend(1.0 / 3, 1.0 / 3, 1.0 / 3);
+  v.alpha = false;
+  const engine::ImageData off = engine::renderBtfModel(gpu.device(), model, v);
+  CHECK(codeAt(off, v, centroid, 0) == doctest::Approx((48 + 250) / 2.0).epsilon(0.02));
+  CHECK(codeAt(off, v, centroid, 2) == doctest::Approx((128 + 250) / 2.0).epsilon(0.02));
+  v.alpha = true;
+  const engine::ImageData on = engine::renderBtfModel(gpu.device(), model, v);
+  // Half coverage over a black frame: linear colour halves; decoded it is the clean colour's.
+  auto linearAt = [&](const engine::ImageData& image, int ch) {
+    const glm::dvec2 px = v.camera.project(centroid);
+    return double(image.pixel(int(std::lround(px.x)), int(std::lround(px.y)))[ch]);
+  };
+  CHECK(linearAt(on, 0) == doctest::Approx(0.5 * engine::srgbToLinear(48.0 / 255)).epsilon(0.03));
+  CHECK(linearAt(on, 2) == doctest::Approx(0.5 * engine::srgbToLinear(128.0 / 255)).epsilon(0.03));
+  CHECK(linearAt(on, 1) == doctest::Approx(0.5 * engine::srgbToLinear((100.0 + 50.0 / 3) / 255)).epsilon(0.03));
+  // At a view that saw the object, alpha changes nothing.
+  engine::BtfView front = viewFrom(0, 0, 90);
+  const engine::ImageData a = engine::renderBtfModel(gpu.device(), model, front);
+  front.alpha = false;
+  const engine::ImageData b = engine::renderBtfModel(gpu.device(), model, front);
+  CHECK(engine::compareImages(a, b, {1, 0.0}).passed);
+  CHECK(codeAt(a, front, centroid, 0) == doctest::Approx(48).epsilon(0.02));
+}

@@ -53,3 +53,31 @@ TEST_CASE("image comparison counts failing pixels against the tolerance") {
     CHECK_FALSE(r.passed);
   }
 }
+
+TEST_CASE("a covered-only comparison ignores what the render does not cover, and a PSNR bound holds") {
+  const engine::ImageData photo = gradient(40, 30);
+  engine::ImageData render = photo;
+  // The left half is "background" in the render: transparent and unlike the photograph.
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 20; ++x) {
+      float* p = render.pixel(x, y);
+      p[0] = p[1] = p[2] = 0.0f, p[3] = 0.0f;
+    }
+  CHECK_FALSE(engine::compareImages(render, photo, {2, 0.001}).passed);
+  engine::DiffTolerance covered{2, 0.001};
+  covered.coveredOnly = true;
+  const engine::DiffReport r = engine::compareImages(render, photo, covered);
+  CHECK(r.passed);
+  CHECK(r.comparedPixels == 20 * 30);
+  // A PSNR bound: a small offset everywhere passes a per-channel tolerance but not a high PSNR bound.
+  engine::ImageData offset = photo;
+  for (float& v : offset.rgba) v = std::min(1.0f, v * 1.02f);
+  engine::DiffTolerance bound{10, 0.0};
+  CHECK(engine::compareImages(offset, photo, bound).passed);
+  bound.minPsnr = 60;
+  CHECK_FALSE(engine::compareImages(offset, photo, bound).passed);
+  // Nothing covered is no evidence: it fails.
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) render.pixel(x, y)[3] = 0.0f;
+  CHECK_FALSE(engine::compareImages(render, photo, covered).passed);
+}
