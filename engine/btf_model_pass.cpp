@@ -115,10 +115,11 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
 
   const compress::Grid& g = gpuModel_->grid();
   const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_->stride(), uint32_t(g.views()),
-                                       uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_->polygons(), 0, 0};
+                                       uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_->polygons(),
+                                       gpuModel_->factorsLo(), gpuModel_->factorsHi()};
   factorPipeline_.bind(cmd);
-  factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->quantized().descriptor(),
-                                    gpuModel_->floats().descriptor(), samples_.descriptor(), coefficients_.descriptor()});
+  factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->floats().descriptor(), samples_.descriptor(),
+                                    coefficients_.descriptor()});
   factorPipeline_.pushConstants(cmd, constants);
   const uint32_t tensors = gpuModel_->polygons() * gpuModel_->stride();
   vkCmdDispatch(cmd, (tensors + factorPipeline_.localSizeX() - 1) / factorPipeline_.localSizeX(), 1, 1);
@@ -128,13 +129,14 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
 void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool alpha) const {
   const bool blend = alpha && source_->hasAlpha() && path_ == RenderPath::Decode;
   const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(),
-                                         source_->stride(), blend ? source_->channels() : BTFX_NO_ALPHA, 0, 0, 0};
+                                         source_->stride(), blend ? source_->channels() : BTFX_NO_ALPHA,
+                                         gpuModel_ ? gpuModel_->factorsLo() : 0, gpuModel_ ? gpuModel_->factorsHi() : 0, 0};
   pipeline_.bind(cmd);
   if (path_ == RenderPath::Decode)
     pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.descriptor()});
   else
     pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
-                                gpuModel_->quantized().descriptor(), coefficients_.descriptor()});
+                                coefficients_.descriptor()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }

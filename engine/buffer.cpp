@@ -64,6 +64,12 @@ void Buffer::release() {
   device_ = VK_NULL_HANDLE;
 }
 
+VkDeviceAddress Buffer::address() const {
+  VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+  info.buffer = buffer_;
+  return vkGetBufferDeviceAddress(device_, &info);
+}
+
 void Buffer::write(const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
   assert(mapped_ && offset + bytes <= size_);
   if (bytes) std::memcpy(static_cast<std::byte*>(mapped_) + offset, data, size_t(bytes));

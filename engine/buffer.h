@@ -32,6 +32,8 @@ public:
   // Copies bytes into a mapped buffer at offset; the range must fit.
   void write(const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
   VkDescriptorBufferInfo descriptor() const { return {buffer_, 0, VK_WHOLE_SIZE}; }
+  // The buffer's device address; it must have been made with VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT.
+  VkDeviceAddress address() const;
 
 private:
   void release();

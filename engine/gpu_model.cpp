@@ -54,11 +54,18 @@ GpuModel::GpuModel(const Device& device, const compress::Model& model)
   if (q.empty()) q.push_back(0); // buffers are never empty
   if (f.empty()) f.push_back(0);
   checkRange(device, table.size() * sizeof(gpu::ModelTensor), "the tensor table");
-  checkRange(device, q.size() * sizeof(int16_t), "the 16-bit factors");
   checkRange(device, f.size() * sizeof(float), "the scales");
   checkRange(device, coefficientCount_ * sizeof(float), "the factored path's coefficients");
   tensors_ = makeStorageBuffer<gpu::ModelTensor>(device, table);
-  quantized_ = makeStorageBuffer<int16_t>(device, q);
+  // lavapipe's maxMemoryAllocationSize (and one heap) is 2 GiB; past it vkAllocateMemory would fail less clearly.
+  constexpr size_t kMaxFactorBytes = size_t(2) << 30;
+  if (q.size() * sizeof(int16_t) > kMaxFactorBytes)
+    throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(q.size() * sizeof(int16_t)) +
+                               " bytes, more than the 2 GiB one allocation may hold"));
+  quantized_ = Buffer(device, q.size() * sizeof(int16_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                      MemoryUse::Upload);
+  quantized_.write(q.data(), q.size() * sizeof(int16_t));
+  factorsAddress_ = quantized_.address();
   floats_ = makeStorageBuffer<float>(device, f);
 }
 

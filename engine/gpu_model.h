@@ -1,7 +1,9 @@
 #pragma once
 // A compressed model's numbers on the GPU: a table of channel tensors, one int16 array (factors, DC) and
 // one float array (alpha, scales), each array element for element as the model file stores it
-// (compress/FORMATS.md), so decode_model.comp.glsl unpacks 16-bit values itself.
+// (compress/FORMATS.md), so decode_model.comp.glsl unpacks 16-bit values itself. The int16 array, the
+// bulk of a model, is reached by buffer device address, not a descriptor, so it may exceed lavapipe's
+// 128 MiB maxStorageBufferRange (up to its 2 GiB allocation limit); the table and the floats are bound.
 // Today the arrays are gathered from a decoded compress::Model; mapping the file's payload directly
 // needs compress to expose its array offsets (noted on issue 6).
 #include <cstdint>
@@ -20,7 +22,9 @@ public:
   GpuModel(const Device& device, const compress::Model& model);
 
   const Buffer& tensors() const { return tensors_; }
-  const Buffer& quantized() const { return quantized_; }
+  // Device address of the int16 array, split into the two words the shaders' push constants hold.
+  uint32_t factorsLo() const { return uint32_t(factorsAddress_); }
+  uint32_t factorsHi() const { return uint32_t(factorsAddress_ >> 32); }
   const Buffer& floats() const { return floats_; }
   const compress::Grid& grid() const { return grid_; }
   uint32_t channels() const { return channels_; } // colour channels
@@ -36,6 +40,7 @@ private:
   compress::Grid grid_;
   uint32_t channels_ = 0, stride_ = 0, polygons_ = 0;
   size_t coefficientCount_ = 0;
+  VkDeviceAddress factorsAddress_ = 0;
   Buffer tensors_, quantized_, floats_;
 };
 

@@ -16,9 +16,10 @@ void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const B
                              const Buffer& cache) const {
   const compress::Grid& g = model.grid();
   const gpu::ModelDecodeConstants constants{uint32_t(g.texels), model.stride(), uint32_t(g.views()),
-                                            uint32_t(g.lightTheta), uint32_t(g.lightPhi), requestCount, 0, 0};
+                                            uint32_t(g.lightTheta), uint32_t(g.lightPhi), requestCount, model.factorsLo(),
+                                            model.factorsHi()};
   pipeline_.bind(cmd);
-  pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.quantized().descriptor(), model.floats().descriptor(),
+  pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.floats().descriptor(),
                               requests.descriptor(), cache.descriptor()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDispatch(cmd, (constants.texels + pipeline_.localSizeX() - 1) / pipeline_.localSizeX(), requestCount, 1);

@@ -12,9 +12,9 @@
 // Alpha modulates each sample's weight by a second expansion, which does not factor: this path draws
 // opaque (the decode path does the paper's alpha blend).
 layout(std430, set = 0, binding = 2) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
-layout(std430, set = 0, binding = 3) readonly buffer Quantized { int16_t q[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Coefficients { float coefficients[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Coefficients { float coefficients[]; };
 layout(push_constant) uniform Constants { BtfModelConstants pc; };
+#include "model_factors.h"
 
 layout(location = 0) flat in uint inTriangle;
 layout(location = 1) in vec3 inBary;
@@ -31,7 +31,7 @@ void main() {
     for (uint k = 0u; k < terms; ++k) {
       uint c = o + 3u * k, t = texels0 + k * pc.texels;
       float coefficient = dot(inBary, vec3(coefficients[c], coefficients[c + 1u], coefficients[c + 2u]));
-      sum += coefficient * dot(p.weight, vec3(float(q[t + p.texel.x]), float(q[t + p.texel.y]), float(q[t + p.texel.z])));
+      sum += coefficient * dot(p.weight, vec3(float(Q(t + p.texel.x)), float(Q(t + p.texel.y)), float(Q(t + p.texel.z))));
     }
     color[ch] = sum;
   }

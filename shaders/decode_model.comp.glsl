@@ -10,10 +10,9 @@
 layout(local_size_x = BTFX_DECODE_GROUP) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
-layout(std430, set = 0, binding = 1) readonly buffer Quantized { int16_t q[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Floats { float f[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Requests { DecodeRequest requests[]; };
-layout(std430, set = 0, binding = 4) writeonly buffer Cache { float cache[]; }; // [slot][channel][texel]
+layout(std430, set = 0, binding = 1) readonly buffer Floats { float f[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Requests { DecodeRequest requests[]; };
+layout(std430, set = 0, binding = 3) writeonly buffer Cache { float cache[]; }; // [slot][channel][texel]
 layout(push_constant) uniform Constants { ModelDecodeConstants pc; };
 
 #include "model_terms.h"

@@ -11,10 +11,9 @@
 layout(local_size_x = BTFX_DECODE_GROUP) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
-layout(std430, set = 0, binding = 1) readonly buffer Quantized { int16_t q[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Floats { float f[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Conditions { TriangleConditions conditions[]; };
-layout(std430, set = 0, binding = 4) writeonly buffer Coefficients { float coefficients[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Floats { float f[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Conditions { TriangleConditions conditions[]; };
+layout(std430, set = 0, binding = 3) writeonly buffer Coefficients { float coefficients[]; };
 layout(push_constant) uniform Constants { FactorConstants pc; };
 
 #include "model_terms.h"

@@ -71,8 +71,8 @@ BTFX_STRUCT(ModelDecodeConstants) {
   uint lightTheta; // N_ltheta
   uint lightPhi;   // N_lphi
   uint requests;
-  uint pad0;
-  uint pad1;
+  uint factorsLo; // device address of the model's int16 array (engine/gpu_model.h), low and high words
+  uint factorsHi;
 };
 
 // The 27 texture samples of one triangle for btf_model.*.glsl: entry corner * 9 + n holds the cache slot
@@ -100,8 +100,8 @@ BTFX_STRUCT(FactorConstants) {
   uint lightTheta; // N_ltheta
   uint lightPhi;   // N_lphi
   uint polygons;
-  uint pad0;
-  uint pad1;
+  uint factorsLo; // device address of the model's int16 array, low and high words
+  uint factorsHi;
 };
 
 // Push constants of btf_model.*.glsl and btf_factored.frag.glsl.
@@ -113,9 +113,9 @@ BTFX_STRUCT(BtfModelConstants) {
   uint channels;     // colour channels (1 or 3)
   uint stride;       // channels per cache slot and tensors per polygon: colour, then alpha if the model has it
   uint alphaChannel; // where alpha is, or BTFX_NO_ALPHA to draw opaque (paper 5.2 blending off)
+  uint factorsLo;    // factored path: device address of the model's int16 array, low and high words
+  uint factorsHi;
   uint pad0;
-  uint pad1;
-  uint pad2;
 };
 
 #ifdef __cplusplus

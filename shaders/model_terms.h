@@ -1,8 +1,10 @@
-// GLSL helpers shared by the shaders that read a compressed model's terms (decode_model.comp.glsl,
-// factor_coefficients.comp.glsl). Include after declaring the model's buffers `q` (int16 factors and DC)
-// and `f` (float alphas and scales), laid out as engine/gpu_model.h describes.
+// GLSL helpers shared by the shaders that decode a compressed model's terms (decode_model.comp.glsl,
+// factor_coefficients.comp.glsl). Include after declaring the float buffer `f` (alphas and scales) and the
+// push-constant block `pc` (see model_factors.h).
 #ifndef BTFX_SHADERS_MODEL_TERMS_H
 #define BTFX_SHADERS_MODEL_TERMS_H
+
+#include "model_factors.h"
 
 const float kInvQuant = 1.0 / 32767.0;
 
@@ -38,20 +40,20 @@ TermModes termModes(ModelTensor e, uint texels, uint views, uint lightTheta, uin
 // Term k's factor for the condition: alpha_k times every non-texel mode's value, with their scales.
 float conditionFactor(TermModes m, uint k) {
   uint terms = m.terms;
-  float v = f[m.fBase + k] * f[m.fBase + 2u * terms + k] * float(q[m.base1 + k * m.dim1 + m.idx1]) * kInvQuant;
-  if (m.count >= 3u) v *= f[m.fBase + 3u * terms + k] * float(q[m.base2 + k * m.dim2 + m.idx2]) * kInvQuant;
-  if (m.count == 4u) v *= f[m.fBase + 4u * terms + k] * float(q[m.base3 + k * m.lightPhi + m.idx3]) * kInvQuant;
+  float v = f[m.fBase + k] * f[m.fBase + 2u * terms + k] * float(Q(m.base1 + k * m.dim1 + m.idx1)) * kInvQuant;
+  if (m.count >= 3u) v *= f[m.fBase + 3u * terms + k] * float(Q(m.base2 + k * m.dim2 + m.idx2)) * kInvQuant;
+  if (m.count == 4u) v *= f[m.fBase + 4u * terms + k] * float(Q(m.base3 + k * m.lightPhi + m.idx3)) * kInvQuant;
   return v;
 }
 
 // Term k's texel value at texel t: scale times the int16 value.
 float texelFactor(ModelTensor e, uint texels, uint k, uint t) {
-  return f[e.header.w + e.header.y + k] * float(q[e.header.z + k * texels + t]) * kInvQuant;
+  return f[e.header.w + e.header.y + k] * float(Q(e.header.z + k * texels + t)) * kInvQuant;
 }
 
 // The texture's DC (its mean over texels; 0 when the tensor has none) plus the tensor's constant.
 float textureDc(ModelTensor e, uint texture) {
-  float dc = e.dc.x == BTFX_NO_DC ? 0.0 : uintBitsToFloat(e.dc.y) * float(q[e.dc.x + texture]) * kInvQuant;
+  float dc = e.dc.x == BTFX_NO_DC ? 0.0 : uintBitsToFloat(e.dc.y) * float(Q(e.dc.x + texture)) * kInvQuant;
   return dc + uintBitsToFloat(e.dc.w);
 }
 

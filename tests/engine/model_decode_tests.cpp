@@ -102,3 +102,53 @@ TEST_CASE("decode requests outside the model are refused") {
   const gpu::DecodeRequest badView[] = {{0, 8, 0, 0}};
   CHECK_THROWS_AS(pass.decode(model, badView), Failure);
 }
+
+TEST_CASE("a model past the 128 MiB one binding spans decodes right, its last polygon included") {
+  // Three polygons of SVD tensors with 4096 terms each: 3 x 3 x 4096 x (136 + 2592) int16 = 201 MB of
+  // factors, beyond lavapipe's maxStorageBufferRange; the factors are reached by device address.
+  test::GpuFixture gpu;
+  compress::Model model;
+  model.grid = {136, 12, 3, 12, 6};
+  model.channels = 3;
+  const size_t terms = 4096, texels = model.grid.texels, textures = model.grid.textures();
+  uint32_t state = 12345;
+  auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (uint32_t p = 0; p < 3; ++p) {
+    for (uint32_t c = 0; c < 3; ++c) {
+      compress::ModelChannel mc;
+      mc.method = compress::Method::Svd;
+      compress::QuantizedExpansion& e = mc.terms;
+      e.dims = {texels, textures};
+      e.alpha.assign(terms, 1.0f);
+      e.scales.assign(2, std::vector<float>(terms, 1.0f));
+      e.q.resize(2);
+      for (size_t m = 0; m < 2; ++m) {
+        e.q[m].resize(terms * e.dims[m]);
+        for (int16_t& v : e.q[m]) v = int16_t(int(next() >> 17) - 16384);
+      }
+      model.tensors.push_back(std::move(mc));
+    }
+    model.mesh.positions.insert(model.mesh.positions.end(), {0, 0, 0, 1, 0, 0, 0, 1, 0});
+    model.mesh.indices.insert(model.mesh.indices.end(), {3 * p, 3 * p + 1, 3 * p + 2});
+  }
+  engine::GpuModel gpuModel(gpu.device(), model);
+  engine::ModelDecodePass pass(gpu.device());
+  const gpu::DecodeRequest request{2, 35, 71, 0}; // the last polygon, view, light
+  const std::vector<float> out = pass.decode(gpuModel, std::span(&request, 1));
+  REQUIRE(out.size() == 3 * texels);
+  double worst = 0, largest = 0;
+  for (uint32_t c = 0; c < 3; ++c) {
+    const compress::QuantizedExpansion& e = model.tensors[2 * 3 + c].terms;
+    const size_t texture = size_t(request.view) * model.grid.lights() + request.light;
+    for (size_t t = 0; t < texels; t += 15) {
+      double sum = 0;
+      for (size_t k = 0; k < terms; ++k)
+        sum += double(e.alpha[k]) * (e.q[0][k * texels + t] / 32767.0) * (e.q[1][k * textures + texture] / 32767.0);
+      worst = std::max(worst, std::abs(sum - double(out[c * texels + t])));
+      largest = std::max(largest, std::abs(sum));
+    }
+  }
+  MESSAGE("largest |gpu - cpu| " << worst << " on values up to " << largest);
+  CHECK(largest > 1.0); // sums of 4096 random terms: a wrong address would differ by about this
+  CHECK(worst < 1e-3);
+}
