@@ -83,13 +83,21 @@ FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& con
 FrameStats BtfModelPass::prepareDecode(VkCommandBuffer cmd, const FrameConditions& conditions) {
   const FramePlan plan = planFrame(indices_, conditions, textureCache_);
   std::vector<gpu::TriangleSamples> triangles(plan.samples.size() / 3);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (size_t corner = 0; corner < 3; ++corner)
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    gpu::TriangleSamples& out = triangles[t];
+    uint32_t count = 0;
+    for (size_t corner = 0; corner < 3; ++corner) {
+      const VertexSamples& s = plan.samples[t * 3 + corner];
       for (size_t n = 0; n < 9; ++n) {
-        const size_t e = corner * 9 + n;
-        triangles[t].slot[e / 4][int(e % 4)] = plan.samples[t * 3 + corner].slot[n];
-        triangles[t].weight[e / 4][int(e % 4)] = plan.samples[t * 3 + corner].weight[n];
+        if (s.weight[n] == 0) continue;
+        uint32_t e = 0;
+        while (e < count && out.slot[e / 4][int(e % 4)] != s.slot[n]) ++e;
+        if (e == count) out.slot[e / 4][int(e % 4)] = s.slot[n], out.weight[e] = glm::vec4(0), ++count;
+        out.weight[e][int(corner)] += s.weight[n];
       }
+    }
+    out.slot[6].w = count;
+  }
   upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
   source_->record(cmd, plan.requests, cache_);
   return {plan.texturesUsed, plan.requests.size()};

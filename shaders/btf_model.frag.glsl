@@ -24,11 +24,10 @@ void main() {
   bool useAlpha = pc.alphaChannel != BTFX_NO_ALPHA;
   vec3 color = vec3(0.0);
   float total = 0.0, covered = 0.0;
-  for (uint corner = 0u; corner < 3u; ++corner) {
-    float b = inBary[corner];
-    for (uint n = 0u; n < 9u; ++n) {
-      uint e = corner * 9u + n;
-      float weight = ts.weight[e / 4u][e % 4u] * b;
+  uint count = ts.slot[6].w;
+  for (uint e = 0u; e < count; ++e) {
+    {
+      float weight = dot(ts.weight[e].xyz, inBary);
       if (weight == 0.0) continue;
       uint base = ts.slot[e / 4u][e % 4u] * pc.stride * pc.texels;
       total += weight;

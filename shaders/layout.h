@@ -75,12 +75,14 @@ BTFX_STRUCT(ModelDecodeConstants) {
   uint factorsHi;
 };
 
-// The 27 texture samples of one triangle for btf_model.*.glsl: entry corner * 9 + n holds the cache slot
-// and weight of sample n (view sample i = n / 3, light sample j = n % 3) at the triangle's corner.
+// The distinct textures one triangle's corners blend, for btf_model.frag.glsl: entry e holds a cache slot
+// and that texture's weight at each of the three corners (0 where the corner does not use it; the
+// fragment weights them with its barycentrics). Corners that share conditions (no deformation) share
+// their nine textures, so a fragment reads 9 textures instead of 27.
 #define BTFX_TRIANGLE_SAMPLES 27
 BTFX_STRUCT(TriangleSamples) {
-  uvec4 slot[7];   // 28 slots, the last unused
-  vec4 weight[7];
+  uvec4 slot[7];    // slot[e / 4][e % 4] for e < count; slot[6].w = count (<= 27)
+  vec4 weight[27];  // xyz: weight at corners 0, 1, 2; w unused
 };
 
 // The factored path's input for one triangle (factor_coefficients.comp.glsl): entry corner * 9 + n holds
@@ -119,7 +121,7 @@ BTFX_STRUCT(BtfModelConstants) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(TriangleSamples) == 224);
+static_assert(sizeof(TriangleSamples) == 544);
 static_assert(sizeof(TriangleConditions) == 224);
 static_assert(sizeof(FactorConstants) == 32);
 static_assert(sizeof(BtfModelConstants) == 96 && offsetof(BtfModelConstants, alphaChannel) == 80);
