@@ -45,7 +45,7 @@ Command addRenderCommand(CLI::App& root) {
   struct Options {
     std::string scene, out, model, database;
     engine::RenderPath path = engine::RenderPath::Decode;
-    bool validate = false;
+    bool validate = false, transparent = false;
   };
   auto o = std::make_shared<Options>();
   app->add_option("scene", o->scene, "Scene file (JSON)")->required();
@@ -56,6 +56,9 @@ Command addRenderCommand(CLI::App& root) {
   app->add_option("--path", o->path, "decode: textures decoded into a cache, then blended; factored: each fragment sums the terms")
       ->transform(CLI::CheckedTransformer(std::map<std::string, engine::RenderPath>{{"decode", engine::RenderPath::Decode},
                                                                                     {"factored", engine::RenderPath::Factored}}));
+  app->add_flag("--transparent", o->transparent,
+                "Leave the frame transparent (alpha 0) where the model does not cover it: for compositing, and for "
+                "`btfx diff --covered` against a photograph");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
             engine::Scene scene = engine::readScene(o->scene);
@@ -83,6 +86,7 @@ Command addRenderCommand(CLI::App& root) {
               scene.view.deformedPositions = engine::twistPositions(mesh.positions, scene.twistDegreesPerUnit);
             if (!scene.deformedMesh.empty()) scene.view.deformedPositions = readDeformedPositions(scene.deformedMesh, mesh);
             scene.view.path = o->path;
+            if (o->transparent) scene.view.background[3] = 0.0f;
             const auto t0 = std::chrono::steady_clock::now();
             const engine::ImageData image = engine::renderView(*device, *source, scene.view);
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
