@@ -137,11 +137,30 @@ TEST_CASE("deforming by a rigid turn looks the same as turning the turntable") {
   CHECK(codeAt(b, turned, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
 }
 
+TEST_CASE("a model that mixes methods tensor by tensor draws what a single-method model draws") {
+  // Red by SVD, green by 4D TPE, blue by Tucker, against the all-3D-TPE model: every one near exact.
+  test::GpuFixture gpu;
+  compress::Model mixed = knownModel(compress::Method::Svd);
+  mixed.tensors[1] = knownModel(compress::Method::Tpe4).tensors[1];
+  mixed.tensors[2] = knownModel(compress::Method::Tucker).tensors[2];
+  REQUIRE(mixed.tensors[2].method == compress::Method::Tucker);
+  const compress::Model single = knownModel(compress::Method::Tpe3);
+  for (engine::BtfView v : {viewFrom(0, 0, 90), viewFrom(37, 20, 130)})
+    for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
+      v.path = path;
+      const engine::DiffReport r =
+          engine::compareImages(engine::renderBtfModel(gpu.device(), mixed, v), engine::renderBtfModel(gpu.device(), single, v), {1, 0.0});
+      MESSAGE(std::string(engine::renderPathName(path)) << ": mixed vs single: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
+      CHECK(r.passed);
+    }
+}
+
 TEST_CASE("the factored path draws the decode path's picture, for every method") {
   // Both paths compute the same linear function of the stored numbers in a different order, so they
   // agree to float round-off: within 1 code (8-bit sRGB) everywhere.
   test::GpuFixture gpu;
-  for (const compress::Method method : {compress::Method::Svd, compress::Method::Tpe3, compress::Method::Tpe4}) {
+  for (const compress::Method method :
+       {compress::Method::Svd, compress::Method::Tpe3, compress::Method::Tpe4, compress::Method::Tucker}) {
     const std::string name(compress::methodName(method));
     CAPTURE(name);
     const compress::Model model = knownModel(method);

@@ -40,6 +40,7 @@ SmallModel makeModel(compress::Method method, bool separateDc) {
       mc.method = r.method;
       mc.dc = r.dc;
       mc.terms = r.terms;
+      mc.tucker = r.tucker;
       s.model.tensors.push_back(mc);
       s.cpu.push_back(compress::decodeChannel(o.grid, r));
     }
@@ -59,11 +60,12 @@ TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers a
     bool dc;
   };
   for (Case c : {Case{compress::Method::Tpe3, true}, Case{compress::Method::Tpe4, true}, Case{compress::Method::Svd, false},
-                 Case{compress::Method::Svd, true}}) {
+                 Case{compress::Method::Svd, true}, Case{compress::Method::Tucker, true}}) {
     CAPTURE(compress::methodName(c.method));
     CAPTURE(c.dc);
     const SmallModel s = makeModel(c.method, c.dc);
-    REQUIRE(s.model.tensors[0].terms.terms() > 2);
+    const bool tucker = c.method == compress::Method::Tucker;
+    REQUIRE((tucker ? s.model.tensors[0].tucker.ranks[0] : s.model.tensors[0].terms.terms()) > 2);
     const engine::GpuModel model(gpu.device(), s.model);
     const compress::Grid& g = s.model.grid;
 
@@ -88,7 +90,9 @@ TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers a
         }
     MESSAGE(compress::methodName(c.method) << ": largest |gpu - cpu| " << worst << " on values up to " << largest);
     CHECK(largest > 10.0);
-    CHECK(worst < 2e-5 * largest); // float32 sums against double; 8-bit quantisation is 100 times coarser
+    // float32 sums against double; 8-bit quantisation is 100 times coarser. Tucker is drawn in SVD form,
+    // its per-texture coefficients re-quantised to 16 bits (engine/gpu_model.cpp): still 40 times finer.
+    CHECK(worst < (tucker ? 1e-4 : 2e-5) * largest);
   }
 }
 
