@@ -171,6 +171,9 @@ ViewFrame::ViewFrame(const TextureSource& source, const BtfView& view) {
     conditions.vertexRotations = rotations;
   }
   objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
+  const std::vector<float>& positions = view.deformedPositions.empty() ? source.mesh().positions : view.deformedPositions;
+  visible = visibleTriangles(source.mesh().indices, positions, glm::dvec3(worldToObject * view.camera.position()), objectToClip);
+  conditions.visible = visible;
 }
 
 uint32_t cacheSlotsFor(const TextureSource& source, bool deformed) {

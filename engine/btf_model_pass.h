@@ -102,6 +102,7 @@ struct ViewFrame {
   ViewFrame& operator=(const ViewFrame&) = delete;
   FrameConditions conditions;
   std::vector<glm::dmat3> rotations;
+  std::vector<uint8_t> visible;
   glm::mat4 objectToClip{1.0f};
 };
 

@@ -28,7 +28,16 @@ struct FrameConditions {
   // Whether a texture was captured; empty: every texture is present. Missing samples drop out and the
   // remaining weights are renormalised.
   std::function<bool(uint32_t polygon, uint32_t view, uint32_t light)> present;
+  // Which triangles the frame can show (facing the camera, inside the view volume; visibleTriangles());
+  // empty: all. The others get no samples, so nothing is decoded for them.
+  std::span<const uint8_t> visible;
 };
+
+// 1 for each triangle (three indices each into positions, x y z per vertex, object frame) that faces a
+// camera at `eye` (object frame) and is not wholly outside one plane of the view volume of
+// `objectToClip`; 0 otherwise. Back faces are what the raster pass culls, so this drops nothing drawn.
+std::vector<uint8_t> visibleTriangles(std::span<const uint32_t> indices, std::span<const float> positions,
+                                      const glm::dvec3& eye, const glm::mat4& objectToClip);
 
 // The nine samples of one vertex of one triangle: view sample, light sample, weight (renormalised over
 // the samples that exist; 0 for a sample that is missing or negligible) and, in a FramePlan, the

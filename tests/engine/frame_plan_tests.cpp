@@ -123,3 +123,24 @@ TEST_CASE("the texture cache reuses the least recently used slots and refuses an
   CHECK_THROWS_WITH_AS(engine::planFrame(kTwoTriangles, paperConditions(40, 10, 100, 5), small),
                        doctest::Contains("more than the texture cache"), Failure);
 }
+
+TEST_CASE("only triangles the camera can show are sampled: back faces and those outside the view volume get nothing") {
+  // Four triangles in the z = 0 plane seen from +z: 0 faces the camera, 1 is the same triangle wound the
+  // other way (a back face), 2 faces the camera but lies far off to the side, 3 faces it on the far side.
+  const std::vector<float> positions = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0, 0.5f, 0,          // 0 1 2
+                                        100.5f, -0.5f, 0, 101.5f, -0.5f, 0, 101, 0.5f, 0}; // 3 4 5
+  const std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 1, 3, 4, 5, 2, 1, 0};
+  const glm::dvec3 eye(0, 0, 3);
+  const glm::mat4 view = glm::lookAt(glm::vec3(eye), glm::vec3(0), glm::vec3(0, 1, 0));
+  const glm::mat4 projection = glm::perspective(glm::radians(40.0f), 1.0f, 0.1f, 10.0f);
+  const std::vector<uint8_t> visible = engine::visibleTriangles(indices, positions, eye, projection * view);
+  CHECK(visible == std::vector<uint8_t>{1, 0, 0, 0});
+
+  engine::FrameConditions c = paperConditions(40, 10, 100, 5);
+  c.visible = visible;
+  engine::TextureCache cache(64);
+  const engine::FramePlan plan = engine::planFrame(indices, c, cache);
+  CHECK(plan.requests.size() == 9);
+  for (const auto& r : plan.requests) CHECK(r.polygon == 0);
+  CHECK(weightSum(plan.samples[3]) == 0.0f);
+}
