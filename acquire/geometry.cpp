@@ -1,6 +1,7 @@
 #include "acquire/geometry.h"
 
 #include <chrono>
+#include <optional>
 
 #include "acquire/mesh_io.h"
 #include "capture/geometry/polygonize.h"
@@ -28,6 +29,13 @@ Result<Geometry> acquireGeometry(const capture::CaptureSet& set, const Silhouett
                                                  std::to_string(options.targetPolygons));
   Geometry out;
   GeometryReport& rep = out.report;
+  // A bad scan fails before any carving is done.
+  const std::filesystem::path scanPath = !options.scan.empty() ? options.scan : set.scan;
+  std::optional<Result<capture::Mesh>> scan;
+  if (options.useScan && !scanPath.empty()) {
+    scan = readMesh(scanPath);
+    if (!*scan) return scan->error();
+  }
   CarveOptions carve;
   carve.resolution = options.hullResolution;
   carve.threads = options.threads;
@@ -50,19 +58,16 @@ Result<Geometry> acquireGeometry(const capture::CaptureSet& set, const Silhouett
                         " flipped edges)");
   out.mesh = out.hull;
 
-  const std::filesystem::path scanPath = !options.scan.empty() ? options.scan : set.scan;
-  if (options.useScan && !scanPath.empty()) {
+  if (scan) {
     start = Clock::now();
-    Result<capture::Mesh> scan = readMesh(scanPath);
-    if (!scan) return scan.error();
     rep.scanUsed = true;
     rep.scanPath = scanPath.string();
-    rep.scanTriangles = scan.value().triangles.size();
-    const std::vector<Eigen::Vector3d> points = sampleSurface(scan.value(), options.icp.samples, options.icp.seed);
+    rep.scanTriangles = scan->value().triangles.size();
+    const std::vector<Eigen::Vector3d> points = sampleSurface(scan->value(), options.icp.samples, options.icp.seed);
     if (points.size() < 6) return inputError(scanPath.string(), "face", "the scan's faces have no area");
     capture::Vec3 centre;
     float scanRadius = 0, hullRadius = 0;
-    capture::boundingSphere(scan.value(), centre, scanRadius);
+    capture::boundingSphere(scan->value(), centre, scanRadius);
     capture::boundingSphere(surface.value(), centre, hullRadius);
     // ICP is rigid: a scan in other units (millimetres) or of a part cannot be fitted, say so plainly.
     if (!(scanRadius > 0.5f * hullRadius && scanRadius < 2.0f * hullRadius))
@@ -78,7 +83,7 @@ Result<Geometry> acquireGeometry(const capture::CaptureSet& set, const Silhouett
                                                    std::to_string(int(100 * rep.icp.inlierFraction)) +
                                                    "% of its points lie near it after alignment (another object, or another scale?)");
     start = Clock::now();
-    out.mesh = decimateTo(transformed(scan.value(), rep.icp.transform), options.targetPolygons);
+    out.mesh = decimateTo(transformed(scan->value(), rep.icp.transform), options.targetPolygons);
     rep.scanSeconds = since(start);
   }
   rep.finalTriangles = out.mesh.triangles.size();

@@ -138,15 +138,26 @@ struct Run {
 Run iterate(const std::vector<Eigen::Vector3d>& points, Eigen::Matrix4d t, const ClosestPoint& target, double radius,
             double floorSigma, int iterations, bool pointToPlane, const IcpOptions& options, int threads) {
   Run run;
+  // How far a rigid change moves points at the target's radius.
+  auto moveOf = [radius](const Eigen::Matrix4d& d) {
+    return rotationAngleDeg(d.topLeftCorner<3, 3>()) * M_PI / 180 * radius + d.topRightCorner<3, 1>().norm();
+  };
+  // On a faceted target (a hull from few views) closest points hop between facets and the pose settles
+  // into a tiny limit cycle instead of a fixed point: also converged when the net motion over the last
+  // kWindow iterations is under kWindow times the tolerance.
+  constexpr int kWindow = 5;
+  std::vector<Eigen::Matrix4d> history{t};
   for (int it = 0; it < iterations; ++it) {
     const Matches m = match(points, t, target, threads);
     const double sigma = std::max(floorSigma, 1.4826 * median(m.residual));
     const Eigen::Matrix4d delta = update(points, t, m, options.tukey * sigma, pointToPlane);
     t = delta * t;
+    history.push_back(t);
     run.iterations = it + 1;
-    const double move = rotationAngleDeg(delta.topLeftCorner<3, 3>()) * M_PI / 180 * radius +
-                        delta.topRightCorner<3, 1>().norm();
-    if (move < options.tolerance * radius) {
+    const bool still = moveOf(delta) < options.tolerance * radius;
+    const bool cycling = it + 1 >= kWindow &&
+                         moveOf(t * history[history.size() - 1 - kWindow].inverse()) < kWindow * options.tolerance * radius;
+    if (still || cycling) {
       run.converged = true;
       break;
     }

@@ -20,6 +20,7 @@ struct IcpOptions {
   int coarseSamples = 600;      // per start candidate
   int coarseIterations = 12;
   double tolerance = 1e-5;      // converged when an update moves points less than this x target radius
+                                // (or five updates together less than five times that: a limit cycle)
   double tukey = 4.685;         // biweight cut-off in robust sigmas (95% efficiency under Gaussian noise)
   double inlierSigmas = 3;      // residuals below this many robust sigmas count as inliers in the report,
   double inlierBand = 0.05;     // but never beyond this x target radius (when most points are far, sigma is)
@@ -33,7 +34,7 @@ struct IcpResult {
   double inlierFraction = 0;  // of the source points
   double sigma = 0;           // final robust scale (1.4826 x median residual)
   int iterations = 0;         // fine-stage iterations run
-  bool converged = false;     // the update fell under tolerance before maxIterations
+  bool converged = false;     // the pose stopped moving (see tolerance) before maxIterations
   int startCandidate = -1;    // which of the 24 principal-axis starts won
   double startMedian = 0;     // its median residual after the coarse stage
 };

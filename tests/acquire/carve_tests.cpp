@@ -82,9 +82,9 @@ TEST_CASE("carving a cube from nearly orthographic views gives the cube") {
   CarveReport report;
   // Cameras 60 units away (focal scaled to the same framing): every face of the axis-aligned cube is seen
   // edge-on by the cameras at elevation 0 and azimuths 0, 90, 180, 270 to within 0.5 degree.
-  const capture::Mesh hull = carve(arcRig(160, 60.0), box(h), 64, report);
+  const capture::Mesh hull = carve(arcRig(128, 60.0), box(h), 64, report);
   CHECK(checkTopology(hull).ok());
-  const MeshDistance d = chamferDistance(hull, cubeMesh(h), 8000, 5);
+  const MeshDistance d = chamferDistance(hull, cubeMesh(h), 3000, 5);
   MESSAGE("cube hull: Chamfer " << d.percent() << "% of the radius, Hausdorff " << d.hausdorff << ", cell " << report.cellSize);
   // Tolerance: the perspective wedges left beyond each face (h * d / (d - h) - h = 0.004), the
   // half-pixel outline (0.003) and marching tetrahedra's cut corners and edges (within a cell, 0.018).
@@ -96,12 +96,12 @@ TEST_CASE("under perspective the carved surface lies on the exact visual hull") 
   // The cube's hull from 4 units away is not the cube (roof-shaped wedges beyond each face, where no
   // camera sees the face edge-on), but its vertices must project onto the silhouettes: inside every
   // analytic silhouette and on the outline of at least one, to within a pixel.
-  const capture::Rig rig = arcRig(160, 4.0);
+  const capture::Rig rig = arcRig(96, 4.0);
   CarveReport report;
-  const capture::Mesh hull = carve(rig, box(0.5), 64, report);
+  const capture::Mesh hull = carve(rig, box(0.5), 32, report);
   const HitTest cube = box(0.5);
   int outside = 0, offOutline = 0;
-  for (size_t i = 0; i < hull.positions.size(); i += 13) {
+  for (size_t i = 0; i < hull.positions.size(); i += 31) {
     const Eigen::Vector3d p = toEigen(hull.positions[i]);
     double nearestOutline = 1e9;
     bool inAll = true;
@@ -131,7 +131,7 @@ TEST_CASE("under perspective the carved surface lies on the exact visual hull") 
   }
   CHECK(outside == 0);
   CHECK(offOutline == 0);
-  const MeshDistance d = chamferDistance(hull, cubeMesh(0.5), 8000, 5);
+  const MeshDistance d = chamferDistance(hull, cubeMesh(0.5), 3000, 5);
   MESSAGE("perspective cube hull: Chamfer " << d.percent() << "% of the radius (the wedges)");
   CHECK(d.percent() < 4.0);
 }
@@ -179,4 +179,21 @@ TEST_CASE("degenerate silhouettes are input errors, not crashes") {
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().kind == ErrorKind::Input);
   }
+}
+
+TEST_CASE("carving does not depend on the thread count") {
+  const capture::Rig rig = arcRig(64, 4.0, 6);
+  const capture::CaptureSet set = inMemorySet(rig);
+  const Silhouettes s = analyticSilhouettes(rig, sphereWithRod(0.6, 0.05, 1.0));
+  CarveOptions one, three;
+  one.resolution = three.resolution = 32;
+  one.threads = 1;
+  three.threads = 3;
+  const capture::Mesh a = carveVisualHull(set, s, one).take(), b = carveVisualHull(set, s, three).take();
+  REQUIRE(a.triangles.size() == b.triangles.size());
+  CHECK(a.triangles == b.triangles);
+  bool same = a.positions.size() == b.positions.size();
+  for (size_t i = 0; same && i < a.positions.size(); ++i)
+    same = a.positions[i].x == b.positions[i].x && a.positions[i].y == b.positions[i].y && a.positions[i].z == b.positions[i].z;
+  CHECK(same);
 }

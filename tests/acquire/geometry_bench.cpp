@@ -1,7 +1,8 @@
 // Geometry benchmark (not a test; timings never decide pass or fail): silhouettes, carving, surface,
 // decimation and ICP on a capture set, with Chamfer distances to the true mesh when DIR-truth exists.
-// Usage: btfx_geometry_bench CAPTURE [resolution[,resolution...]] [target polygons] [scan|noscan] [threads]
+// Usage: btfx_geometry_bench CAPTURE [resolution[,resolution...]] [target polygons] [scan|noscan|both] [threads]
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -16,7 +17,7 @@ using namespace btfx::acquire;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s CAPTURE [resolution=128] [target=5000] [scan|noscan] [threads=0]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s CAPTURE [resolution=128] [target=5000] [scan|noscan|both] [threads=0]\n", argv[0]);
     return 2;
   }
   const std::filesystem::path dir = argv[1];
@@ -31,23 +32,30 @@ int main(int argc, char** argv) {
     }
   }
   if (argc > 3) options.targetPolygons = std::atoi(argv[3]);
-  if (argc > 4) options.useScan = std::string(argv[4]) != "noscan";
+  std::vector<bool> scanModes{true};
+  if (argc > 4) scanModes = std::string(argv[4]) == "both" ? std::vector<bool>{false, true}
+                                                           : std::vector<bool>{std::string(argv[4]) != "noscan"};
   if (argc > 5) options.threads = std::atoi(argv[5]);
   try {
     const capture::CaptureSet set = capture::readCaptureSet(dir).take();
     SilhouetteOptions so;
     so.threads = options.threads;
     SilhouetteReport sr;
+    const std::clock_t cpu0 = std::clock();
     const Silhouettes s = computeSilhouettes(set, so, &sr).take();
+    // Process CPU time (all threads): on a shared machine, wall time says more about the neighbours.
+    const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     double sigma = 0, fraction = 0;
     for (size_t i = 0; i < sr.noiseSigma.size(); ++i) {
       sigma += sr.noiseSigma[i] / double(sr.noiseSigma.size());
       fraction += sr.objectFraction[i] / double(sr.noiseSigma.size());
     }
-    std::printf("silhouettes  %7.2f s  (%zu views, mean noise %.2f codes, object %.1f%% of pixels)\n", sr.seconds,
-                sr.noiseSigma.size(), sigma * 255, 100 * fraction);
-    for (int resolution : resolutions) {
+    std::printf("silhouettes  %7.2f s  (CPU %.2f s; %zu views, mean noise %.2f codes, object %.1f%% of pixels)\n", sr.seconds,
+                cpu, sr.noiseSigma.size(), sigma * 255, 100 * fraction);
+    for (int resolution : resolutions)
+    for (bool scan : scanModes) {
     options.hullResolution = resolution;
+    options.useScan = scan;
     const Geometry g = acquireGeometry(set, s, options).take();
     const GeometryReport& r = g.report;
     std::printf("carving      %7.2f s  (resolution %d, cell %.4f, %zu cells tested, %zu on the surface)\n", r.carveSeconds,

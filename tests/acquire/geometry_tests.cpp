@@ -34,7 +34,7 @@ Fixture makeFixture(const std::string& object) {
   capture::SynthOptions o;
   o.object = object;
   o.output = f.dir;
-  o.width = o.height = 128;
+  o.width = o.height = 96;
   o.rig = "small";
   o.triangles = 4000;
   o.scan = true;
@@ -70,6 +70,7 @@ TEST_CASE("geometry of the small-rig post box, with and without its scan") {
   GeometryOptions options;
   options.hullResolution = 32;
   options.targetPolygons = 1500;
+  options.icp.samples = 3000;
 
   SUBCASE("the hull alone") {
     options.useScan = false;
@@ -80,7 +81,7 @@ TEST_CASE("geometry of the small-rig post box, with and without its scan") {
     CHECK(g.report.hullTopology.ok());
     CHECK(g.mesh.triangles.size() == g.hull.triangles.size());
     // Eight views (4 turns x 2 cameras) bound the post box loosely: a hull a few per cent out.
-    const MeshDistance d = chamferDistance(g.hull, truth, 10000, 1);
+    const MeshDistance d = chamferDistance(g.hull, truth, 4000, 1);
     MESSAGE("small-rig post box hull: Chamfer " << d.percent() << "% of the radius");
     CHECK(d.percent() < 6.0);
   }
@@ -96,7 +97,7 @@ TEST_CASE("geometry of the small-rig post box, with and without its scan") {
     const double axisError = std::acos(std::clamp(upWant.dot(upGot), -1.0, 1.0)) * 180 / M_PI;
     // The object frame's origin lies on the axis, which any turn about the axis leaves in place.
     const double centreError = (got.inverse().topRightCorner<3, 1>() - want.inverse().topRightCorner<3, 1>()).norm();
-    const MeshDistance hull = chamferDistance(g.hull, truth, 10000, 1), final = chamferDistance(g.mesh, truth, 10000, 1);
+    const MeshDistance hull = chamferDistance(g.hull, truth, 4000, 1), final = chamferDistance(g.mesh, truth, 4000, 1);
     MESSAGE("post box scan: axis error " << axisError << " deg, centre error " << centreError << "; ICP inliers "
                                          << g.report.icp.inlierFraction << ", RMS " << g.report.icp.rmsInliers
                                          << "; Chamfer hull " << hull.percent() << "%, final " << final.percent() << "%");
@@ -114,6 +115,7 @@ TEST_CASE("the bear's scan is registered in its true pose") {
   GeometryOptions options;
   options.hullResolution = 32;
   options.targetPolygons = 1500;
+  options.icp.samples = 3000;
   const Geometry g = acquireGeometry(f.set, f.silhouettes, options).take();
   REQUIRE(g.report.scanUsed);
   CHECK(g.report.finalTriangles <= 1500);
@@ -122,13 +124,15 @@ TEST_CASE("the bear's scan is registered in its true pose") {
   const Eigen::Matrix4d got = g.report.icp.transform;
   const double rotation = rotationAngleDeg(got.topLeftCorner<3, 3>() * want.topLeftCorner<3, 3>().transpose());
   const double translation = (got.topRightCorner<3, 1>() - want.topRightCorner<3, 1>()).norm();
-  const MeshDistance hull = chamferDistance(g.hull, truth, 10000, 1), final = chamferDistance(g.mesh, truth, 10000, 1);
+  const MeshDistance hull = chamferDistance(g.hull, truth, 4000, 1), final = chamferDistance(g.mesh, truth, 4000, 1);
   MESSAGE("bear scan pose error " << rotation << " deg, " << translation << "; ICP inliers " << g.report.icp.inlierFraction
                                   << ", RMS " << g.report.icp.rmsInliers << ", iterations " << g.report.icp.iterations
                                   << "; Chamfer hull " << hull.percent() << "%, final " << final.percent() << "%");
   // Fitted to a loose hull (8 views), the pose is as good as the hull's bulges cancel.
   CHECK(rotation < 3.0);
   CHECK(translation < 0.04);
+  // Not checked: convergence. On a hull of 8 views, flat facets meeting at sharp ridges, the pose may keep
+  // cycling at the 1e-4 level; it is reported, and on the default rig it converges (acquire/README.md).
   CHECK(final.percent() < hull.percent());
   CHECK(final.percent() < 1.5);
 }

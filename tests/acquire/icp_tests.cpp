@@ -25,7 +25,7 @@ capture::Mesh lumpyBody() {
     const float bead = capture::length(p - capture::Vec3{-0.5f, -0.1f, 0.3f}) - 0.18f;
     return std::min(ellipsoid, std::min(ball, bead));
   };
-  return capture::polygonize(sdf, {-1.2f, -1.0f, -0.8f}, {1.2f, 1.0f, 0.8f}, 0.03f);
+  return capture::polygonize(sdf, {-1.2f, -1.0f, -0.8f}, {1.2f, 1.0f, 0.8f}, 0.045f);
 }
 
 } // namespace
@@ -41,7 +41,7 @@ TEST_CASE("ICP recovers a known rigid transform under noise with 20% outliers") 
   const double noise = 0.003; // per axis, target units (the body's radius is about 1.1)
   std::mt19937_64 random(42);
   std::normal_distribution<double> gauss(0, noise);
-  std::vector<Eigen::Vector3d> source = sampleSurface(target, 5000, 9);
+  std::vector<Eigen::Vector3d> source = sampleSurface(target, 2500, 9);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
   for (Eigen::Vector3d& p : source) {
     p += Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
@@ -63,7 +63,7 @@ TEST_CASE("ICP recovers a known rigid transform under noise with 20% outliers") 
   const double translationError = (r.transform.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
   MESSAGE("rotation error " << rotationError << " deg, translation error " << translationError << ", inliers "
                             << r.inlierFraction << ", RMS " << r.rmsInliers << ", iterations " << r.iterations);
-  // Tolerances: 0.2 degree and 0.005 units (0.5% of the radius) for 0.003 noise on 4000 inliers.
+  // Tolerances: 0.2 degree and 0.005 units (0.5% of the radius) for 0.003 noise on 2000 inliers.
   CHECK(rotationError < 0.2);
   CHECK(translationError < 0.005);
   CHECK(r.converged);

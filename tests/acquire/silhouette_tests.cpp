@@ -160,3 +160,15 @@ TEST_CASE("chi-square tail and quantile agree") {
   for (double p : {0.5, 1e-2, 1e-5, 1e-9}) CHECK(chiSquare3Tail(chiSquare3Quantile(p)) == doctest::Approx(p).epsilon(1e-6));
   CHECK(chiSquare3Tail(7.815) == doctest::Approx(0.05).epsilon(1e-3)); // the textbook 95% point
 }
+
+TEST_CASE("silhouettes do not depend on the thread count") {
+  const capture::Rig rig = capture::smallRig(48, 48);
+  const fs::path dir = writeCapture("silhouette_threads", rig, sphereWithRod(0.6, 0.03, 1.1));
+  const capture::CaptureSet set = capture::readCaptureSet(dir).take();
+  SilhouetteOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  const Silhouettes a = computeSilhouettes(set, one).take(), b = computeSilhouettes(set, three).take();
+  REQUIRE(a.masks.size() == b.masks.size());
+  for (size_t v = 0; v < a.masks.size(); ++v) CHECK(cv::countNonZero(a.masks[v] != b.masks[v]) == 0);
+}
