@@ -67,7 +67,7 @@ Command addBenchRenderCommand(CLI::App& root) {
     std::string model, csv;
     std::vector<int> size{1280, 720};
     int frames = 20, warmup = 3;
-    double degreesPerFrame = 2;
+    double degreesPerFrame = 2, azimuth = 15, elevation = 20;
     std::vector<size_t> terms;
     bool validate = false;
   };
@@ -81,6 +81,8 @@ Command addBenchRenderCommand(CLI::App& root) {
       ->check(CLI::Range(1, 100000));
   app->add_option("--warmup", o->warmup, "Untimed frames before each row")->capture_default_str()->check(CLI::Range(0, 1000));
   app->add_option("--degrees-per-frame", o->degreesPerFrame, "Camera orbit per frame for the moving rows")->capture_default_str();
+  app->add_option("--azimuth", o->azimuth, "Camera azimuth (degrees, object frame) of the first frame")->capture_default_str();
+  app->add_option("--elevation", o->elevation, "Camera elevation (degrees)")->capture_default_str()->check(CLI::Range(-89.0, 89.0));
   app->add_option("--terms", o->terms, "Also time the model cut to each of these term counts")->check(CLI::Range(1, 4096));
   app->add_option("--csv", o->csv, "Also write the table as CSV here");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer (slower)");
@@ -91,7 +93,7 @@ Command addBenchRenderCommand(CLI::App& root) {
             auto device = engine::Device::create(options).take();
             const int width = o->size[0], height = o->size[1];
 
-            // A camera orbiting the model's bounding sphere at 20 degrees elevation, filling the frame.
+            // A camera orbiting the model's bounding sphere, filling the frame.
             glm::dvec3 lo(1e30), hi(-1e30);
             for (size_t i = 0; i + 2 < full.mesh.positions.size(); i += 3) {
               const glm::dvec3 p(full.mesh.positions[i], full.mesh.positions[i + 1], full.mesh.positions[i + 2]);
@@ -115,9 +117,9 @@ Command addBenchRenderCommand(CLI::App& root) {
                   engine::RenderTarget target(*device, uint32_t(width), uint32_t(height));
                   std::vector<double> ms, used, decoded;
                   for (int f = 0; f < o->warmup + o->frames; ++f) {
-                    const double azimuth = 15 + (moving ? o->degreesPerFrame * f : 0);
+                    const double azimuth = o->azimuth + (moving ? o->degreesPerFrame * f : 0);
                     engine::BtfView view;
-                    view.camera = engine::lookAtCamera(centre + distance * direction(azimuth, 20), centre, {0, 1, 0}, fov,
+                    view.camera = engine::lookAtCamera(centre + distance * direction(azimuth, o->elevation), centre, {0, 1, 0}, fov,
                                                        width, height);
                     view.lightDirection = direction(60, 40);
                     const auto t0 = std::chrono::steady_clock::now();
