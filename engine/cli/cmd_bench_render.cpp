@@ -121,6 +121,8 @@ Command addBenchRenderCommand(CLI::App& root) {
                     engine::BtfView view;
                     view.camera = engine::lookAtCamera(centre + distance * direction(azimuth, o->elevation), centre, {0, 1, 0}, fov,
                                                        width, height);
+                    view.camera.nearPlane = std::max(1e-3 * distance, distance - 1.5 * radius);
+                    view.camera.farPlane = distance + 1.5 * radius;
                     view.lightDirection = direction(60, 40);
                     const auto t0 = std::chrono::steady_clock::now();
                     const engine::ViewFrame frame(source, view);
