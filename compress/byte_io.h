@@ -24,6 +24,7 @@ public:
   template <typename T>
   void putArray(std::span<const T> values) {
     static_assert(std::is_trivially_copyable_v<T>);
+    if (values.empty()) return; // data() may be null
     const auto* p = reinterpret_cast<const std::byte*>(values.data());
     bytes_.insert(bytes_.end(), p, p + values.size_bytes());
   }
@@ -53,7 +54,7 @@ public:
   bool getArray(std::vector<T>& out, size_t count) {
     if (count > remaining() / sizeof(T)) return false;
     out.resize(count);
-    std::memcpy(out.data(), bytes_.data() + pos_, count * sizeof(T));
+    if (count > 0) std::memcpy(out.data(), bytes_.data() + pos_, count * sizeof(T)); // data() may be null when empty
     pos_ += count * sizeof(T);
     return true;
   }

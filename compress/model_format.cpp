@@ -22,6 +22,13 @@ constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon foll
 
 uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
 
+// Copies a vector's bytes to dst and returns the end; an empty vector (whose data() may be null) copies nothing.
+template <typename T>
+std::byte* copyOut(std::byte* dst, const std::vector<T>& v) {
+  if (!v.empty()) std::memcpy(dst, v.data(), v.size() * sizeof(T));
+  return dst + v.size() * sizeof(T);
+}
+
 // Places a block of `size` bytes at or after `offset`, aligned, not straddling a storage window.
 uint64_t placeBlock(uint64_t offset, uint64_t size) {
   offset = alignUp(offset, kAlign);
@@ -183,35 +190,21 @@ std::vector<std::byte> encodeModel(const Model& model) {
     std::byte* f = bytes.data() + payloadOffset + layouts[i].factors;
     if (t.method == Method::Tucker) {
       const QuantizedTucker& k = t.tucker;
-      for (const std::vector<int16_t>& q : k.q) {
-        std::memcpy(f, q.data(), q.size() * 2);
-        f += q.size() * 2;
-      }
-      std::memcpy(f, k.core.data(), k.core.size() * 2);
+      for (const std::vector<int16_t>& q : k.q) f = copyOut(f, q);
+      copyOut(f, k.core);
       std::byte* s = bytes.data() + payloadOffset + layouts[i].scales;
       const uint32_t ranks[4] = {uint32_t(k.ranks[0]), uint32_t(k.ranks[1]), uint32_t(k.ranks[2]), 0};
       std::memcpy(s, ranks, kTuckerRankBytes);
       s += kTuckerRankBytes;
-      for (const std::vector<float>& sc : k.scales) {
-        std::memcpy(s, sc.data(), sc.size() * 4);
-        s += sc.size() * 4;
-      }
-      std::memcpy(s, k.coreScales.data(), k.coreScales.size() * 4);
-      if (!t.dc.q.empty()) std::memcpy(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q.data(), t.dc.q.size() * 2);
+      for (const std::vector<float>& sc : k.scales) s = copyOut(s, sc);
+      copyOut(s, k.coreScales);
+      copyOut(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q);
       continue;
     }
-    for (const std::vector<int16_t>& q : t.terms.q) {
-      std::memcpy(f, q.data(), q.size() * 2);
-      f += q.size() * 2;
-    }
-    std::byte* s = bytes.data() + payloadOffset + layouts[i].scales;
-    std::memcpy(s, t.terms.alpha.data(), t.terms.terms() * 4);
-    s += t.terms.terms() * 4;
-    for (const std::vector<float>& sc : t.terms.scales) {
-      std::memcpy(s, sc.data(), sc.size() * 4);
-      s += sc.size() * 4;
-    }
-    if (!t.dc.q.empty()) std::memcpy(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q.data(), t.dc.q.size() * 2);
+    for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
+    std::byte* s = copyOut(bytes.data() + payloadOffset + layouts[i].scales, t.terms.alpha);
+    for (const std::vector<float>& sc : t.terms.scales) s = copyOut(s, sc);
+    copyOut(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q);
   }
   const uint32_t crc = crc32(std::span<const std::byte>(bytes).first(bytes.size() - 4));
   std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
