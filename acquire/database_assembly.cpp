@@ -1,0 +1,47 @@
+#include "acquire/database_assembly.h"
+
+#include <algorithm>
+
+namespace btfx::acquire {
+
+PolygonBatch::PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t first, size_t count)
+    : grid_(grid), channels_(channels), first_(first), count_(count), hasAlpha_(alpha),
+      values_(count * channels * grid.textures() * grid.texels, 0),
+      alpha_(alpha ? count * grid.textures() * grid.texels : 0, 255), present_(count * grid.textures(), 0) {}
+
+compress::PolygonTextures PolygonBatch::polygon(size_t k) const {
+  compress::PolygonTextures p;
+  p.grid = grid_;
+  p.channels = channels_;
+  const size_t T = grid_.textures(), n = grid_.texels;
+  p.values.resize(channels_ * T * n);
+  p.present.assign(present_.begin() + ptrdiff_t(k * T), present_.begin() + ptrdiff_t((k + 1) * T));
+  const uint8_t* v = values_.data() + k * channels_ * T * n;
+  for (size_t i = 0; i < p.values.size(); ++i) p.values[i] = float(v[i]);
+  if (hasAlpha_) {
+    p.alpha.resize(T * n);
+    const uint8_t* a = alpha_.data() + k * T * n;
+    for (size_t t = 0; t < T; ++t)
+      for (size_t i = 0; i < n; ++i) p.alpha[t * n + i] = p.present[t] ? float(a[t * n + i]) / 255.0f : 0.0f;
+  }
+  return p;
+}
+
+size_t PolygonBatch::bytesPerPolygon(const compress::Grid& grid, size_t channels, bool alpha) {
+  return grid.textures() * (grid.texels * (channels + (alpha ? 1 : 0)) + 1);
+}
+
+size_t PolygonBatch::polygonsForBudget(size_t budgetBytes, const compress::Grid& grid, size_t channels, bool alpha) {
+  return std::max<size_t>(1, budgetBytes / bytesPerPolygon(grid, channels, alpha));
+}
+
+compress::Mesh databaseMesh(const capture::Mesh& mesh) {
+  compress::Mesh out;
+  out.positions.reserve(mesh.positions.size() * 3);
+  for (const capture::Vec3& p : mesh.positions) out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
+  out.indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles) out.indices.insert(out.indices.end(), {t[0], t[1], t[2]});
+  return out;
+}
+
+} // namespace btfx::acquire

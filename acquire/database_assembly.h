@@ -1,0 +1,45 @@
+#pragma once
+// Assembling polygon-major database records from image-major sampling, in memory-bounded batches: a
+// batch holds every texture of polygons [first, first + count) as 8-bit codes (the database's sample
+// format), is filled by sampling every image once, then is written polygon by polygon with compress's
+// DatabaseWriter. The images are read again for each batch, so memory is bounded by the budget for any
+// capture size, at the cost of decoding every image once per batch.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "capture/geometry/mesh.h"
+#include "compress/btf_database.h"
+
+namespace btfx::acquire {
+
+class PolygonBatch {
+public:
+  PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t first, size_t count);
+  size_t first() const { return first_; }
+  size_t count() const { return count_; }
+  // The Nt codes of polygon first + k, one channel, one texture.
+  uint8_t* values(size_t k, size_t channel, size_t texture) {
+    return values_.data() + ((k * channels_ + channel) * grid_.textures() + texture) * grid_.texels;
+  }
+  uint8_t* alpha(size_t k, size_t texture) { return alpha_.data() + (k * grid_.textures() + texture) * grid_.texels; }
+  void setPresent(size_t k, size_t texture) { present_[k * grid_.textures() + texture] = 1; }
+  bool present(size_t k, size_t texture) const { return present_[k * grid_.textures() + texture] != 0; }
+  // Polygon first + k as the database stores it (missing textures' samples 0, their alpha 0).
+  compress::PolygonTextures polygon(size_t k) const;
+
+  // Bytes a batch needs per polygon, and the polygons a budget holds (at least 1).
+  static size_t bytesPerPolygon(const compress::Grid& grid, size_t channels, bool alpha);
+  static size_t polygonsForBudget(size_t budgetBytes, const compress::Grid& grid, size_t channels, bool alpha);
+
+private:
+  compress::Grid grid_;
+  size_t channels_, first_, count_;
+  bool hasAlpha_;
+  std::vector<uint8_t> values_, alpha_, present_;
+};
+
+// The database's mesh (positions as floats, triangle i = polygon i).
+compress::Mesh databaseMesh(const capture::Mesh& mesh);
+
+} // namespace btfx::acquire

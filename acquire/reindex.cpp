@@ -1,0 +1,45 @@
+#include "acquire/reindex.h"
+
+#include <cmath>
+
+namespace btfx::acquire {
+
+compress::Grid databaseGrid(const capture::CaptureSet& set, size_t texelsPerEdge) {
+  compress::Grid g;
+  g.texels = texelsPerEdge * (texelsPerEdge + 1) / 2;
+  g.viewTheta = size_t(set.rig.turntableCount);
+  g.viewPhi = set.rig.cameras.size();
+  g.lightTheta = size_t(set.rig.turntableCount);
+  g.lightPhi = set.rig.lamps.size();
+  return g;
+}
+
+void samplingSteps(const capture::CaptureSet& set, float out[4]) {
+  const capture::Lattice& l = set.lattice;
+  const float az = float(l.azimuthStepDeg);
+  out[0] = az;
+  out[1] = l.viewElevationStepDeg != 0 ? float(std::abs(l.viewElevationStepDeg)) : az;
+  out[2] = az;
+  out[3] = l.lightElevationStepDeg != 0 ? float(std::abs(l.lightElevationStepDeg)) : az;
+}
+
+size_t textureIndex(const compress::Grid& g, const capture::LatticeIndex& i) {
+  return ((size_t(i.vTheta) * g.viewPhi + size_t(i.vPhi)) * g.lightTheta + size_t(i.lTheta)) * g.lightPhi +
+         size_t(i.lPhi);
+}
+
+size_t slotTexture(const capture::CaptureSet& set, const compress::Grid& grid, const capture::Slot& s) {
+  return textureIndex(grid, capture::latticeIndex(set.rig, set.lattice, s));
+}
+
+Eigen::Vector3d latticeViewDirection(const capture::Lattice& l, const capture::LatticeIndex& i) {
+  return capture::directionFromAngles(i.vTheta * l.azimuthStepDeg,
+                                      l.viewElevation0Deg + i.vPhi * l.viewElevationStepDeg);
+}
+
+Eigen::Vector3d latticeLightDirection(const capture::Lattice& l, const capture::LatticeIndex& i) {
+  return capture::directionFromAngles(i.lTheta * l.azimuthStepDeg,
+                                      l.lightElevation0Deg + i.lPhi * l.lightElevationStepDeg);
+}
+
+} // namespace btfx::acquire
