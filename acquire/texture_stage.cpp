@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "acquire/database_assembly.h"
+#include "acquire/image_loader.h"
 #include "acquire/reindex.h"
 #include "capture/render/parallel.h"
 
@@ -96,16 +97,17 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
     ++report.batches;
     for (int a = 0; a < rig.turntableCount; ++a)
       for (int b = 0; b < int(rig.cameras.size()); ++b) {
+        const cv::Mat1b& mask = silhouettes.at(a, b);
+        if (mask.empty()) continue; // every slot of the view is missing: nothing to sample
         const ViewProjection view(rig, a, b);
         const DepthRaster depth(mesh, view);
-        const cv::Mat1b& mask = silhouettes.at(a, b);
         std::unique_ptr<BoundaryMatte> matte;
         if (options.alpha.enabled) matte = std::make_unique<BoundaryMatte>(mask, options.alpha);
         const ViewTexels vt = viewTexels(mesh, normals, lattice, view, depth, mask, matte.get(), first, count, options.sampling);
         report.partial += vt.partial;
         const std::vector<ViewImage> images = viewImages(set, grid, a, b);
         capture::parallelFor(images.size(), options.threads, [&](size_t i) {
-          const cv::Mat image = capture::loadCaptureImage(set, images[i].slot).take();
+          const cv::Mat image = loadImageLinear(set, images[i].slot).take();
           boundaryTextures += sampleImage(image, vt, matte.get(), images[i].texture, batch);
           ++decoded;
           if (progress) progress();

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "acquire/database_assembly.h"
+#include "acquire/image_loader.h"
 #include "acquire/reindex.h"
 #include "acquire/texel_lattice.h"
 #include "acquire/texture_stage.h"
@@ -195,4 +196,15 @@ TEST_CASE("an unreadable image is an input error naming it, and no database is l
   CHECK_FALSE(fs::exists(db));
   for (const auto& e : fs::directory_iterator(db.parent_path()))
     CHECK(e.path().filename().string().find("corrupt.btfdb.tmp") == std::string::npos);
+}
+
+TEST_CASE("the texture stage's image decode equals capture's loadCaptureImage") {
+  const SmallRun& run = smallRun();
+  for (const capture::Slot& s : {capture::Slot{0, 0, 0, 0}, capture::Slot{3, 1, 2, 2}}) {
+    const cv::Mat fast = loadImageLinear(run.set, s).take();
+    const cv::Mat reference = capture::loadCaptureImage(run.set, s).take();
+    REQUIRE(fast.type() == CV_32FC3);
+    REQUIRE(fast.size() == reference.size());
+    CHECK(cv::norm(fast, reference, cv::NORM_INF) < 1e-5);
+  }
 }

@@ -1,0 +1,55 @@
+#include "acquire/stage_meter.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <sys/resource.h>
+
+namespace btfx::acquire {
+namespace {
+
+bool resetPeak() {
+  std::ofstream f("/proc/self/clear_refs");
+  if (!f) return false;
+  f << "5";
+  f.flush();
+  return bool(f);
+}
+
+double vmHwmMiB() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      double kib = 0;
+      in >> kib;
+      return kib / 1024.0;
+    }
+  return 0;
+}
+
+} // namespace
+
+double StageMeter::processPeakMiB() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0; // Linux reports KiB
+}
+
+void StageMeter::begin(std::string name) {
+  stages_.push_back({std::move(name), 0, 0, true});
+  reset_ = resetPeak();
+  start_ = std::chrono::steady_clock::now();
+}
+
+void StageMeter::end() {
+  StageMeasure& s = stages_.back();
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double hwm = vmHwmMiB();
+  s.peakExact = reset_ && hwm > 0;
+  s.peakMiB = s.peakExact ? hwm : processPeakMiB();
+}
+
+} // namespace btfx::acquire
