@@ -1,6 +1,9 @@
 #include "acquire/reindex.h"
 
 #include <cmath>
+#include <string>
+
+#include "compress/base/error.h"
 
 namespace btfx::acquire {
 
@@ -16,11 +19,19 @@ compress::Grid databaseGrid(const capture::CaptureSet& set, size_t texelsPerEdge
 
 void samplingSteps(const capture::CaptureSet& set, float out[4]) {
   const capture::Lattice& l = set.lattice;
+  const std::string rig = (set.dir / "rig.json").string();
+  // The database's sampling intervals are positive (compress/FORMATS.md): phi index i is start + i x step.
+  if (l.viewElevationStepDeg < 0)
+    throw Failure(inputError(rig, "cameras", "camera elevations decrease with the camera index; the raw database "
+                                             "needs them increasing (reorder the cameras)"));
+  if (l.lightElevationStepDeg < 0)
+    throw Failure(inputError(rig, "lamps", "lamp elevations decrease with the lamp index; the raw database needs "
+                                           "them increasing (reorder the lamps)"));
   const float az = float(l.azimuthStepDeg);
   out[0] = az;
-  out[1] = l.viewElevationStepDeg != 0 ? float(std::abs(l.viewElevationStepDeg)) : az;
+  out[1] = l.viewElevationStepDeg != 0 ? float(l.viewElevationStepDeg) : az;
   out[2] = az;
-  out[3] = l.lightElevationStepDeg != 0 ? float(std::abs(l.lightElevationStepDeg)) : az;
+  out[3] = l.lightElevationStepDeg != 0 ? float(l.lightElevationStepDeg) : az;
 }
 
 size_t textureIndex(const compress::Grid& g, const capture::LatticeIndex& i) {

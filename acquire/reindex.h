@@ -15,6 +15,8 @@ compress::Grid databaseGrid(const capture::CaptureSet& set, size_t texelsPerEdge
 
 // Sampling intervals in degrees (view theta, view phi, light theta, light phi); a single camera or lamp
 // has no elevation step and gets the azimuth step (any positive value means nothing for one sample).
+// Elevations that decrease with the camera (lamp) index are an input Error naming rig.json: the
+// database's intervals are positive.
 void samplingSteps(const capture::CaptureSet& set, float out[4]);
 
 // The texture index of one slot on grid.

@@ -38,15 +38,23 @@ double StageMeter::processPeakMiB() {
   return double(ru.ru_maxrss) / 1024.0; // Linux reports KiB
 }
 
+double StageMeter::processCpuSeconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 void StageMeter::begin(std::string name) {
   stages_.push_back({std::move(name), 0, 0, true});
   reset_ = resetPeak();
   start_ = std::chrono::steady_clock::now();
+  cpuStart_ = processCpuSeconds();
 }
 
 void StageMeter::end() {
   StageMeasure& s = stages_.back();
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  s.cpuSeconds = processCpuSeconds() - cpuStart_;
   const double hwm = vmHwmMiB();
   s.peakExact = reset_ && hwm > 0;
   s.peakMiB = s.peakExact ? hwm : processPeakMiB();

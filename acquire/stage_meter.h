@@ -11,6 +11,7 @@ namespace btfx::acquire {
 struct StageMeasure {
   std::string name;
   double seconds = 0;
+  double cpuSeconds = 0;  // user + system time of every thread (on a shared machine, what the work costs)
   double peakMiB = 0;     // resident peak during the stage (or the process's so far, see stagePeakExact)
   bool peakExact = true;  // false: the reset was refused and peakMiB is the process peak so far
 };
@@ -22,10 +23,12 @@ public:
   const std::vector<StageMeasure>& stages() const { return stages_; }
   // The process's peak resident memory so far (getrusage), MiB.
   static double processPeakMiB();
+  static double processCpuSeconds();
 
 private:
   std::vector<StageMeasure> stages_;
   std::chrono::steady_clock::time_point start_;
+  double cpuStart_ = 0;
   bool reset_ = false;
 };
 
