@@ -18,9 +18,41 @@ void contourPoints(const cv::Mat1b& mask, int spacing, std::vector<cv::Point2f>&
     for (size_t i = 0; i < c.size(); i += size_t(spacing)) out.emplace_back(float(c[i].x), float(c[i].y));
 }
 
+
+// The region's pixels nearest to centre, by a window grown until it holds `want` pixels of mask.
+std::vector<cv::Vec3f> nearestRegion(const cv::Mat1b& mask, const cv::Mat& image, cv::Point2f centre,
+                                     const AlphaOptions& o) {
+  std::vector<cv::Vec3f> out;
+  const int cx = int(std::lround(centre.x)), cy = int(std::lround(centre.y));
+  for (int half = o.patchSpacingPx; half <= o.maxSearchPx; half *= 2) {
+    out.clear();
+    const int x0 = std::max(0, cx - half), x1 = std::min(mask.cols - 1, cx + half);
+    const int y0 = std::max(0, cy - half), y1 = std::min(mask.rows - 1, cy + half);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (mask(y, x)) out.push_back(image.at<cv::Vec3f>(y, x));
+    if (int(out.size()) >= o.regionPixels) return out;
+  }
+  return out.size() >= size_t(o.clusters) ? out : std::vector<cv::Vec3f>{};
+}
+
+std::vector<cv::Vec3f> kmeansCentres(const std::vector<cv::Vec3f>& colours, int k, uint64_t seed) {
+  cv::Mat data(int(colours.size()), 3, CV_32F, const_cast<cv::Vec3f*>(colours.data()));
+  cv::Mat labels, centres;
+  // cv::kmeans draws its initial centres from the thread's RNG: seeding it makes the result
+  // independent of which thread clusters which patch.
+  cv::theRNG() = cv::RNG(seed);
+  cv::kmeans(data, k, labels, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 10, 1e-4), 1,
+             cv::KMEANS_PP_CENTERS, centres);
+  std::vector<cv::Vec3f> out;
+  for (int i = 0; i < centres.rows; ++i) out.emplace_back(centres.at<float>(i, 0), centres.at<float>(i, 1), centres.at<float>(i, 2));
+  return out;
+}
+
 } // namespace
 
-BoundaryMatte::BoundaryMatte(const cv::Mat1b& silhouette, const AlphaOptions& options) : options_(options) {
+BoundaryMatte::BoundaryMatte(const cv::Mat1b& silhouette, const cv::Mat& background, const AlphaOptions& options)
+    : options_(options) {
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * options.bandPx + 1, 2 * options.bandPx + 1));
   cv::Mat1b inner, outer;
   cv::erode(silhouette, inner, kernel);
@@ -51,6 +83,11 @@ BoundaryMatte::BoundaryMatte(const cv::Mat1b& silhouette, const AlphaOptions& op
     centres_.push_back((a + b + c) / 3.0f);
     cv::fillConvexPoly(labels_, poly, 3, cv::Scalar(int(centres_.size())));
   }
+  background_.resize(centres_.size());
+  for (size_t i = 0; i < centres_.size(); ++i) {
+    const std::vector<cv::Vec3f> bg = nearestRegion(bgCore_, background, centres_[i], options_);
+    if (!bg.empty()) background_[i] = kmeansCentres(bg, options_.clusters, 0x632be59bd9b4e019ull + uint64_t(i));
+  }
 }
 
 bool BoundaryMatte::inBand(float u, float v) const {
@@ -70,49 +107,16 @@ int BoundaryMatte::patchAt(float u, float v) const {
   return -1;
 }
 
-namespace {
-
-// The region's pixels nearest to centre, by a window grown until it holds `want` pixels of mask.
-std::vector<cv::Vec3f> nearestRegion(const cv::Mat1b& mask, const cv::Mat& image, cv::Point2f centre,
-                                     const AlphaOptions& o) {
-  std::vector<cv::Vec3f> out;
-  const int cx = int(std::lround(centre.x)), cy = int(std::lround(centre.y));
-  for (int half = o.patchSpacingPx; half <= o.maxSearchPx; half *= 2) {
-    out.clear();
-    const int x0 = std::max(0, cx - half), x1 = std::min(mask.cols - 1, cx + half);
-    const int y0 = std::max(0, cy - half), y1 = std::min(mask.rows - 1, cy + half);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        if (mask(y, x)) out.push_back(image.at<cv::Vec3f>(y, x));
-    if (int(out.size()) >= o.regionPixels) return out;
-  }
-  return out.size() >= size_t(o.clusters) ? out : std::vector<cv::Vec3f>{};
-}
-
-std::vector<cv::Vec3f> kmeansCentres(const std::vector<cv::Vec3f>& colours, int k, uint64_t seed) {
-  cv::Mat data(int(colours.size()), 3, CV_32F, const_cast<cv::Vec3f*>(colours.data()));
-  cv::Mat labels, centres;
-  // cv::kmeans draws its initial centres from the thread's RNG: seeding it makes the result
-  // independent of which thread clusters which patch.
-  cv::theRNG() = cv::RNG(seed);
-  cv::kmeans(data, k, labels, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-5), 1,
-             cv::KMEANS_PP_CENTERS, centres);
-  std::vector<cv::Vec3f> out;
-  for (int i = 0; i < centres.rows; ++i) out.emplace_back(centres.at<float>(i, 0), centres.at<float>(i, 1), centres.at<float>(i, 2));
-  return out;
-}
-
-} // namespace
 
 PatchClusters clusterPatch(const BoundaryMatte& matte, const cv::Mat& image, int patch) {
   PatchClusters out;
   const AlphaOptions& o = matte.options();
   const cv::Point2f c = matte.centre(patch);
+  if (matte.backgroundClusters(patch).empty()) return out;
   const std::vector<cv::Vec3f> fg = nearestRegion(matte.foregroundCore(), image, c, o);
-  const std::vector<cv::Vec3f> bg = nearestRegion(matte.backgroundCore(), image, c, o);
-  if (fg.empty() || bg.empty()) return out;
+  if (fg.empty()) return out;
   out.foreground = kmeansCentres(fg, o.clusters, 0x9e3779b97f4a7c15ull + uint64_t(patch));
-  out.background = kmeansCentres(bg, o.clusters, 0x632be59bd9b4e019ull + uint64_t(patch));
+  out.background = matte.backgroundClusters(patch);
   out.valid = true;
   return out;
 }

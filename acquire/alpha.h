@@ -3,7 +3,9 @@
 // bandPx of the contour) is divided into small patches by a Delaunay triangulation (cv::Subdiv2D) of points
 // sampled along the band's inner and outer edges. Per image: for a patch, the nearest foreground and
 // background regions (pixels well inside and well outside the silhouette, found greedily by growing a
-// window about the patch) are clustered in RGB by k-means (cv::kmeans); every foreground cluster is linked
+// window about the patch) are clustered in RGB by k-means (cv::kmeans): the background region in the
+// camera's background image (the capture set's, the same pixels with nothing on the platform; once per
+// view, shared by all lamps), the foreground region in each image; every foreground cluster is linked
 // to every background cluster, a pixel value is projected onto its nearest link, and alpha is the ratio
 // |pixel - background| / |foreground - background| along it.
 #include <cstdint>
@@ -22,10 +24,11 @@ struct AlphaOptions {
   int maxSearchPx = 64;    // and gives up beyond this half-width (no alpha for that patch)
 };
 
-// The per-view part: band, distance to the contour, patch labels.
+// The per-view part: band, patch labels, each patch's background clusters.
 class BoundaryMatte {
 public:
-  BoundaryMatte(const cv::Mat1b& silhouette, const AlphaOptions& options);
+  // background: the camera's background image (linear, CV_32FC3, the silhouette's size).
+  BoundaryMatte(const cv::Mat1b& silhouette, const cv::Mat& background, const AlphaOptions& options);
   bool inBand(float u, float v) const;
   // Patch of the pixel nearest (u, v), or -1.
   int patchAt(float u, float v) const;
@@ -34,12 +37,15 @@ public:
   const cv::Mat1b& foregroundCore() const { return fgCore_; }
   const cv::Mat1b& backgroundCore() const { return bgCore_; }
   const AlphaOptions& options() const { return options_; }
+  // Background clusters of a patch (empty when no background region was found near it).
+  const std::vector<cv::Vec3f>& backgroundClusters(int patch) const { return background_[size_t(patch)]; }
 
 private:
   AlphaOptions options_;
   cv::Mat1b band_, fgCore_, bgCore_;
   cv::Mat1i labels_; // patch index + 1, 0 outside every patch
   std::vector<cv::Point2f> centres_;
+  std::vector<std::vector<cv::Vec3f>> background_;
 };
 
 // Colour clusters of one patch's foreground and background regions in one image (linear BGR).

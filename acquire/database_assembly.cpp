@@ -4,10 +4,19 @@
 
 namespace btfx::acquire {
 
-PolygonBatch::PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t first, size_t count)
-    : grid_(grid), channels_(channels), first_(first), count_(count), hasAlpha_(alpha),
-      values_(count * channels * grid.textures() * grid.texels, 0),
-      alpha_(alpha ? count * grid.textures() * grid.texels : 0, 255), present_(count * grid.textures(), 0) {}
+PolygonBatch::PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t capacity)
+    : grid_(grid), channels_(channels), first_(0), count_(0), hasAlpha_(alpha),
+      values_(capacity * channels * grid.textures() * grid.texels, 0),
+      alpha_(alpha ? capacity * grid.textures() * grid.texels : 0, 255), present_(capacity * grid.textures(), 0) {}
+
+void PolygonBatch::reset(size_t first, size_t count) {
+  first_ = first;
+  count_ = count;
+  const size_t T = grid_.textures(), n = grid_.texels;
+  std::fill(values_.begin(), values_.begin() + ptrdiff_t(count * channels_ * T * n), uint8_t(0));
+  if (hasAlpha_) std::fill(alpha_.begin(), alpha_.begin() + ptrdiff_t(count * T * n), uint8_t(255));
+  std::fill(present_.begin(), present_.begin() + ptrdiff_t(count * T), uint8_t(0));
+}
 
 compress::PolygonTextures PolygonBatch::polygon(size_t k) const {
   compress::PolygonTextures p;

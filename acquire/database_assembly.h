@@ -15,7 +15,11 @@ namespace btfx::acquire {
 
 class PolygonBatch {
 public:
-  PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t first, size_t count);
+  // Holds up to capacity polygons; reset() picks the polygons of the next batch.
+  PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t capacity);
+  // Polygons [first, first + count), count <= capacity: every texture missing, alpha 1. The memory is
+  // reused from batch to batch (touched once, not allocated again).
+  void reset(size_t first, size_t count);
   size_t first() const { return first_; }
   size_t count() const { return count_; }
   // The Nt codes of polygon first + k, one channel, one texture.

@@ -46,11 +46,12 @@ size_t sampleImage(const cv::Mat& image, const ViewTexels& vt, BoundaryMatte* ma
     for (size_t t = 0; t < vt.texels; ++t) {
       const Projected& q = vt.at[k * vt.texels + t];
       const cv::Vec3f c = bilinear(image, q.u, q.v); // B, G, R
-      r[t] = uint8_t(std::lround(linearToCode(c[2])));
-      g[t] = uint8_t(std::lround(linearToCode(c[1])));
-      b[t] = uint8_t(std::lround(linearToCode(c[0])));
+      // Codes are in [0, 255]: adding a half and truncating rounds them.
+      r[t] = uint8_t(linearToCode(c[2]) + 0.5f);
+      g[t] = uint8_t(linearToCode(c[1]) + 0.5f);
+      b[t] = uint8_t(linearToCode(c[0]) + 0.5f);
       if (alpha && vt.mixed[k * vt.texels + t]) {
-        alpha[t] = uint8_t(std::lround(255.0f * imageMatte->alpha(q.u, q.v, c)));
+        alpha[t] = uint8_t(255.0f * imageMatte->alpha(q.u, q.v, c) + 0.5f);
         anyMixed = true;
       }
     }
@@ -91,9 +92,10 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
   report.textures = P * grid.textures();
   std::atomic<size_t> boundaryTextures{0}, decoded{0};
 
+  PolygonBatch batch(grid, 3, options.alpha.enabled, std::min(per, P));
   for (size_t first = 0; first < P; first += per) {
     const size_t count = std::min(per, P - first);
-    PolygonBatch batch(grid, 3, options.alpha.enabled, first, count);
+    batch.reset(first, count);
     ++report.batches;
     for (int a = 0; a < rig.turntableCount; ++a)
       for (int b = 0; b < int(rig.cameras.size()); ++b) {
@@ -102,7 +104,8 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
         const ViewProjection view(rig, a, b);
         const DepthRaster depth(mesh, view);
         std::unique_ptr<BoundaryMatte> matte;
-        if (options.alpha.enabled) matte = std::make_unique<BoundaryMatte>(mask, options.alpha);
+        if (options.alpha.enabled)
+          matte = std::make_unique<BoundaryMatte>(mask, capture::loadBackgroundImage(set, b).take(), options.alpha);
         const ViewTexels vt = viewTexels(mesh, normals, lattice, view, depth, mask, matte.get(), first, count, options.sampling);
         report.partial += vt.partial;
         const std::vector<ViewImage> images = viewImages(set, grid, a, b);

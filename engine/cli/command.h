@@ -26,6 +26,7 @@ Command addRenderCommand(CLI::App& root);
 Command addCompressCommand(CLI::App& root);
 Command addInspectCommand(CLI::App& root);
 Command addBenchCommand(CLI::App& root);
+Command addAcquireCommand(CLI::App& root);
 // Adds `bench render` under the `bench` subcommand that addBenchCommand made.
 Command addBenchRenderCommand(CLI::App& root);
 

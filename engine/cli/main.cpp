@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       cli::addCompressCommand(root),
       cli::addInspectCommand(root),
       cli::addBenchCommand(root),
+      cli::addAcquireCommand(root),
       cli::addBenchRenderCommand(root), // after addBenchCommand: it adds to `bench`
   };
 

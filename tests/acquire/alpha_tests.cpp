@@ -13,7 +13,7 @@ TEST_CASE("alpha from the nearest foreground-background link recovers a planted 
   const double cx = 80.3, cy = 79.6, radius = 50;
   const cv::Vec3f f1(0.1f, 0.2f, 0.8f), f2(0.15f, 0.6f, 0.7f); // BGR: red-ish and yellow-ish stripes
   const cv::Vec3f b1(0.3f, 0.12f, 0.08f), b2(0.25f, 0.2f, 0.1f); // blue-grey cloth, two tones
-  cv::Mat image(size, size, CV_32FC3);
+  cv::Mat image(size, size, CV_32FC3), background(size, size, CV_32FC3);
   cv::Mat1b mask(size, size);
   cv::Mat1f truth(size, size);
   for (int y = 0; y < size; ++y)
@@ -24,6 +24,7 @@ TEST_CASE("alpha from the nearest foreground-background link recovers a planted 
       const cv::Vec3f f = ((x / 6) % 2) ? f1 : f2;
       const cv::Vec3f b = ((y / 9) % 2) ? b1 : b2;
       image.at<cv::Vec3f>(y, x) = f * alpha + b * (1 - alpha);
+      background.at<cv::Vec3f>(y, x) = b;
       truth(y, x) = alpha;
       mask(y, x) = alpha >= 0.5f ? 255 : 0;
     }
@@ -32,7 +33,9 @@ TEST_CASE("alpha from the nearest foreground-background link recovers a planted 
   cv::RNG rng(7);
   rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.01);
   image += noise;
-  const BoundaryMatte matte(mask, AlphaOptions{});
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.01);
+  background += noise;
+  const BoundaryMatte matte(mask, background, AlphaOptions{});
   CHECK(matte.patchCount() > 20);
   ImageMatte imageMatte(matte, image);
   size_t count = 0, close = 0;

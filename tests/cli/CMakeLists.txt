@@ -184,3 +184,34 @@ btfx_cli_test(render_database_factored_refused RC 2 STDERR "strip\\.btfdb: .*fac
 set_tests_properties(cli.render_database cli.render_database_factored_refused PROPERTIES FIXTURES_REQUIRED strip_db)
 set_tests_properties(cli.render_database PROPERTIES FIXTURES_SETUP strip_raw_image)
 set_tests_properties(cli.render_database_near_model PROPERTIES FIXTURES_REQUIRED strip_raw_image)
+
+
+# btfx acquire end to end on the small rig: synth -> acquire (with the truth) -> the database compresses;
+# the same bytes for 1 and 2 threads; a missing capture and an unreadable image are input errors (exit 2,
+# the file named) that leave no database.
+btfx_cli_test(acquire_help RC 0 STDOUT "Usage:" ARGS acquire --help)
+btfx_cli_test(acquire_make_capture RC 0 ARGS synth postbox -o ${scratch}/acq --rig small --size 96 96 --triangles 1500 --truth-views 1)
+btfx_cli_test(acquire_small RC 0 STDOUT "truth: texture RMS"
+              ARGS acquire ${scratch}/acq -o ${scratch}/acq.btfdb --truth ${scratch}/acq-truth --polygons 600
+                   --texels-per-edge 4 --hull-resolution 64 --threads 2)
+btfx_cli_test(acquire_small_one_thread RC 0 ARGS acquire ${scratch}/acq -o ${scratch}/acq1.btfdb --polygons 600
+                   --texels-per-edge 4 --hull-resolution 64 --threads 1)
+add_test(NAME cli.acquire_same_bytes_any_threads COMMAND ${CMAKE_COMMAND} -E compare_files ${scratch}/acq.btfdb ${scratch}/acq1.btfdb)
+add_test(NAME cli.acquire_mesh_beside_database COMMAND ${CMAKE_COMMAND} -E compare_files ${scratch}/acq.btfdb.ply ${scratch}/acq1.btfdb.ply)
+btfx_cli_test(acquire_compress RC 0 STDOUT "polygons x 3 channels" ARGS compress ${scratch}/acq.btfdb -o ${scratch}/acq.btfm --method tpe3)
+set_tests_properties(cli.acquire_same_bytes_any_threads cli.acquire_mesh_beside_database PROPERTIES LABELS cpu)
+set_tests_properties(cli.acquire_make_capture PROPERTIES FIXTURES_SETUP acq_capture)
+set_tests_properties(cli.acquire_small cli.acquire_small_one_thread PROPERTIES FIXTURES_REQUIRED acq_capture FIXTURES_SETUP acq_db)
+set_tests_properties(cli.acquire_same_bytes_any_threads cli.acquire_mesh_beside_database cli.acquire_compress PROPERTIES FIXTURES_REQUIRED acq_db)
+btfx_cli_test(acquire_missing_capture RC 2 STDERR "no-such-capture" ARGS acquire ${scratch}/no-such-capture -o ${scratch}/x.btfdb)
+add_test(NAME cli.acquire_make_corrupt_capture
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${scratch}/acq -DTARGET=${scratch}/acq-corrupt -DIMAGE=images/a01_b00_g02_d00.png
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_capture.cmake)
+btfx_cli_test(acquire_corrupt_image RC 2 STDERR "a01_b00_g02_d00\\.png"
+              ARGS acquire ${scratch}/acq-corrupt -o ${scratch}/corrupt.btfdb --polygons 600 --texels-per-edge 4)
+add_test(NAME cli.acquire_corrupt_left_nothing
+         COMMAND ${CMAKE_COMMAND} -DABSENT=${scratch}/corrupt.btfdb -DABSENT2=${scratch}/corrupt.btfdb.ply -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_absent.cmake)
+set_tests_properties(cli.acquire_make_corrupt_capture cli.acquire_corrupt_left_nothing PROPERTIES LABELS cpu)
+set_tests_properties(cli.acquire_make_corrupt_capture PROPERTIES FIXTURES_REQUIRED acq_capture FIXTURES_SETUP acq_corrupt)
+set_tests_properties(cli.acquire_corrupt_image PROPERTIES FIXTURES_REQUIRED acq_corrupt FIXTURES_SETUP acq_corrupt_run)
+set_tests_properties(cli.acquire_corrupt_left_nothing PROPERTIES FIXTURES_REQUIRED acq_corrupt_run)
