@@ -28,7 +28,12 @@ AcquireReport runAcquire(const std::filesystem::path& capturePath, const std::fi
   report.images = set.rig.slotCount() - report.missingImages;
   // The truth's mesh is read first so that a bad --truth folder fails before the long stages.
   std::optional<capture::Mesh> trueMesh;
-  if (!options.truth.empty()) trueMesh = readMesh(options.truth / "mesh.ply").take();
+  if (!options.truth.empty()) {
+    trueMesh = readMesh(options.truth / "mesh.ply").take();
+    for (const char* name : {"truth.json", "material.json"})
+      if (!std::filesystem::is_regular_file(options.truth / name))
+        throw Failure(inputError((options.truth / name).string(), "", "no such file (--truth must be a DIR-truth folder)"));
+  }
   meter.end();
 
   meter.begin("silhouettes");

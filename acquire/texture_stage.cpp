@@ -81,6 +81,8 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
   info.format = compress::SampleFormat::U8;
   info.hasAlpha = options.alpha.enabled;
   samplingSteps(set, info.stepDegrees);
+  info.viewElevationStartDeg = float(set.lattice.viewElevation0Deg);
+  info.lightElevationStartDeg = float(set.lattice.lightElevation0Deg);
   info.mesh = databaseMesh(mesh);
   compress::DatabaseWriter writer(path, info);
 

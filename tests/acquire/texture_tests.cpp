@@ -130,6 +130,12 @@ TEST_CASE("small rig: the database opens, has the mesh's polygons, missing slots
   CHECK(info.grid.texels == 10);
   CHECK(info.grid.textures() == 96);
   CHECK(info.hasAlpha);
+  // The small rig's lattice: cameras at elevations 0 and 30, lamps at -30, 30, 90.
+  CHECK(info.viewElevationStartDeg == doctest::Approx(0).epsilon(1e-4));
+  CHECK(info.lightElevationStartDeg == doctest::Approx(-30));
+  CHECK(info.stepDegrees[0] == doctest::Approx(90));
+  CHECK(info.stepDegrees[1] == doctest::Approx(30));
+  CHECK(info.stepDegrees[3] == doctest::Approx(60));
   size_t present = 0;
   for (size_t p = 0; p < info.polygonCount(); ++p) {
     const compress::PolygonTextures rec = reader.read(p).take();
