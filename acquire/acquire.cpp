@@ -1,5 +1,6 @@
 #include "acquire/acquire.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -78,7 +79,8 @@ AcquireReport runAcquire(const std::filesystem::path& capturePath, const std::fi
   }
   report.stages = meter.stages();
   report.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  report.peakMiB = StageMeter::processPeakMiB();
+  // The per-stage reset of the high-water mark resets getrusage's too: the run's peak is the stages' largest.
+  for (const StageMeasure& s : report.stages) report.peakMiB = std::max(report.peakMiB, s.peakMiB);
   return report;
 }
 

@@ -21,7 +21,7 @@ public:
   void begin(std::string name);
   void end();
   const std::vector<StageMeasure>& stages() const { return stages_; }
-  // The process's peak resident memory so far (getrusage), MiB.
+  // The process's peak resident memory since the last reset (getrusage follows the reset), MiB.
   static double processPeakMiB();
   static double processCpuSeconds();
 
