@@ -45,7 +45,7 @@ Command addRenderCommand(CLI::App& root) {
   struct Options {
     std::string scene, out, model, database;
     engine::RenderPath path = engine::RenderPath::Decode;
-    bool validate = false, transparent = false;
+    bool validate = false, transparent = false, noAlpha = false;
   };
   auto o = std::make_shared<Options>();
   app->add_option("scene", o->scene, "Scene file (JSON)")->required();
@@ -59,6 +59,7 @@ Command addRenderCommand(CLI::App& root) {
   app->add_flag("--transparent", o->transparent,
                 "Leave the frame transparent (alpha 0) where the model does not cover it: for compositing, and for "
                 "`btfx diff --covered` against a photograph");
+  app->add_flag("--no-alpha", o->noAlpha, "Draw opaque even where the model has alpha (paper 5.2 blending off)");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
             engine::Scene scene = engine::readScene(o->scene);
@@ -87,6 +88,7 @@ Command addRenderCommand(CLI::App& root) {
             if (!scene.deformedMesh.empty()) scene.view.deformedPositions = readDeformedPositions(scene.deformedMesh, mesh);
             scene.view.path = o->path;
             if (o->transparent) scene.view.background[3] = 0.0f;
+            scene.view.alpha = !o->noAlpha;
             const auto t0 = std::chrono::steady_clock::now();
             const engine::ImageData image = engine::renderView(*device, *source, scene.view);
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
