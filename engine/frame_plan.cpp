@@ -1,5 +1,8 @@
 #include "engine/frame_plan.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "compress/base/error.h"
 
 namespace btfx::engine {
@@ -8,6 +11,39 @@ namespace {
 // Sample weights below this contribute under 1/1000 of an 8-bit level to a 255-level texel; they come
 // from round-off on lattice points, and skipping them saves a decode.
 constexpr float kNegligibleWeight = 1e-6f;
+
+glm::dvec3 latticeDirection(const DirectionLattice& lattice, uint32_t index) {
+  const double azimuth = double(index / uint32_t(lattice.elevationCount)) * lattice.azimuthStep;
+  const double elevation = lattice.elevationStart + double(index % uint32_t(lattice.elevationCount)) * lattice.elevationStep;
+  const double a = glm::radians(azimuth), e = glm::radians(elevation);
+  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+}
+
+struct NearestSample {
+  bool found = false;
+  uint32_t view = 0, light = 0;
+};
+
+// The captured (view, light) texture of a polygon closest to the conditions: the smallest sum of the
+// angles between the view directions and between the light directions.
+NearestSample nearestPresent(const FrameConditions& c, uint32_t polygon, const glm::dvec3& toCamera, const glm::dvec3& toLight) {
+  const uint32_t views = uint32_t(c.views.azimuthCount * c.views.elevationCount);
+  const uint32_t lights = uint32_t(c.lights.azimuthCount * c.lights.elevationCount);
+  const glm::dvec3 eye = glm::normalize(toCamera), lamp = glm::normalize(toLight);
+  std::vector<double> lightAngle(lights);
+  for (uint32_t l = 0; l < lights; ++l)
+    lightAngle[l] = std::acos(std::clamp(glm::dot(lamp, latticeDirection(c.lights, l)), -1.0, 1.0));
+  NearestSample best;
+  double bestAngle = 1e30;
+  for (uint32_t v = 0; v < views; ++v) {
+    const double viewAngle = std::acos(std::clamp(glm::dot(eye, latticeDirection(c.views, v)), -1.0, 1.0));
+    if (viewAngle >= bestAngle) continue;
+    for (uint32_t l = 0; l < lights; ++l)
+      if (viewAngle + lightAngle[l] < bestAngle && c.present(polygon, v, l))
+        best = {true, v, l}, bestAngle = viewAngle + lightAngle[l];
+  }
+  return best;
+}
 
 } // namespace
 
@@ -76,9 +112,19 @@ std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, cons
           out.weight[n] = used ? w : 0.0f;
           total += out.weight[n];
         }
-      // Renormalise over the samples that exist; with none, the vertex contributes nothing.
-      if (total > 0)
+      // Renormalise over the samples that exist.
+      if (total > 0) {
         for (float& w : out.weight) w /= total;
+        continue;
+      }
+      // None of the nine exists (the paper's blank diagonal: a lamp behind the camera, near the
+      // specular direction): the nearest captured texture stands in, rather than black.
+      if (c.present) {
+        const NearestSample nearest = nearestPresent(c, polygon, toCamera, toLight);
+        if (nearest.found) {
+          out.view[0] = nearest.view, out.light[0] = nearest.light, out.weight[0] = 1.0f;
+        }
+      }
     }
   }
   return samples;

@@ -26,7 +26,8 @@ struct FrameConditions {
   // vertex looks its texture up with the directions rotated back, R_d^T d.
   std::span<const glm::dmat3> vertexRotations;
   // Whether a texture was captured; empty: every texture is present. Missing samples drop out and the
-  // remaining weights are renormalised.
+  // remaining weights are renormalised; a vertex whose nine samples are all missing takes the captured
+  // texture nearest its conditions (sum of view and light angles) instead.
   std::function<bool(uint32_t polygon, uint32_t view, uint32_t light)> present;
   // Which triangles the frame can show (facing the camera, inside the view volume; visibleTriangles());
   // empty: all. The others get no samples, so nothing is decoded for them.

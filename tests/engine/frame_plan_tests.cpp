@@ -144,3 +144,23 @@ TEST_CASE("only triangles the camera can show are sampled: back faces and those 
   for (const auto& r : plan.requests) CHECK(r.polygon == 0);
   CHECK(weightSum(plan.samples[3]) == 0.0f);
 }
+
+TEST_CASE("a vertex whose nine samples are all missing takes the nearest captured texture, not black") {
+  engine::FrameConditions c = paperConditions(40, 10, 100, 5); // views near azimuth 30..60, lights near 90..120
+  // Only one texture of polygon 0 exists nearby: view (azimuth 60, elevation 0), light (azimuth 150, elevation 0);
+  // a farther one (view azimuth 180) exists too and must lose.
+  const uint32_t nearView = 2 * 3 + 0, nearLight = 5 * 6 + 2, farView = 6 * 3 + 0;
+  c.present = [&](uint32_t polygon, uint32_t view, uint32_t light) {
+    return polygon != 0 || (light == nearLight && (view == nearView || view == farView));
+  };
+  engine::TextureCache cache(64);
+  const engine::FramePlan plan = engine::planFrame(kTwoTriangles, c, cache);
+  const engine::VertexSamples& s = plan.samples[0];
+  CHECK(weightSum(s) == doctest::Approx(1.0f));
+  CHECK(s.weight[0] == 1.0f);
+  CHECK(s.view[0] == nearView);
+  CHECK(s.light[0] == nearLight);
+  // Polygon 1 has everything: its usual nine.
+  CHECK(weightSum(plan.samples[3]) == doctest::Approx(1.0f));
+  CHECK(plan.requests.size() == 1 + 9);
+}
