@@ -1,13 +1,18 @@
-// btfx demo: the main job on the embedded default. It runs every stage that exists today on built-in
-// data, measures each stage's speed against its error, writes images and a report, and says which
-// stages are still to come.
+// btfx demo: the main job on the embedded default. The whole pipeline on the built-in post box: the
+// virtual platform photographs it (small rig), acquisition turns the photographs into a raw BTF database,
+// compression into a model, and the engine renders the model at a captured and at a novel condition,
+// each compared with the platform's noise-free ground truth. Every stage reports its speed against its
+// error (report.csv); the paper's Table 2 runs on synthetic polygons beside it.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
 
+#include "acquire/acquire.h"
 #include "capture/synth/synth.h"
+#include "compress/btf_database.h"
+#include "compress/model_format.h"
 #include "compress/base/atomic_file.h"
 #include "compress/polygon_compressor.h"
 #include "compress/synthetic_btf.h"
@@ -17,7 +22,9 @@
 #include "engine/device.h"
 #include "engine/gpu_model.h"
 #include "engine/lit_mesh_pass.h"
+#include "engine/image_diff.h"
 #include "engine/model_decode_pass.h"
+#include "engine/scene.h"
 
 namespace btfx::cli {
 namespace {
@@ -111,6 +118,58 @@ Stage modelDecodeStage(const engine::Device& device, uint32_t polygons) {
           ms, format("max |gpu - cpu| = %.2e (8-bit levels)", worst)};
 }
 
+// Acquisition of the capture into a raw database, with the ground truth's accuracy.
+Stage acquireStage(const fs::path& out, int polygons) {
+  acquire::AcquireOptions o;
+  o.geometry.targetPolygons = polygons;
+  o.truth = out / "capture-truth";
+  const auto t0 = Clock::now();
+  const acquire::AcquireReport r = acquire::runAcquire(out / "capture", out / "post.btfdb", o);
+  std::string error = "-";
+  if (r.truth)
+    error = format("mesh Chamfer %.2f%% of radius, texture RMS %.1f codes", r.truth->mesh.percent(), r.truth->textures.rmsCodes) +
+            format(" (%.0f%% of textures missing)", 100 * r.truth->textures.missingFraction);
+  return {"acquire " + std::to_string(r.images) + " images -> " + std::to_string(r.textures.polygons) + " polygons (" +
+              format("peak %.0f MiB", r.peakMiB) + ")",
+          msSince(t0), error};
+}
+
+// Compression of the database by 3D TPE at the paper's threshold.
+Stage compressStage(const fs::path& out) {
+  const auto t0 = Clock::now();
+  compress::DatabaseReader db = compress::DatabaseReader::open(out / "post.btfdb").take();
+  compress::CompressOptions options;
+  options.channel = compress::paperChannelOptions(compress::Method::Tpe3);
+  const compress::Model model = compress::compressDatabase(db, options);
+  compress::writeModel(out / "post.btfm", model);
+  double terms = 0, bytes = 0, residual = 0, target = 0;
+  for (const compress::ModelChannel& c : model.tensors) {
+    terms += double(c.terms.terms()) / double(model.tensors.size());
+    bytes += double(compress::storedBytes(c)) / double(model.polygonCount());
+    residual += c.residualSquared, target += c.targetSquared;
+  }
+  return {"compress tpe3 " + std::to_string(model.polygonCount()) + " polygons: " + format("%.1f terms, %.0f bytes/polygon", terms, bytes),
+          msSince(t0), format("R^2/target = %.2f", target > 0 ? residual / target : 0)};
+}
+
+// The compressed post box rendered at a truth view's condition and compared, where the model covers
+// the frame, with the platform's noise-free image.
+Stage renderTruthStage(const engine::Device& device, const fs::path& out, const std::string& view) {
+  const fs::path truth = out / "capture-truth" / "views";
+  engine::Scene scene = engine::readScene(truth / (view + ".json"));
+  scene.view.background[3] = 0.0f;
+  const compress::Model model = compress::readModel(out / "post.btfm").take();
+  const auto t0 = Clock::now();
+  const engine::ImageData image = engine::renderBtfModel(device, model, scene.view);
+  const double ms = msSince(t0);
+  engine::writeImage(out / ("post_" + view + ".png"), image);
+  engine::DiffTolerance covered;
+  covered.coveredOnly = true;
+  const engine::DiffReport r = engine::compareImages(image, engine::readImage(truth / (view + ".png")), covered);
+  return {"render post box at " + view + " (" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")", ms,
+          format("PSNR %.1f dB vs ground truth over %.0f covered pixels", r.psnr, double(r.comparedPixels))};
+}
+
 } // namespace
 
 Command addDemoCommand(CLI::App& root) {
@@ -119,6 +178,7 @@ Command addDemoCommand(CLI::App& root) {
     std::string out = "btfx-demo";
     std::vector<int> size{640, 480};
     size_t polygons = 12;
+    int meshPolygons = 1000;
     bool validate = false;
   };
   auto o = std::make_shared<Options>();
@@ -126,6 +186,8 @@ Command addDemoCommand(CLI::App& root) {
   app->add_option("--size", o->size, "Image width and height")->expected(2)->capture_default_str()->check(CLI::Range(16, 8192));
   app->add_option("--polygons", o->polygons, "Synthetic polygons for the compression stages (the paper used 100)")
       ->capture_default_str()->check(CLI::Range(1, 100000));
+  app->add_option("--mesh-polygons", o->meshPolygons, "Polygons of the acquired post box mesh (the paper used 5000)")
+      ->capture_default_str()->check(CLI::Range(50, 100000));
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
             const fs::path out = o->out;
@@ -138,6 +200,10 @@ Command addDemoCommand(CLI::App& root) {
             stages.push_back({"vulkan device: " + device->name(), msSince(t0), "-"});
 
             stages.push_back(synthStage(out, std::min(o->size[0], o->size[1]) / 2));
+            stages.push_back(acquireStage(out, o->meshPolygons));
+            stages.push_back(compressStage(out));
+            stages.push_back(renderTruthStage(*device, out, "lattice_0"));
+            stages.push_back(renderTruthStage(*device, out, "novel_0"));
             for (Stage& s : table2Stage(out, o->polygons)) stages.push_back(std::move(s));
             stages.push_back(modelDecodeStage(*device, uint32_t(std::min<size_t>(o->polygons, 64))));
 
@@ -153,9 +219,8 @@ Command addDemoCommand(CLI::App& root) {
               report += "\"" + s.name + "\"," + std::to_string(s.milliseconds) + ",\"" + s.error + "\"\n";
             }
             writeFileAtomic(out / "report.csv", std::as_bytes(std::span(report.data(), report.size())));
-            std::printf("wrote %s: capture/ (and capture-truth/), table2.csv, lit_mesh.png, report.csv\n", out.c_str());
-            std::printf("not yet in the demo: acquisition of the capture into a BTF database (issue 4), and with it\n"
-                        "rendering the captured object's compressed model (btfx render); they join this command as they land.\n");
+            std::printf("wrote %s: capture/ (and capture-truth/), post.btfdb (+ .ply), post.btfm, post_lattice_0.png,\n"
+                        "post_novel_0.png, table2.csv, lit_mesh.png, report.csv\n", out.c_str());
             if (device->validationMessageCount() != 0)
               throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
           }};

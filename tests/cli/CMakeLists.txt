@@ -31,7 +31,8 @@ btfx_cli_test(bad_option_value RC 2 ARGS diff a.png b.png --tolerance 999)
 btfx_cli_test(diff_missing_file RC 2 STDERR "no-such-image\\.png: no such image file" ARGS diff ${scratch}/no-such-image.png ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png)
 btfx_cli_test(diff_same RC 0 STDOUT "PSNR inf dB.*pass" ARGS diff ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png ${PROJECT_SOURCE_DIR}/tests/references/lit_torus.png)
 btfx_cli_test(device RC 0 STDOUT "device: " LABELS gpu ARGS device --validate)
-btfx_cli_test(demo RC 0 STDOUT "lit_mesh\\.png" LABELS gpu ARGS demo --validate --size 160 120 --polygons 2 -o ${scratch}/demo)
+btfx_cli_test(demo RC 0 STDOUT "render post box at novel_0.*PSNR" LABELS gpu
+              ARGS demo --validate --size 192 144 --polygons 2 --mesh-polygons 300 -o ${scratch}/demo)
 
 # With no Vulkan driver at all the command says so and exits 1 (the loader finds no ICD here).
 add_test(NAME cli.no_vulkan_device COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:btfx>|device" -DEXPECT_RC=1
@@ -215,3 +216,41 @@ set_tests_properties(cli.acquire_make_corrupt_capture cli.acquire_corrupt_left_n
 set_tests_properties(cli.acquire_make_corrupt_capture PROPERTIES FIXTURES_REQUIRED acq_capture FIXTURES_SETUP acq_corrupt)
 set_tests_properties(cli.acquire_corrupt_image PROPERTIES FIXTURES_REQUIRED acq_corrupt FIXTURES_SETUP acq_corrupt_run)
 set_tests_properties(cli.acquire_corrupt_left_nothing PROPERTIES FIXTURES_REQUIRED acq_corrupt_run)
+
+# The engine against the virtual platform's ground truth (issue 6 item 10), on the small-rig post box
+# acquired and compressed above (600 polygons of 10 texels, 96x96 images, a lattice 90 degrees apart):
+# re-rendering a captured condition (lattice_0) and a novel one (novel_0) over a transparent background,
+# compared where the model covers the frame with the noise-free image (measured 27.3 dB and 15.3 dB: the
+# novel condition lies between lattice samples 90 degrees apart, so a rim highlight is lost; the bounds
+# sit 2 dB below); the factored path against the decode path drawn opaque (the factored path ignores
+# alpha); alpha on against off: they differ only on the contour.
+set_tests_properties(cli.acquire_compress PROPERTIES FIXTURES_SETUP acq_model)
+foreach(view lattice_0 novel_0)
+  btfx_cli_test(render_acquired_${view} RC 0 STDOUT "rendered" LABELS gpu
+                ARGS render ${scratch}/acq-truth/views/${view}.json --model ${scratch}/acq.btfm --transparent
+                     -o ${scratch}/acq_${view}.png --validate)
+  btfx_cli_test(render_acquired_opaque_${view} RC 0 STDOUT "rendered" LABELS gpu
+                ARGS render ${scratch}/acq-truth/views/${view}.json --model ${scratch}/acq.btfm --transparent --no-alpha
+                     -o ${scratch}/acq_${view}_opaque.png --validate)
+  btfx_cli_test(render_acquired_factored_${view} RC 0 STDOUT "factored path" LABELS gpu
+                ARGS render ${scratch}/acq-truth/views/${view}.json --model ${scratch}/acq.btfm --transparent --path factored
+                     -o ${scratch}/acq_${view}_factored.png --validate)
+  set_tests_properties(cli.render_acquired_${view} cli.render_acquired_opaque_${view} cli.render_acquired_factored_${view}
+                       PROPERTIES FIXTURES_REQUIRED acq_model FIXTURES_SETUP acq_render_${view})
+  btfx_cli_test(render_acquired_factored_matches_${view} RC 0 STDOUT "pass"
+                ARGS diff ${scratch}/acq_${view}_factored.png ${scratch}/acq_${view}_opaque.png --tolerance 1)
+  btfx_cli_test(render_acquired_alpha_changes_${view} RC 1 STDOUT "FAIL"
+                ARGS diff ${scratch}/acq_${view}.png ${scratch}/acq_${view}_opaque.png --tolerance 0 --max-failing 0)
+  btfx_cli_test(render_acquired_alpha_only_contour_${view} RC 0 STDOUT "pass"
+                ARGS diff ${scratch}/acq_${view}.png ${scratch}/acq_${view}_opaque.png --tolerance 1 --max-failing 0.05)
+  set_tests_properties(cli.render_acquired_factored_matches_${view} cli.render_acquired_alpha_changes_${view}
+                       cli.render_acquired_alpha_only_contour_${view} PROPERTIES FIXTURES_REQUIRED acq_render_${view})
+endforeach()
+btfx_cli_test(render_acquired_lattice_vs_truth RC 0 STDOUT "pass"
+              ARGS diff ${scratch}/acq_lattice_0.png ${scratch}/acq-truth/views/lattice_0.png --covered --min-psnr 25
+                   --tolerance 255 --max-failing 1)
+btfx_cli_test(render_acquired_novel_vs_truth RC 0 STDOUT "pass"
+              ARGS diff ${scratch}/acq_novel_0.png ${scratch}/acq-truth/views/novel_0.png --covered --min-psnr 13
+                   --tolerance 255 --max-failing 1)
+set_tests_properties(cli.render_acquired_lattice_vs_truth PROPERTIES FIXTURES_REQUIRED acq_render_lattice_0)
+set_tests_properties(cli.render_acquired_novel_vs_truth PROPERTIES FIXTURES_REQUIRED acq_render_novel_0)
