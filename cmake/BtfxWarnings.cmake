@@ -4,7 +4,9 @@ target_compile_options(btfx_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
                                               -Wcast-align -Wnull-dereference -Wimplicit-fallthrough
                                               -Wno-missing-field-initializers) # Vulkan structs are built as T{sType}
 if(BTFX_WERROR)
-  target_compile_options(btfx_options INTERFACE -Werror)
+  # GCC 12 reports -Wnull-dereference false positives inside libstdc++ and CLI11 headers at -O2 without
+  # sanitizers (Release, RelWithDebInfo): kept as warnings there, errors elsewhere.
+  target_compile_options(btfx_options INTERFACE -Werror $<$<NOT:$<BOOL:${BTFX_SANITIZE}>>:-Wno-error=null-dereference>)
 endif()
 if(BTFX_SANITIZE)
   # -fno-sanitize-recover makes any UBSan finding fail the test that hit it.

@@ -4,6 +4,8 @@
 // input errors naming the file.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -27,7 +29,9 @@ struct Fixture {
 
 Fixture makeFixture(const std::string& object) {
   Fixture f;
-  f.dir = fs::path(BTFX_TEST_OUTPUT_DIR) / "acquire" / ("geometry_" + object);
+  // Per process: CTest runs test cases as separate processes, several at once, and two of them use the
+  // post box; a shared folder would be deleted and rewritten under the other's feet.
+  f.dir = fs::path(BTFX_TEST_OUTPUT_DIR) / "acquire" / ("geometry_" + object + "_" + std::to_string(::getpid()));
   fs::remove_all(f.dir);
   fs::remove_all(capture::truthFolderFor(f.dir));
   fs::create_directories(f.dir.parent_path());

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 #include "acquire/mesh_io.h"
 #include "acquire/silhouette.h"
 #include "acquire/visibility.h"
@@ -31,10 +33,12 @@ inline capture::SynthOptions smallSynth(const std::filesystem::path& out, int si
   return o;
 }
 
-// The small-rig post box at 96 x 96, made on first use.
+// The small-rig post box at 96 x 96, made on first use. CTest runs each test case as its own process,
+// several at once, so each process makes its own (named by its pid): a shared folder would be deleted
+// and rewritten under another process's feet.
 inline const std::filesystem::path& smallCapture() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = scratchDir("small-postbox");
+    const std::filesystem::path d = scratchDir("small-postbox-" + std::to_string(::getpid()));
     capture::runSynth(smallSynth(d));
     return d;
   }();
