@@ -3,6 +3,7 @@ add_library(btfx_engine STATIC
   vk_check.cpp
   device.cpp
   buffer.cpp
+  texel_buffer.cpp
   image.cpp
   shader.cpp
   pipeline.cpp

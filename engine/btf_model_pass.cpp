@@ -38,7 +38,7 @@ static const GpuModel* factorsFor(TextureSource& source, RenderPath path) {
 
 BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots)
     : device_(&device), source_(&source), path_(path), gpuModel_(factorsFor(source, path)), indices_(source.mesh().indices),
-      side_(sideOf(source.grid().texels)), vertex_(device, "btf_model.vert"),
+      side_(sideOf(source.grid().texels)), vertex_(device, path == RenderPath::Decode ? "btf_samples.vert" : "btf_model.vert"),
       fragment_(device, path == RenderPath::Decode ? "btf_model.frag" : "btf_factored.frag"),
       factorShader_(device, "factor_coefficients.comp"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_, graphicsState(source), sizeof(gpu::BtfModelConstants))),
@@ -46,10 +46,8 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
       positions_(makeStorageBuffer<float>(device, source.mesh().positions)),
       indexBuffer_(makeStorageBuffer<uint32_t>(device, source.mesh().indices)),
       textureCache_(path == RenderPath::Decode ? cacheSlots : 1) {
-  const VkDeviceSize cacheFloats =
-      path == RenderPath::Decode ? VkDeviceSize(cacheSlots) * source.stride() * source.grid().texels : 1;
-  cache_ = Buffer(device, cacheFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                  MemoryUse::DeviceLocal);
+  cache_ = TexelBuffer(device, path == RenderPath::Decode ? uint64_t(cacheSlots) * source.grid().texels : 1,
+                       MemoryUse::DeviceLocal, "the texture cache");
   const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
   coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
 }
@@ -76,7 +74,8 @@ FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& con
   const FrameStats stats = path_ == RenderPath::Decode ? prepareDecode(cmd, c) : prepareFactored(cmd, c);
   recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   return stats;
 }
 
@@ -141,7 +140,7 @@ void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool
                                          gpuModel_ ? gpuModel_->factorsLo() : 0, gpuModel_ ? gpuModel_->factorsHi() : 0, 0};
   pipeline_.bind(cmd);
   if (path_ == RenderPath::Decode)
-    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.descriptor()});
+    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.view()});
   else
     pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
                                 coefficients_.descriptor()});

@@ -20,6 +20,7 @@
 #include "engine/image_data.h"
 #include "engine/pipeline.h"
 #include "engine/shader.h"
+#include "engine/texel_buffer.h"
 #include "engine/texture_source.h"
 
 namespace btfx::engine {
@@ -52,7 +53,7 @@ public:
 
   RenderPath path() const { return path_; }
   // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
-  VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.size() : coefficients_.size(); }
+  VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.buffer().size() : coefficients_.size(); }
 
 private:
   FrameStats prepareDecode(VkCommandBuffer cmd, const FrameConditions& conditions);
@@ -70,7 +71,8 @@ private:
   uint32_t side_;
   Shader vertex_, fragment_, factorShader_;
   Pipeline pipeline_, factorPipeline_;
-  Buffer positions_, indexBuffer_, cache_, coefficients_, samples_;
+  Buffer positions_, indexBuffer_, coefficients_, samples_;
+  TexelBuffer cache_;
   TextureCache textureCache_;
 };
 

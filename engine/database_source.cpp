@@ -31,11 +31,12 @@ bool DatabaseTextureSource::present(uint32_t polygon, uint32_t texture) {
   return it->second[texture] != 0;
 }
 
-void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) {
+void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) {
   if (requests.empty()) return;
   const compress::Grid& g = grid();
-  const size_t channels = this->channels(), stride = this->stride(), texels = g.texels, textures = g.textures();
-  const size_t bytesPerTexture = stride * texels * sizeof(float);
+  const size_t channels = this->channels(), texels = g.texels, textures = g.textures();
+  const size_t colours = std::min<size_t>(channels, BTFX_CACHE_COLOURS), floats = TexelBuffer::kFloatsPerTexel;
+  const size_t bytesPerTexture = floats * texels * sizeof(float);
   if (staging_.size() < requests.size() * bytesPerTexture)
     staging_ = Buffer(*device_, requests.size() * bytesPerTexture, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
   auto* out = static_cast<float*>(staging_.mapped());
@@ -52,19 +53,16 @@ void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::Dec
     const gpu::DecodeRequest& r = requests[i];
     if (r.polygon != loaded) record = readRecord(r.polygon), loaded = r.polygon;
     const size_t texture = size_t(r.view) * g.lights() + r.light;
-    for (size_t c = 0; c < channels; ++c)
-      std::memcpy(out + (i * stride + c) * texels, record.values.data() + (c * textures + texture) * texels,
-                  texels * sizeof(float));
-    if (stride > channels) { // alpha after the colour; a record without alpha is opaque
-      float* alpha = out + (i * stride + channels) * texels;
-      if (record.alpha.empty())
-        std::fill(alpha, alpha + texels, 1.0f);
-      else
-        std::memcpy(alpha, record.alpha.data() + texture * texels, texels * sizeof(float));
+    // The cache's RGBA texels (shaders/layout.h): colour in xyz, alpha in w (1: a record without alpha is opaque).
+    float* texture4 = out + i * floats * texels;
+    for (size_t t = 0; t < texels; ++t) {
+      float* texel = texture4 + t * floats;
+      for (size_t c = 0; c < 3; ++c) texel[c] = c < colours ? record.values[(c * textures + texture) * texels + t] : 0.0f;
+      texel[3] = record.alpha.empty() ? 1.0f : record.alpha[texture * texels + t];
     }
     copies.push_back({VkDeviceSize(i * bytesPerTexture), VkDeviceSize(r.slot) * bytesPerTexture, bytesPerTexture});
   }
-  vkCmdCopyBuffer(cmd, staging_.handle(), cache.handle(), uint32_t(copies.size()), copies.data());
+  vkCmdCopyBuffer(cmd, staging_.handle(), cache.buffer().handle(), uint32_t(copies.size()), copies.data());
 }
 
 } // namespace btfx::engine

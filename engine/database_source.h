@@ -27,7 +27,7 @@ public:
   }
   bool hasMissing() const override { return true; }
   bool present(uint32_t polygon, uint32_t texture) override;
-  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) override;
+  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   // Polygon records read so far (a measure of what the frames needed).
   size_t recordsRead() const { return recordsRead_; }
 

@@ -1,7 +1,6 @@
 #include "engine/model_decode_pass.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "engine/device.h"
 #include "engine/gpu_model.h"
@@ -13,14 +12,14 @@ ModelDecodePass::ModelDecodePass(const Device& device)
       pipeline_(Pipeline::compute(device, shader_, sizeof(gpu::ModelDecodeConstants))) {}
 
 void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const Buffer& requests, uint32_t requestCount,
-                             const Buffer& cache) const {
+                             const TexelBuffer& cache) const {
   const compress::Grid& g = model.grid();
   const gpu::ModelDecodeConstants constants{uint32_t(g.texels), model.stride(), uint32_t(g.views()),
                                             uint32_t(g.lightTheta), uint32_t(g.lightPhi), requestCount, model.factorsLo(),
-                                            model.factorsHi()};
+                                            model.factorsHi(), model.channels()};
   pipeline_.bind(cmd);
   pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.floats().descriptor(),
-                              requests.descriptor(), cache.descriptor()});
+                              requests.descriptor(), cache.view()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDispatch(cmd, (constants.texels + pipeline_.localSizeX() - 1) / pipeline_.localSizeX(), requestCount, 1);
 }
@@ -34,15 +33,20 @@ std::vector<float> ModelDecodePass::decode(const GpuModel& model, std::span<cons
     slots = std::max(slots, r.slot + 1);
   }
   if (requests.empty()) return {};
-  const size_t count = size_t(slots) * model.stride() * g.texels;
   Buffer requestBuffer = makeStorageBuffer(*device_, requests);
-  Buffer cache(*device_, count * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
+  const TexelBuffer cache(*device_, uint64_t(slots) * g.texels, MemoryUse::Readback, "decode");
   device_->submitAndWait([&](VkCommandBuffer cmd) {
     record(cmd, model, requestBuffer, uint32_t(requests.size()), cache);
     recordComputeToHostBarrier(cmd);
   });
-  std::vector<float> out(count);
-  std::memcpy(out.data(), cache.mapped(), count * sizeof(float));
+  const uint32_t colours = std::min(model.channels(), BTFX_CACHE_COLOURS), channels = colours + (model.hasAlpha() ? 1 : 0);
+  const auto* texels = static_cast<const float*>(cache.buffer().mapped());
+  std::vector<float> out(size_t(slots) * channels * g.texels);
+  for (size_t s = 0; s < slots; ++s)
+    for (uint32_t c = 0; c < channels; ++c)
+      for (size_t t = 0; t < g.texels; ++t)
+        out[(s * channels + c) * g.texels + t] =
+            texels[(s * g.texels + t) * TexelBuffer::kFloatsPerTexel + (c < colours ? c : 3)];
   return out;
 }
 

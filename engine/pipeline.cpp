@@ -152,18 +152,24 @@ Pipeline::~Pipeline() {
 
 void Pipeline::bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bindPoint_, pipeline_); }
 
-void Pipeline::pushBuffers(VkCommandBuffer cmd, std::initializer_list<VkDescriptorBufferInfo> buffers) const {
-  if (buffers.size() != bindingTypes_.size())
-    throw Failure(runtimeError("pushBuffers: " + std::to_string(buffers.size()) + " buffers for " +
+void Pipeline::pushBuffers(VkCommandBuffer cmd, std::initializer_list<BindingResource> resources) const {
+  if (resources.size() != bindingTypes_.size())
+    throw Failure(runtimeError("pushBuffers: " + std::to_string(resources.size()) + " resources for " +
                                std::to_string(bindingTypes_.size()) + " shader bindings"));
   std::vector<VkWriteDescriptorSet> writes;
   uint32_t binding = 0;
-  for (const VkDescriptorBufferInfo& info : buffers) {
+  for (const BindingResource& r : resources) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
     w.descriptorCount = 1;
     w.descriptorType = bindingTypes_[binding];
-    w.pBufferInfo = &info;
+    const bool texel = w.descriptorType == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER ||
+                       w.descriptorType == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+    if (texel != (r.texelView != VK_NULL_HANDLE))
+      throw Failure(runtimeError("pushBuffers: binding " + std::to_string(binding) + " needs a " +
+                                 (texel ? "texel buffer view" : "buffer")));
+    if (texel) w.pTexelBufferView = &r.texelView;
+    else w.pBufferInfo = &r.buffer;
     writes.push_back(w);
     ++binding;
   }

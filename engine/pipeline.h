@@ -24,6 +24,15 @@ struct GraphicsState {
   bool alphaBlend = false;
 };
 
+// What one binding is bound to: a buffer (storage or uniform buffer) or a buffer view (uniform or
+// storage texel buffer); implicit from either, so a call lists them in binding order.
+struct BindingResource {
+  BindingResource(const VkDescriptorBufferInfo& b) : buffer(b) {} // NOLINT(google-explicit-constructor)
+  BindingResource(VkBufferView v) : texelView(v) {}               // NOLINT(google-explicit-constructor)
+  VkDescriptorBufferInfo buffer{};
+  VkBufferView texelView = VK_NULL_HANDLE;
+};
+
 class Pipeline {
 public:
   // pushConstantBytes must equal the size of the C++ struct the shaders declare (from shaders/layout.h).
@@ -36,8 +45,9 @@ public:
   Pipeline(const Pipeline&) = delete;
 
   void bind(VkCommandBuffer cmd) const;
-  // Binds buffers to bindings 0, 1, 2, ... in order; the count must match the shaders' bindings.
-  void pushBuffers(VkCommandBuffer cmd, std::initializer_list<VkDescriptorBufferInfo> buffers) const;
+  // Binds buffers and texel views to bindings 0, 1, 2, ... in order; the count and each kind (buffer or
+  // texel view) must match the shaders' bindings.
+  void pushBuffers(VkCommandBuffer cmd, std::initializer_list<BindingResource> resources) const;
   template <typename T>
   void pushConstants(VkCommandBuffer cmd, const T& value) const {
     pushConstantBytes(cmd, &value, sizeof(T));

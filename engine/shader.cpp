@@ -20,6 +20,7 @@ enum : uint32_t {
 enum : uint32_t { kDecorationBlock = 2, kDecorationBufferBlock = 3, kDecorationBinding = 33, kDecorationDescriptorSet = 34 };
 enum : uint32_t { kStorageUniformConstant = 0, kStorageUniform = 2, kStoragePushConstant = 9, kStorageStorageBuffer = 12 };
 enum : uint32_t { kModeLocalSize = 17, kModeLocalSizeId = 38 };
+enum : uint32_t { kDimBuffer = 5 };
 
 struct Id {
   uint32_t opcode = 0;
@@ -28,6 +29,7 @@ struct Id {
   uint32_t binding = ~0u, set = ~0u;
   uint32_t value = 0;       // OpConstant
   uint32_t sampled = 0;     // OpTypeImage: 1 sampled, 2 storage
+  uint32_t dim = ~0u;       // OpTypeImage: its Dim (5: Buffer, a texel buffer)
   bool bufferBlock = false;
 };
 
@@ -79,10 +81,12 @@ ShaderInterface reflectSpirv(const std::vector<uint32_t>& words, const std::stri
       if (count >= 4 && w[2] == kDecorationDescriptorSet) id(1).set = w[3];
       break;
     case kOpTypeStruct:
-    case kOpTypeSampler:
-    case kOpTypeSampledImage: id(1).opcode = opcode; break;
+    case kOpTypeSampler: id(1).opcode = opcode; break;
+    case kOpTypeSampledImage:
+      if (count >= 3) id(1).opcode = opcode, id(1).typeId = w[2];
+      break;
     case kOpTypeImage:
-      if (count >= 9) id(1).opcode = opcode, id(1).sampled = w[7];
+      if (count >= 9) id(1).opcode = opcode, id(1).dim = w[3], id(1).sampled = w[7];
       break;
     case kOpTypePointer:
       if (count >= 4) id(1).opcode = opcode, id(1).storageClass = w[2], id(1).typeId = w[3];
@@ -117,8 +121,11 @@ ShaderInterface reflectSpirv(const std::vector<uint32_t>& words, const std::stri
       dt = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     else if (var.storageClass == kStorageUniform)
       dt = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    else if (type.opcode == kOpTypeSampledImage)
-      dt = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    else if (type.opcode == kOpTypeSampledImage) {
+      if (type.typeId >= bound) malformed(name, "sampled image type out of range");
+      dt = ids[type.typeId].dim == kDimBuffer ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    } else if (type.opcode == kOpTypeImage && type.dim == kDimBuffer)
+      dt = type.sampled == 2 ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
     else if (type.opcode == kOpTypeImage)
       dt = type.sampled == 2 ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE : VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
     else if (type.opcode == kOpTypeSampler)

@@ -11,7 +11,7 @@ std::array<double, 4> ModelTextureSource::stepDegrees() const {
   return {model_->stepDegrees[0], model_->stepDegrees[1], model_->stepDegrees[2], model_->stepDegrees[3]};
 }
 
-void ModelTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) {
+void ModelTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) {
   if (requests.empty()) return;
   const size_t bytes = requests.size_bytes();
   if (requests_.size() < bytes) requests_ = Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);

@@ -1,7 +1,7 @@
 #pragma once
 // Where the decode path's textures come from: a compressed model decoded on the GPU (ModelTextureSource)
 // or a raw BTF database read on demand (DatabaseTextureSource, database_source.h). Both fill texture-cache
-// slots, [slot][channel][texel] floats in camera codes, with exactly the textures a frame requests, so
+// slots (RGBA texels in camera codes, shaders/layout.h) with exactly the textures a frame requests, so
 // one fragment pass draws them all and their pictures can be compared image to image.
 #include <cstdint>
 #include <span>
@@ -36,7 +36,7 @@ public:
   virtual bool present(uint32_t polygon, uint32_t texture) = 0;
   // Records what fills the requested slots of `cache`, with its writes finished at the compute or
   // transfer stage. The requests' storage must stay valid until the command buffer has run.
-  virtual void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) = 0;
+  virtual void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) = 0;
   // The factors on the GPU, for the factored path; null for a source that has none.
   virtual const GpuModel* gpuModel() const { return nullptr; }
 };
@@ -55,7 +55,7 @@ public:
   }
   bool hasMissing() const override { return !model_->presence.empty(); }
   bool present(uint32_t polygon, uint32_t texture) override { return model_->present(polygon, texture); }
-  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const Buffer& cache) override;
+  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   const GpuModel* gpuModel() const override { return &gpuModel_; }
 
 private:

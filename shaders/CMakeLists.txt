@@ -8,6 +8,7 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   decode_terms.comp.glsl
   decode_model.comp.glsl
   btf_model.vert.glsl
+  btf_samples.vert.glsl
   btf_model.frag.glsl
   factor_coefficients.comp.glsl
   btf_factored.frag.glsl

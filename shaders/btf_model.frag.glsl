@@ -10,37 +10,38 @@
 // sample's weight is multiplied by its alpha at the texel and the colour divided by the sum of the
 // modulated weights, so background captured at the contour never bleeds in; the fragment's alpha is the
 // modulated weights' share, blended over what the frame holds.
-layout(std430, set = 0, binding = 2) readonly buffer Samples { TriangleSamples samples[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Cache { float cache[]; }; // [slot][channel][texel]
+layout(set = 0, binding = 3) uniform samplerBuffer cache; // RGBA texel slot * texels + t (layout.h)
 layout(push_constant) uniform Constants { BtfModelConstants pc; };
 
-layout(location = 0) flat in uint inTriangle;
-layout(location = 1) in vec3 inBary;
+layout(location = 0) in vec3 inBary;
+layout(location = 1) flat in uvec4 inSlot[7];  // the triangle's distinct cache slots (btf_samples.vert.glsl)
+layout(location = 8) in vec4 inWeight[7];      // their weights, blended across the triangle
 layout(location = 0) out vec4 outColor;
+
+// Texture `slot` at the lattice point: three texel fetches, each one RGBA texel.
+vec4 cachedTexel(uint slot, LatticePoint p) {
+  int base = int(slot * pc.texels);
+  return p.weight.x * texelFetch(cache, base + int(p.texel.x)) + p.weight.y * texelFetch(cache, base + int(p.texel.y)) +
+         p.weight.z * texelFetch(cache, base + int(p.texel.z));
+}
 
 void main() {
   LatticePoint p = latticePoint(inBary.yz, pc.side);
-  TriangleSamples ts = samples[inTriangle];
   bool useAlpha = pc.alphaChannel != BTFX_NO_ALPHA;
   vec3 color = vec3(0.0);
   float total = 0.0, covered = 0.0;
-  uint count = ts.slot[6].w;
-  for (uint e = 0u; e < count; ++e) {
-    {
-      float weight = dot(ts.weight[e].xyz, inBary);
-      if (weight == 0.0) continue;
-      uint base = ts.slot[e / 4u][e % 4u] * pc.stride * pc.texels;
-      total += weight;
-      if (useAlpha) {
-        uint o = base + pc.alphaChannel * pc.texels;
-        weight *= clamp(dot(p.weight, vec3(cache[o + p.texel.x], cache[o + p.texel.y], cache[o + p.texel.z])), 0.0, 1.0);
-        covered += weight;
-      }
-      for (uint ch = 0u; ch < min(pc.channels, 3u); ++ch) {
-        uint o = base + ch * pc.texels;
-        color[ch] += weight * dot(p.weight, vec3(cache[o + p.texel.x], cache[o + p.texel.y], cache[o + p.texel.z]));
-      }
+  uint count = inSlot[6].w;
+  for (uint e = 0u; e < BTFX_TRIANGLE_SAMPLES; ++e) {
+    if (e >= count) break;
+    float weight = inWeight[e / 4u][e % 4u];
+    if (weight == 0.0) continue;
+    vec4 texel = cachedTexel(inSlot[e / 4u][e % 4u], p);
+    total += weight;
+    if (useAlpha) {
+      weight *= clamp(texel.a, 0.0, 1.0);
+      covered += weight;
     }
+    color += weight * texel.rgb;
   }
   if (pc.channels == 1u) color = vec3(color.r);
   if (!useAlpha) {

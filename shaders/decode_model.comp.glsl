@@ -6,13 +6,13 @@
 
 // Decodes requested textures of a compressed model straight from its stored numbers: int16 factors
 // with per-vector float scales, alpha per term, int16 DC (compress/FORMATS.md). One invocation decodes
-// one texel of one request, every channel.
+// one texel of one request, every cached channel, into one RGBA texel of the cache (layout.h).
 layout(local_size_x = BTFX_DECODE_GROUP) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
 layout(std430, set = 0, binding = 1) readonly buffer Floats { float f[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Requests { DecodeRequest requests[]; };
-layout(std430, set = 0, binding = 3) writeonly buffer Cache { float cache[]; }; // [slot][channel][texel]
+layout(set = 0, binding = 3, rgba32f) writeonly uniform imageBuffer cache; // texel slot * texels + t
 layout(push_constant) uniform Constants { ModelDecodeConstants pc; };
 
 #include "model_terms.h"
@@ -23,11 +23,15 @@ void main() {
   if (t >= pc.texels || r >= pc.requests) return;
   DecodeRequest req = requests[r];
   uint texture = req.view * pc.lightTheta * pc.lightPhi + req.light;
+  vec4 value = vec4(0.0, 0.0, 0.0, 1.0);
   for (uint c = 0; c < pc.channels; ++c) {
+    bool alpha = c >= pc.colourChannels;
+    if (!alpha && c >= BTFX_CACHE_COLOURS) continue;
     ModelTensor e = tensors[req.polygon * pc.channels + c];
     TermModes m = termModes(e, pc.texels, pc.views, pc.lightTheta, pc.lightPhi, req.view, req.light);
     float sum = textureDc(e, texture);
     for (uint k = 0; k < m.terms; ++k) sum += texelFactor(e, pc.texels, k, t) * conditionFactor(m, k);
-    cache[(req.slot * pc.channels + c) * pc.texels + t] = sum;
+    value[alpha ? 3u : c] = sum;
   }
+  imageStore(cache, int(req.slot * pc.texels + t), value);
 }

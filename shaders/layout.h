@@ -73,7 +73,13 @@ BTFX_STRUCT(ModelDecodeConstants) {
   uint requests;
   uint factorsLo; // device address of the model's int16 array (engine/gpu_model.h), low and high words
   uint factorsHi;
+  uint colourChannels; // colour tensors per polygon; an alpha tensor follows them when channels exceeds this
 };
+
+// The decode path's texture cache (engine/texel_buffer.h): slot s, texel t is RGBA32F texel s * texels + t,
+// the first three colour channels in xyz (a grey model's in x) and alpha in w (1 where a texture has none),
+// in camera codes; a fourth colour channel is not drawn and not cached.
+#define BTFX_CACHE_COLOURS 3u
 
 // The distinct textures one triangle's corners blend, for btf_model.frag.glsl: entry e holds a cache slot
 // and that texture's weight at each of the three corners (0 where the corner does not use it; the
@@ -127,7 +133,7 @@ static_assert(sizeof(FactorConstants) == 32);
 static_assert(sizeof(BtfModelConstants) == 96 && offsetof(BtfModelConstants, alphaChannel) == 80);
 static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
 static_assert(sizeof(DecodeRequest) == 16);
-static_assert(sizeof(ModelDecodeConstants) == 32);
+static_assert(sizeof(ModelDecodeConstants) == 36);
 static_assert(sizeof(MeshVertex) == 32 && offsetof(MeshVertex, normal) == 16);
 static_assert(sizeof(LitMeshConstants) == 96 && offsetof(LitMeshConstants, lightDirection) == 64 &&
               offsetof(LitMeshConstants, albedo) == 80);

@@ -51,6 +51,7 @@ double meanTerms(const compress::Model& model) {
 struct Row {
   std::string path, camera;
   double terms = 0, medianMs = 0, p90Ms = 0;
+  double planMs = 0, gpuMs = 0; // medians: CPU planning and recording; submission to completion
   double texturesUsed = 0, texturesDecoded = 0;
   double workingMiB = 0;
 };
@@ -69,6 +70,7 @@ Command addBenchRenderCommand(CLI::App& root) {
     int frames = 20, warmup = 3;
     double degreesPerFrame = 2, azimuth = 15, elevation = 20;
     std::vector<size_t> terms;
+    std::vector<std::string> paths{"decode", "factored"};
     bool validate = false;
   };
   auto o = std::make_shared<Options>();
@@ -84,6 +86,8 @@ Command addBenchRenderCommand(CLI::App& root) {
   app->add_option("--azimuth", o->azimuth, "Camera azimuth (degrees, object frame) of the first frame")->capture_default_str();
   app->add_option("--elevation", o->elevation, "Camera elevation (degrees)")->capture_default_str()->check(CLI::Range(-89.0, 89.0));
   app->add_option("--terms", o->terms, "Also time the model cut to each of these term counts")->check(CLI::Range(1, 4096));
+  app->add_option("--paths", o->paths, "Render paths to time")->capture_default_str()
+      ->check(CLI::IsMember({"decode", "factored"}));
   app->add_option("--csv", o->csv, "Also write the table as CSV here");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer (slower)");
   return {app, [o] {
@@ -113,9 +117,10 @@ Command addBenchRenderCommand(CLI::App& root) {
               engine::ModelTextureSource source(*device, model);
               for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored})
                 for (const bool moving : {false, true}) {
+                  if (std::find(o->paths.begin(), o->paths.end(), engine::renderPathName(path)) == o->paths.end()) continue;
                   engine::BtfModelPass pass(*device, source, path, engine::cacheSlotsFor(source, false));
                   engine::RenderTarget target(*device, uint32_t(width), uint32_t(height));
-                  std::vector<double> ms, used, decoded;
+                  std::vector<double> ms, planMs, gpuMs, used, decoded;
                   for (int f = 0; f < o->warmup + o->frames; ++f) {
                     const double azimuth = o->azimuth + (moving ? o->degreesPerFrame * f : 0);
                     engine::BtfView view;
@@ -127,15 +132,19 @@ Command addBenchRenderCommand(CLI::App& root) {
                     const auto t0 = std::chrono::steady_clock::now();
                     const engine::ViewFrame frame(source, view);
                     engine::FrameStats stats;
+                    auto recorded = t0;
                     device->submitAndWait([&](VkCommandBuffer cmd) {
                       stats = pass.prepare(cmd, frame.conditions);
                       target.begin(cmd, view.background);
                       pass.draw(cmd, frame.objectToClip);
                       target.end(cmd);
+                      recorded = std::chrono::steady_clock::now();
                     });
-                    const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                    const auto t1 = std::chrono::steady_clock::now();
                     if (f < o->warmup) continue;
-                    ms.push_back(t);
+                    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+                    planMs.push_back(std::chrono::duration<double, std::milli>(recorded - t0).count());
+                    gpuMs.push_back(std::chrono::duration<double, std::milli>(t1 - recorded).count());
                     used.push_back(double(stats.texturesUsed));
                     decoded.push_back(double(stats.texturesDecoded));
                   }
@@ -145,14 +154,16 @@ Command addBenchRenderCommand(CLI::App& root) {
                   r.terms = meanTerms(model);
                   r.medianMs = percentile(ms, 0.5);
                   r.p90Ms = percentile(ms, 0.9);
+                  r.planMs = percentile(planMs, 0.5);
+                  r.gpuMs = percentile(gpuMs, 0.5);
                   r.texturesUsed = percentile(used, 0.5);
                   r.texturesDecoded = 0;
                   for (double d : decoded) r.texturesDecoded += d / double(decoded.size()); // the mean: decodes come in bursts
                   r.workingMiB = double(pass.workingBytes()) / (1 << 20);
                   rows.push_back(r);
-                  std::printf("%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f)  %6.1f fps  textures used %.0f decoded %.1f/frame  "
-                              "working %.1f MiB\n",
-                              r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, 1000.0 / r.medianMs,
+                  std::printf("%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f; plan %.1f, gpu %.1f)  %6.1f fps  textures used %.0f "
+                              "decoded %.1f/frame  working %.1f MiB\n",
+                              r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs,
                               r.texturesUsed, r.texturesDecoded, r.workingMiB);
                   std::fflush(stdout);
                 }
@@ -164,11 +175,11 @@ Command addBenchRenderCommand(CLI::App& root) {
             if (device->validationMessageCount() != 0)
               throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
             if (!o->csv.empty()) {
-              std::string csv = "path,camera,mean_terms,median_ms,p90_ms,fps,textures_used,textures_decoded,working_mib\n";
+              std::string csv = "path,camera,mean_terms,median_ms,p90_ms,plan_ms,gpu_ms,fps,textures_used,textures_decoded,working_mib\n";
               char line[256];
               for (const Row& r : rows) {
-                std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.2f,%.0f,%.0f,%.3f\n", r.path.c_str(), r.camera.c_str(),
-                              r.terms, r.medianMs, r.p90Ms, 1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded,
+                std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.3f\n", r.path.c_str(), r.camera.c_str(),
+                              r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded,
                               r.workingMiB);
                 csv += line;
               }
