@@ -47,37 +47,49 @@ NearestSample nearestPresent(const FrameConditions& c, uint32_t polygon, const g
 
 } // namespace
 
-TextureCache::TextureCache(uint32_t slots) : owner_(slots, ~0ull), lastUsed_(slots, 0) {
+constexpr uint32_t kNone = ~0u;
+
+TextureCache::TextureCache(uint32_t slots)
+    : owner_(slots, ~0ull), lastUsed_(slots, 0), prev_(slots), next_(slots), head_(0), tail_(slots ? slots - 1 : 0) {
   if (slots == 0) throw Failure(runtimeError("TextureCache: zero slots"));
+  map_.reserve(slots);
+  for (uint32_t s = 0; s < slots; ++s) {
+    prev_[s] = s == 0 ? kNone : s - 1;
+    next_[s] = s + 1 == slots ? kNone : s + 1;
+  }
+}
+
+void TextureCache::touch(uint32_t slot) {
+  if (slot == head_) return;
+  // Unlink (slot is not the head, so it has a predecessor), then push at the head.
+  next_[prev_[slot]] = next_[slot];
+  if (next_[slot] != kNone) prev_[next_[slot]] = prev_[slot];
+  else tail_ = prev_[slot];
+  prev_[slot] = kNone;
+  next_[slot] = head_;
+  prev_[head_] = slot;
+  head_ = slot;
 }
 
 uint32_t TextureCache::slotFor(uint32_t polygon, uint32_t view, uint32_t light, bool& fresh) {
   const uint64_t k = key(polygon, view, light);
   if (auto it = map_.find(k); it != map_.end()) {
     lastUsed_[it->second] = frame_;
+    touch(it->second);
     fresh = false;
     return it->second;
   }
-  // Clock sweep over the slots for one not used in this frame: empty slots first come cheaply, and a
-  // slot untouched for the longest time is found within one turn.
-  const uint32_t n = slots();
-  uint32_t best = n;
-  for (uint32_t step = 0; step < n; ++step) {
-    const uint32_t s = (cursor_ + step) % n;
-    if (owner_[s] == ~0ull) {
-      best = s;
-      break;
-    }
-    if (lastUsed_[s] != frame_ && (best == n || lastUsed_[s] < lastUsed_[best])) best = s;
-  }
-  if (best == n)
-    throw Failure(runtimeError("the frame needs more than the texture cache's " + std::to_string(n) +
+  // The tail is the least recently used slot (empty slots have never been used); when it was used in
+  // this frame, so was every slot.
+  const uint32_t best = tail_;
+  if (owner_[best] != ~0ull && lastUsed_[best] == frame_)
+    throw Failure(runtimeError("the frame needs more than the texture cache's " + std::to_string(slots()) +
                                " slots; make the cache larger"));
   if (owner_[best] != ~0ull) map_.erase(owner_[best]);
   owner_[best] = k;
   lastUsed_[best] = frame_;
   map_[k] = best;
-  cursor_ = (best + 1) % n;
+  touch(best);
   fresh = true;
   return best;
 }
@@ -86,19 +98,23 @@ std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, cons
   const size_t triangles = indices.size() / 3;
   std::vector<VertexSamples> samples(triangles * 3);
   const auto lightPhi = uint32_t(c.lights.elevationCount), viewPhi = uint32_t(c.views.elevationCount);
+  // Without deformation every vertex sees the same directions in the object frame: one lattice lookup.
+  const bool rotated = !c.vertexRotations.empty();
+  const auto sharedViews = latticeNeighbours(c.views, c.toCamera);
+  const auto sharedLights = latticeNeighbours(c.lights, c.toLight);
   for (size_t t = 0; t < triangles; ++t) {
     const auto polygon = uint32_t(t);
     if (!c.visible.empty() && !c.visible[t]) continue; // weights stay 0: no samples
     for (size_t corner = 0; corner < 3; ++corner) {
       const uint32_t vertex = indices[t * 3 + corner];
       glm::dvec3 toCamera = c.toCamera, toLight = c.toLight;
-      if (!c.vertexRotations.empty()) {
+      if (rotated) {
         const glm::dmat3 back = glm::transpose(c.vertexRotations[vertex]);
         toCamera = back * toCamera;
         toLight = back * toLight;
       }
-      const auto v = latticeNeighbours(c.views, toCamera);
-      const auto l = latticeNeighbours(c.lights, toLight);
+      const auto v = rotated ? latticeNeighbours(c.views, toCamera) : sharedViews;
+      const auto l = rotated ? latticeNeighbours(c.lights, toLight) : sharedLights;
       VertexSamples& out = samples[t * 3 + corner];
       float total = 0;
       for (size_t i = 0; i < 3; ++i)

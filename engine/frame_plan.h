@@ -49,7 +49,8 @@ struct VertexSamples {
 };
 
 // Assigns cache slots to textures. Slots of textures used in the current frame are never reused within
-// it; otherwise the least recently used slot is taken.
+// it; otherwise the least recently used slot is taken (empty slots first). Every call is O(1): the
+// slots form a list in order of use, most recent first.
 class TextureCache {
 public:
   explicit TextureCache(uint32_t slots);
@@ -68,7 +69,9 @@ private:
   std::unordered_map<uint64_t, uint32_t> map_; // texture -> slot
   std::vector<uint64_t> owner_;                // slot -> texture key, or ~0
   std::vector<uint64_t> lastUsed_;             // slot -> frame
-  uint32_t cursor_ = 0;                        // clock hand for eviction
+  std::vector<uint32_t> prev_, next_;          // the use list: slot -> neighbours (kNone at the ends)
+  uint32_t head_ = 0, tail_ = 0;               // most and least recently used slot
+  void touch(uint32_t slot);                   // moves a slot to the head
 };
 
 struct FramePlan {

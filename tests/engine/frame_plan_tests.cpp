@@ -124,6 +124,27 @@ TEST_CASE("the texture cache reuses the least recently used slots and refuses an
                        doctest::Contains("more than the texture cache"), Failure);
 }
 
+TEST_CASE("the texture cache evicts in order of last use: a texture used again outlives older ones") {
+  engine::TextureCache cache(3);
+  bool fresh = false;
+  cache.beginFrame();
+  const uint32_t a = cache.slotFor(0, 1, 1, fresh), b = cache.slotFor(0, 2, 2, fresh), c = cache.slotFor(0, 3, 3, fresh);
+  CHECK(std::set<uint32_t>{a, b, c}.size() == 3);
+  cache.beginFrame();
+  CHECK(cache.slotFor(0, 1, 1, fresh) == a); // a is now the most recent
+  CHECK_FALSE(fresh);
+  CHECK(cache.slotFor(1, 0, 0, fresh) == b); // b, the least recent, goes
+  CHECK(fresh);
+  cache.beginFrame();
+  CHECK(cache.slotFor(0, 2, 2, fresh) == c); // b again: decoded anew, into c's slot (c is now the oldest)
+  CHECK(fresh);
+  CHECK(cache.slotFor(0, 1, 1, fresh) == a);
+  CHECK_FALSE(fresh);
+  CHECK(cache.resident() == 3);
+  CHECK(cache.slotFor(2, 0, 0, fresh) == b); // the last slot not used in this frame
+  CHECK_THROWS_WITH_AS(cache.slotFor(3, 0, 0, fresh), doctest::Contains("more than the texture cache"), Failure);
+}
+
 TEST_CASE("only triangles the camera can show are sampled: back faces and those outside the view volume get nothing") {
   // Four triangles in the z = 0 plane seen from +z: 0 faces the camera, 1 is the same triangle wound the
   // other way (a back face), 2 faces the camera but lies far off to the side, 3 faces it on the far side.
