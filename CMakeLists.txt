@@ -15,6 +15,7 @@ option(BTFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(BTFX_TESTS "Build the test suites" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(BtfxArch)
 include(BtfxWarnings)
 include(BtfxShaders)
 

@@ -96,8 +96,8 @@ ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOpt
     projection = projectLeadingSubspaces(ac, options.projectionBudget * target);
     stats.coreDims = projection.core.dims;
     stats.truncationSquared = projection.truncationSquared;
-    if (options.singleSearch) projection.core.makeSingle();
-  } else if (options.singleSearch && options.method != Method::Svd) {
+    if (!options.doubleSearch) projection.core.makeSingle();
+  } else if (!options.doubleSearch && options.method != Method::Svd && options.method != Method::Tucker) {
     ac.makeSingle();
   }
 

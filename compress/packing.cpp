@@ -37,8 +37,10 @@ Tensor pack(Method m, const Grid& g, std::span<const float> values) {
   assert(values.size() == g.texels * g.textures());
   Tensor a(packedDims(m, g));
   const size_t textures = g.textures();
-  for (size_t t = 0; t < textures; ++t)
-    for (size_t i = 0; i < g.texels; ++i) a.data[i * textures + t] = double(values[t * g.texels + i]);
+  // Texel-major writes: the strided reads touch one cache line per texture, which stay cached across
+  // texels (textures x 64 bytes), where texture-major writes would stride the whole tensor.
+  for (size_t i = 0; i < g.texels; ++i)
+    for (size_t t = 0; t < textures; ++t) a.data[i * textures + t] = double(values[t * g.texels + i]);
   return a;
 }
 

@@ -60,7 +60,7 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   SubspaceProjection p;
   p.fullDims = a.dims;
   p.bases.resize(a.order());
-  p.core = a;
+  const Tensor* current = &a; // the data until a mode is projected (no copy of the full tensor)
   std::vector<size_t> order(a.order());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return a.dims[x] > a.dims[y]; });
@@ -68,7 +68,7 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   for (size_t m : order) {
     const size_t n = a.dims[m];
     if (n < 8) continue; // too small for a projection to pay
-    Eigen::SelfAdjointEigenSolver<Matrix> eig(modeGram(p.core, m));
+    Eigen::SelfAdjointEigenSolver<Matrix> eig(modeGram(*current, m));
     const Eigen::VectorXd& values = eig.eigenvalues(); // ascending
     // Smallest rank whose discarded tail stays within the budget.
     size_t discard = 0;
@@ -86,10 +86,12 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
       basis.col(Eigen::Index(j)) = v;
     }
     p.truncationSquared += tail;
-    p.core = projectMode(p.core, m, basis);
+    p.core = projectMode(*current, m, basis);
+    current = &p.core;
     p.bases[m].resize(n * rank);
     Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = basis;
   }
+  if (current == &a) p.core = a;
   return p;
 }
 

@@ -24,7 +24,7 @@ struct Variant {
   bool project;
   bool subset; // only the first plainPolygons polygons
   bool refine = false;
-  bool single = false;
+  bool doubleSearch = false; // the power method in double (ChannelOptions::doubleSearch)
   bool weighted = false; // missing textures as missing entries (item 6b) instead of the paper's zeros
 };
 
@@ -32,8 +32,8 @@ constexpr Variant kVariants[] = {
     {"svd", Method::Svd, false, false, false},   {"svd+dc", Method::Svd, true, false, false},
     {"tpe3", Method::Tpe3, true, true, false},   {"tpe3-plain", Method::Tpe3, true, false, true},
     {"tpe4", Method::Tpe4, true, true, false},   {"tpe4-plain", Method::Tpe4, true, false, true},
-    {"tpe3-f32", Method::Tpe3, true, true, false, false, true},
-    {"tpe4-f32", Method::Tpe4, true, true, false, false, true},
+    {"tpe3-f64", Method::Tpe3, true, true, false, false, true},
+    {"tpe4-f64", Method::Tpe4, true, true, false, false, true},
     {"tpe3+refine", Method::Tpe3, true, true, true, true},
     {"tpe4+refine", Method::Tpe4, true, true, true, true},
     {"tucker", Method::Tucker, true, false, false},
@@ -102,9 +102,9 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     co.separateDc = v.separateDc;
     co.project = v.project;
     co.refine = v.refine;
-    co.singleSearch = v.single;
+    co.doubleSearch = v.doubleSearch;
     co.missing = v.weighted ? MissingMode::Weighted : MissingMode::Dc;
-    const int choice = v.method == Method::Tucker || v.weighted || v.single || v.subset || v.separateDc != (v.method != Method::Svd) ? -1 : int(v.method);
+    const int choice = v.method == Method::Tucker || v.weighted || v.doubleSearch || v.subset || v.separateDc != (v.method != Method::Svd) ? -1 : int(v.method);
     if (choice >= 0) {
       choiceBytes[size_t(choice)].assign(count * options.data.channels, 0.0);
       choiceSeconds[size_t(choice)].assign(count * options.data.channels, 0.0);

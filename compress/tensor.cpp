@@ -33,6 +33,33 @@ void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mo
                     std::vector<double>& scratch) {
   const size_t d = a.order();
   assert(x.size() == d && mode < d && out.size() == a.dims[mode]);
+  if (mode == 0 && d >= 3) {
+    // The texel mode: one (n0 x rest) matrix times the Kronecker product of the other vectors. Rows as
+    // long as the rest vectorise better than the trailing-mode products' short ones (n_last long).
+    thread_local std::vector<double> kron;
+    kron.assign(1, 1.0);
+    for (size_t k = 1; k < d; ++k) {
+      const size_t len = kron.size(), n = a.dims[k];
+      kron.resize(len * n);
+      for (size_t i = len; i-- > 0;) { // expand in place from the back
+        const double v = kron[i];
+        for (size_t j = n; j-- > 0;) kron[i * n + j] = v * x[k][j];
+      }
+    }
+    const size_t n0 = a.dims[0], rest = kron.size();
+    Eigen::Map<Eigen::VectorXd> o(out.data(), Eigen::Index(n0));
+    if (!a.single.empty()) {
+      using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+      Eigen::Map<const RowMatrixF> mat(a.single.data(), Eigen::Index(n0), Eigen::Index(rest));
+      const Eigen::VectorXf v = Eigen::Map<const Eigen::VectorXd>(kron.data(), Eigen::Index(rest)).cast<float>();
+      o = (mat * v).cast<double>();
+    } else {
+      o.noalias() = Eigen::Map<const RowMatrix>(a.data.data(), Eigen::Index(n0), Eigen::Index(rest)) *
+                    Eigen::Map<const Eigen::VectorXd>(kron.data(), Eigen::Index(rest));
+    }
+    (void)scratch;
+    return;
+  }
   // Trailing modes first: each is a row-major (rest x n_last) matrix times a vector.
   size_t rows = a.size();
   const double* src = a.data.data();

@@ -50,9 +50,9 @@ Command addBenchCommand(CLI::App& root) {
   app->add_option("--seed", o->seed, "synthetic data seed");
   app->add_option("--csv", o->csv, "also write the table as CSV here");
   app->add_option("--methods", o->methods, "rows to run (default all): svd svd+dc tpe3 tpe3-plain tpe4 tpe4-plain "
-                                         "tpe3-f32 tpe4-f32 tpe3+refine tpe4+refine tpe3+colour tpe3+lumchroma tpe3+weighted tpe4+weighted tucker")
+                                         "tpe3-f64 tpe4-f64 tpe3+refine tpe4+refine tpe3+colour tpe3+lumchroma tpe3+weighted tpe4+weighted tucker")
       ->delimiter(',')
-      ->check(CLI::IsMember({"svd", "svd+dc", "tpe3", "tpe3-plain", "tpe4", "tpe4-plain", "tpe3-f32", "tpe4-f32",
+      ->check(CLI::IsMember({"svd", "svd+dc", "tpe3", "tpe3-plain", "tpe4", "tpe4-plain", "tpe3-f64", "tpe4-f64",
                              "tpe3+refine", "tpe4+refine", "tpe3+colour", "tpe3+lumchroma", "tpe3+weighted", "tpe4+weighted", "tucker"}));
   app->add_option("--repeats", o->repeats, "runs per row; terms/s/core is the median run's")->check(CLI::Range(1, 100));
   app->add_option("--db", o->sourceDb, "benchmark a raw BTF database (e.g. from btfx acquire) instead of synthetic data");

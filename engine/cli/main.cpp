@@ -1,4 +1,6 @@
 // btfx: capture, compress and render bidirectional texture functions. See README.md.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -7,6 +9,11 @@
 
 int main(int argc, char** argv) {
   using namespace btfx;
+  // Per-polygon tensors (2.8 MB each) are allocated and freed thousands of times: keep freed memory in
+  // the heap instead of returning it to the kernel, whose fresh pages then fault on first touch (about
+  // a tenth of compression's time, measured by perf).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App root{"btfx: capture, compress and render the measured appearance of real objects (BTFs)", "btfx"};
   root.require_subcommand(1);
   root.set_version_flag("--version", "btfx 0.1.0");
