@@ -106,6 +106,10 @@ std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, cons
     const auto polygon = uint32_t(t);
     if (!c.visible.empty() && !c.visible[t]) continue; // weights stay 0: no samples
     for (size_t corner = 0; corner < 3; ++corner) {
+      if (!rotated && corner > 0) { // same directions and polygon: the same samples as corner 0
+        samples[t * 3 + corner] = samples[t * 3];
+        continue;
+      }
       const uint32_t vertex = indices[t * 3 + corner];
       glm::dvec3 toCamera = c.toCamera, toLight = c.toLight;
       if (rotated) {
@@ -182,8 +186,13 @@ FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c,
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     VertexSamples& s = plan.samples[i];
     const auto polygon = uint32_t(i / 3);
+    const VertexSamples* first = i % 3 == 0 ? nullptr : &plan.samples[i - i % 3]; // the triangle's corner 0
     for (size_t n = 0; n < 9; ++n) {
       if (s.weight[n] == 0) continue;
+      if (first && first->weight[n] != 0 && first->view[n] == s.view[n] && first->light[n] == s.light[n]) {
+        s.slot[n] = first->slot[n]; // corners sharing a texture share its slot: one lookup
+        continue;
+      }
       bool fresh = false;
       s.slot[n] = cache.slotFor(polygon, s.view[n], s.light[n], fresh);
       if (fresh) plan.requests.push_back({polygon, s.view[n], s.light[n], s.slot[n]});
