@@ -43,7 +43,9 @@ public:
   BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots);
 
   // Samples the frame's conditions and records the compute work plus the barrier before the fragment
-  // reads. The per-frame buffers are rewritten: wait for the previous frame before calling again.
+  // reads. The per-frame buffers are rewritten: wait for the previous frame before calling again. On the
+  // decode path, a frame whose conditions equal the last one's (a still camera and light, no deformation,
+  // the same visible triangles) reuses its plan and its cached textures: nothing is sampled or decoded.
   FrameStats prepare(VkCommandBuffer cmd, const FrameConditions& conditions);
   // alpha: apply the paper's alpha blend where the source has alpha (decode path; the factored path
   // draws opaque).
@@ -62,6 +64,8 @@ private:
   void upload(Buffer& buffer, const void* data, size_t bytes);
   // The conditions with the source's presence flags, when it has missing textures.
   FrameConditions withPresence(const FrameConditions& conditions);
+  // Whether the decode path's last plan holds for these conditions; records them for the next frame.
+  bool samePlan(const FrameConditions& conditions);
 
   const Device* device_;
   TextureSource* source_;
@@ -74,6 +78,13 @@ private:
   Buffer positions_, indexBuffer_, coefficients_, samples_;
   TexelBuffer cache_;
   TextureCache textureCache_;
+  struct PlanKey {
+    glm::dvec3 toCamera, toLight;
+    DirectionLattice views, lights;
+    std::vector<uint8_t> visible;
+    size_t texturesUsed = 0;
+  };
+  std::optional<PlanKey> lastPlan_; // the decode path's last plan, when it can be reused
 };
 
 // The model on its turntable at `turntableDegrees`, seen by `camera`, lit from `lightDirection` (world

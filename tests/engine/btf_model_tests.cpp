@@ -9,6 +9,7 @@
 #include "engine/database_source.h"
 #include "engine/deformation.h"
 #include "engine/image_diff.h"
+#include "engine/render_target.h"
 #include "support/gpu_fixture.h"
 
 using namespace btfx;
@@ -117,6 +118,38 @@ TEST_CASE("a compressed model renders the textures its conditions select") {
     // Off the triangle: the background.
     CHECK(codeAt(image, v, {0.9, 0.5, 0}, 0) < 2.0);
   }
+}
+
+TEST_CASE("a still frame reuses the last plan and cache; a moved light is planned and decoded anew") {
+  test::GpuFixture gpu;
+  const compress::Model model = knownModel();
+  engine::ModelTextureSource source(gpu.device(), model);
+  engine::BtfModelPass pass(gpu.device(), source, engine::RenderPath::Decode, engine::cacheSlotsFor(source, false));
+  engine::BtfView v = viewFrom(45, 0, 90); // between two view samples: several textures
+  const glm::dvec3 centroid = blend(1.0 / 3, 1.0 / 3, 1.0 / 3);
+  auto frame = [&](engine::FrameStats& stats) {
+    const engine::ViewFrame f(source, v);
+    engine::RenderTarget target(gpu.device(), uint32_t(v.camera.width), uint32_t(v.camera.height));
+    gpu.device().submitAndWait([&](VkCommandBuffer cmd) {
+      stats = pass.prepare(cmd, f.conditions);
+      target.begin(cmd, v.background);
+      pass.draw(cmd, f.objectToClip);
+      target.end(cmd);
+    });
+    return target.readback();
+  };
+  engine::FrameStats first, still, moved;
+  const engine::ImageData a = frame(first);
+  const engine::ImageData b = frame(still);
+  CHECK(first.texturesDecoded > 0);
+  CHECK(still.texturesDecoded == 0);
+  CHECK(still.texturesUsed == first.texturesUsed);
+  CHECK(codeAt(b, v, centroid, 0) == codeAt(a, v, centroid, 0));
+  CHECK(codeAt(b, v, centroid, 0) == doctest::Approx(68).epsilon(0.02));
+  v.lightDirection = direction(0, 0); // light sample 1 instead of 4: red 40 + 20 v + 2 l drops by 6
+  const engine::ImageData c = frame(moved);
+  CHECK(moved.texturesDecoded > 0);
+  CHECK(codeAt(c, v, centroid, 0) == doctest::Approx(62).epsilon(0.02));
 }
 
 TEST_CASE("deforming by a rigid turn looks the same as turning the turntable") {
