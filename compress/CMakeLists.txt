@@ -14,6 +14,7 @@ add_library(btfx_compress STATIC
   svd_baseline.cpp
   quantize.cpp
   packing.cpp
+  colour_space.cpp
   channel_compressor.cpp
   missing.cpp
   tucker.cpp

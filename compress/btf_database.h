@@ -71,6 +71,7 @@ public:
   // what the file's actual size supports.
   static Result<DatabaseReader> open(const std::filesystem::path& path);
   const DatabaseInfo& info() const { return info_; }
+  const std::filesystem::path& path() const { return path_; }
   // Polygon i (< polygonCount); Failure(Input) if its record is corrupt.
   Result<PolygonTextures> read(size_t polygon);
 

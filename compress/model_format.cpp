@@ -19,6 +19,7 @@ constexpr size_t kAlign = 16;
 constexpr uint32_t kEntryHasDc = 1;
 constexpr uint32_t kEntryOpaque = 2; // alpha entries only: the polygon has no alpha (no terms, no arrays)
 constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
+constexpr uint32_t kFlagLumChroma = 2; // header: the three colour channels are lum/chroma (colour_space.h)
 
 uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
 
@@ -97,6 +98,8 @@ std::vector<std::byte> encodeModel(const Model& model) {
     throw Failure(inputError({}, "tensors", "count does not match polygons x channels"));
   if (!model.alpha.empty() && model.alpha.size() != model.polygonCount())
     throw Failure(inputError({}, "alpha", "count does not match polygons"));
+  if (model.colourSpace == ColourSpace::LumChroma && model.channels != 3)
+    throw Failure(inputError({}, "colour space", "lum/chroma needs 3 colour channels"));
   const uint64_t words = model.presenceWords();
   if (!model.presence.empty() && model.presence.size() != model.polygonCount() * words)
     throw Failure(inputError({}, "presence", "size does not match polygons x presence words"));
@@ -135,7 +138,7 @@ std::vector<std::byte> encodeModel(const Model& model) {
   ByteWriter w;
   w.putArray(std::span<const char>(kMagic, 8));
   w.put(kModelVersion);
-  w.put(uint32_t(model.alpha.empty() ? 0 : kFlagAlpha));
+  w.put(uint32_t((model.alpha.empty() ? 0 : kFlagAlpha) | (model.colourSpace == ColourSpace::LumChroma ? kFlagLumChroma : 0)));
   w.put(uint32_t(model.polygonCount()));
   w.put(uint32_t(model.mesh.vertexCount()));
   w.put(model.channels);
@@ -239,7 +242,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   r.get(model.lightElevationStartDeg);
   r.get(presenceOffset);
   r.get(words);
-  if (flags & ~kFlagAlpha) return bad(file, "flags", "unknown flags set");
+  if (flags & ~(kFlagAlpha | kFlagLumChroma)) return bad(file, "flags", "unknown flags set");
   if (polygons == 0 || polygons > kMaxPolygons) return bad(file, "polygon count", "out of range");
   if (vertices > kMaxVertices) return bad(file, "vertex count", "out of range");
   if (channels == 0 || channels > kMaxChannels) return bad(file, "channels", "out of range");
@@ -249,6 +252,8 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   model.grid = {dims[0], dims[1], dims[2], dims[3], dims[4]};
   if (model.grid.textures() > kMaxTextures) return bad(file, "textures", "too many per polygon");
   model.channels = channels;
+  if ((flags & kFlagLumChroma) && channels != 3) return bad(file, "flags", "lum/chroma colour needs 3 channels");
+  model.colourSpace = (flags & kFlagLumChroma) ? ColourSpace::LumChroma : ColourSpace::Rgb;
   for (float s : model.stepDegrees)
     if (!std::isfinite(s) || s <= 0) return bad(file, "sampling interval", "not positive");
   if (!elevationStartValid(model.viewElevationStartDeg))

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "compress/colour_space.h"
 #include "compress/base/error.h"
 #include "compress/channel_compressor.h"
 #include "compress/mesh.h"
@@ -35,6 +36,8 @@ struct ModelChannel {
 struct Model {
   Grid grid;
   uint32_t channels = 3;
+  // What the three colour channels hold (colour_space.h): RGB, or lum/chroma that decoding turns back.
+  ColourSpace colourSpace = ColourSpace::Rgb;
   float stepDegrees[4] = {30, 30, 30, 30}; // intervals: view theta (azimuth), view phi, light theta, light phi
   float viewElevationStartDeg = 0;         // elevation of view phi index 0 (the database's)
   float lightElevationStartDeg = -60;      // elevation of light phi index 0

@@ -112,6 +112,10 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
   Model model;
   model.grid = info.grid;
   model.channels = info.channels;
+  if (options.colourSpace == ColourSpace::LumChroma && info.channels != 3)
+    throw Failure(inputError(db.path().string(), "channels", "lum/chroma colour needs 3 colour channels, the database has " +
+                                                    std::to_string(info.channels)));
+  model.colourSpace = options.colourSpace;
   std::copy(std::begin(info.stepDegrees), std::end(info.stepDegrees), model.stepDegrees);
   model.viewElevationStartDeg = info.viewElevationStartDeg;
   model.lightElevationStartDeg = info.lightElevationStartDeg;
@@ -127,6 +131,7 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
       return db.read(i).take();
     }();
     const std::string where = "polygon " + std::to_string(i);
+    if (model.colourSpace == ColourSpace::LumChroma) rgbToLumChroma(p.values, p.grid.textures() * p.grid.texels);
     std::vector<ModelChannel> channels =
         options.best ? compressPolygonBest(p, options.channel, where) : compressPolygon(p, options.channel, where);
     for (size_t c = 0; c < channels.size(); ++c) model.tensors[i * info.channels + c] = std::move(channels[c]);
@@ -136,6 +141,20 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
     if (onPolygon) onPolygon();
   });
   return model;
+}
+
+std::vector<std::vector<double>> decodeModelColour(const Model& model, size_t polygon) {
+  std::vector<std::vector<double>> out;
+  for (size_t c = 0; c < model.channels; ++c)
+    out.push_back(decodeModelChannel(model.grid, model.tensors[polygon * model.channels + c]));
+  if (model.colourSpace == ColourSpace::LumChroma) {
+    const size_t n = model.grid.textures() * model.grid.texels;
+    std::vector<double> all(3 * n);
+    for (size_t c = 0; c < 3; ++c) std::copy(out[c].begin(), out[c].end(), all.begin() + std::ptrdiff_t(c * n));
+    lumChromaToRgb(all, n);
+    for (size_t c = 0; c < 3; ++c) out[c].assign(all.begin() + std::ptrdiff_t(c * n), all.begin() + std::ptrdiff_t((c + 1) * n));
+  }
+  return out;
 }
 
 std::vector<double> decodeModelChannel(const Grid& grid, const ModelChannel& channel) {

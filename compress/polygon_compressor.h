@@ -15,6 +15,8 @@ struct CompressOptions {
   ChannelOptions channel;
   bool best = false; // per-tensor choice of method (compressPolygonBest); channel.method is ignored
   size_t threads = 0; // 0 = all cores; results do not depend on it
+  // Store RGB as lum/chroma (colour_space.h; 3-channel databases only): each channel under the same rule.
+  ColourSpace colourSpace = ColourSpace::Rgb;
 };
 
 // The model channels of one polygon, channel by channel, with timing.
@@ -53,5 +55,8 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options,
 
 // The samples a channel decodes to, texture-major (for checks and tools).
 std::vector<double> decodeModelChannel(const Grid& grid, const ModelChannel& channel);
+// A polygon's colour channels decoded and, for a lum/chroma model, turned back to RGB:
+// [channel][texture * texels + texel].
+std::vector<std::vector<double>> decodeModelColour(const Model& model, size_t polygon);
 
 } // namespace btfx::compress

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "compress/btf_database.h"
+#include "compress/colour_space.h"
 #include "compress/cpu_time.h"
 #include "compress/missing.h"
 #include "compress/parallel.h"
@@ -247,9 +248,6 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
   // per-channel rule. Orthonormal, so the RGB error is exactly the sum of the three channels' errors and
   // the total bound equals the per-channel RGB rows'; it is re-measured in RGB from the decode.
   if (wanted(options, "tpe3+lumchroma") && options.data.channels == 3) {
-    static const double kToLumChroma[3][3] = {{1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0)},
-                                              {1 / std::sqrt(2.0), -1 / std::sqrt(2.0), 0},
-                                              {1 / std::sqrt(6.0), 1 / std::sqrt(6.0), -2 / std::sqrt(6.0)}};
     BenchRow row;
     row.method = "tpe3+lumchroma";
     double bytesPerTerm = 0;
@@ -266,8 +264,8 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
       std::vector<float> ycc(3 * n);
       for (size_t k = 0; k < n; ++k)
         for (size_t c = 0; c < 3; ++c)
-          ycc[c * n + k] = float(kToLumChroma[c][0] * p.values[k] + kToLumChroma[c][1] * p.values[n + k] +
-                                 kToLumChroma[c][2] * p.values[2 * n + k]);
+          ycc[c * n + k] = float(kLumChroma[c][0] * p.values[k] + kLumChroma[c][1] * p.values[n + k] +
+                                 kLumChroma[c][2] * p.values[2 * n + k]);
       std::vector<ChannelResult> results;
       for (size_t c = 0; c < 3; ++c)
         results.push_back(compressChannel(g, std::span<const float>(ycc).subspan(c * n, n), co, "bench"));
@@ -278,8 +276,8 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
       double residual = 0, target = 0, data = 0;
       for (size_t c = 0; c < 3; ++c) {
         for (size_t k = 0; k < n; ++k) {
-          const double rgb = kToLumChroma[0][c] * decoded[0][k] + kToLumChroma[1][c] * decoded[1][k] +
-                             kToLumChroma[2][c] * decoded[2][k];
+          const double rgb = kLumChroma[0][c] * decoded[0][k] + kLumChroma[1][c] * decoded[1][k] +
+                             kLumChroma[2][c] * decoded[2][k];
           const double e = rgb - double(p.values[c * n + k]);
           residual += e * e;
           data += double(p.values[c * n + k]) * double(p.values[c * n + k]);

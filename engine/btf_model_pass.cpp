@@ -157,7 +157,8 @@ void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool
   const bool blend = alpha && source_->hasAlpha() && path_ == RenderPath::Decode;
   const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(),
                                          source_->stride(), blend ? source_->channels() : BTFX_NO_ALPHA,
-                                         gpuModel_ ? gpuModel_->factorsLo() : 0, gpuModel_ ? gpuModel_->factorsHi() : 0, 0};
+                                         gpuModel_ ? gpuModel_->factorsLo() : 0, gpuModel_ ? gpuModel_->factorsHi() : 0,
+                                         gpuModel_ ? gpuModel_->colourSpace() : BTFX_COLOUR_RGB};
   pipeline_.bind(cmd);
   if (path_ == RenderPath::Decode)
     pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.view()});

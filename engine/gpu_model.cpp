@@ -61,7 +61,8 @@ compress::ModelChannel svdFormOfTucker(const compress::ModelChannel& channel) {
 
 GpuModel::GpuModel(const Device& device, const compress::Model& model)
     : grid_(model.grid), channels_(model.channels), stride_(model.channels + (model.hasAlpha() ? 1 : 0)),
-      polygons_(uint32_t(model.polygonCount())) {
+      polygons_(uint32_t(model.polygonCount())),
+      colourSpace_(model.colourSpace == compress::ColourSpace::LumChroma ? BTFX_COLOUR_LUM_CHROMA : BTFX_COLOUR_RGB) {
   std::vector<gpu::ModelTensor> table;
   std::vector<int16_t> q;
   std::vector<float> f;

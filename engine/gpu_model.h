@@ -31,6 +31,8 @@ public:
   // Tensors per polygon: the colour channels, then alpha when the model has it (layout.h ModelTensor).
   uint32_t stride() const { return stride_; }
   bool hasAlpha() const { return stride_ > channels_; }
+  // BTFX_COLOUR_RGB or BTFX_COLOUR_LUM_CHROMA (layout.h): what the colour tensors hold.
+  uint32_t colourSpace() const { return colourSpace_; }
   uint32_t polygons() const { return polygons_; }
   // Floats the factored path's coefficient buffer needs: 3 (K + 1) per channel tensor (layout.h).
   size_t coefficientCount() const { return coefficientCount_; }
@@ -38,7 +40,7 @@ public:
 
 private:
   compress::Grid grid_;
-  uint32_t channels_ = 0, stride_ = 0, polygons_ = 0;
+  uint32_t channels_ = 0, stride_ = 0, polygons_ = 0, colourSpace_ = 0;
   size_t coefficientCount_ = 0;
   VkDeviceAddress factorsAddress_ = 0;
   Buffer tensors_, quantized_, floats_;

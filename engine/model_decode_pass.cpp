@@ -16,7 +16,7 @@ void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const B
   const compress::Grid& g = model.grid();
   const gpu::ModelDecodeConstants constants{uint32_t(g.texels), model.stride(), uint32_t(g.views()),
                                             uint32_t(g.lightTheta), uint32_t(g.lightPhi), requestCount, model.factorsLo(),
-                                            model.factorsHi(), model.channels()};
+                                            model.factorsHi(), model.channels(), model.colourSpace()};
   pipeline_.bind(cmd);
   pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.floats().descriptor(),
                               requests.descriptor(), cache.view()});

@@ -36,5 +36,6 @@ void main() {
     color[ch] = sum;
   }
   if (pc.channels == 1u) color = vec3(color.r);
+  if (pc.colourSpace == BTFX_COLOUR_LUM_CHROMA) color = lumChromaToRgb(color);
   outColor = codesToLinear(color);
 }

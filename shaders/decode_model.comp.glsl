@@ -3,6 +3,7 @@
 #extension GL_EXT_shader_16bit_storage : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int16 : require
 #include "layout.h"
+#include "texel_lattice.h"
 
 // Decodes requested textures of a compressed model straight from its stored numbers: int16 factors
 // with per-vector float scales, alpha per term, int16 DC (compress/FORMATS.md). One invocation decodes
@@ -33,5 +34,6 @@ void main() {
     for (uint k = 0; k < m.terms; ++k) sum += texelFactor(e, pc.texels, k, t) * conditionFactor(m, k);
     value[alpha ? 3u : c] = sum;
   }
+  if (pc.colourSpace == BTFX_COLOUR_LUM_CHROMA) value.rgb = lumChromaToRgb(value.rgb);
   imageStore(cache, int(req.slot * pc.texels + t), value);
 }

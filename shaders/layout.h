@@ -74,7 +74,11 @@ BTFX_STRUCT(ModelDecodeConstants) {
   uint factorsLo; // device address of the model's int16 array (engine/gpu_model.h), low and high words
   uint factorsHi;
   uint colourChannels; // colour tensors per polygon; an alpha tensor follows them when channels exceeds this
+  uint colourSpace;    // BTFX_COLOUR_RGB, or BTFX_COLOUR_LUM_CHROMA: turned back to RGB as decoded
 };
+// What a model's three colour channels hold (compress/colour_space.h).
+#define BTFX_COLOUR_RGB 0u
+#define BTFX_COLOUR_LUM_CHROMA 1u
 
 // The decode path's texture cache (engine/texel_buffer.h): slot s, texel t is RGBA32F texel s * texels + t,
 // the first three colour channels in xyz (a grey model's in x) and alpha in w (1 where a texture has none),
@@ -123,7 +127,7 @@ BTFX_STRUCT(BtfModelConstants) {
   uint alphaChannel; // where alpha is, or BTFX_NO_ALPHA to draw opaque (paper 5.2 blending off)
   uint factorsLo;    // factored path: device address of the model's int16 array, low and high words
   uint factorsHi;
-  uint pad0;
+  uint colourSpace;  // factored path: BTFX_COLOUR_RGB or BTFX_COLOUR_LUM_CHROMA (the decode path's cache is RGB)
 };
 
 #ifdef __cplusplus
@@ -133,7 +137,7 @@ static_assert(sizeof(FactorConstants) == 32);
 static_assert(sizeof(BtfModelConstants) == 96 && offsetof(BtfModelConstants, alphaChannel) == 80);
 static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
 static_assert(sizeof(DecodeRequest) == 16);
-static_assert(sizeof(ModelDecodeConstants) == 36);
+static_assert(sizeof(ModelDecodeConstants) == 40);
 static_assert(sizeof(MeshVertex) == 32 && offsetof(MeshVertex, normal) == 16);
 static_assert(sizeof(LitMeshConstants) == 96 && offsetof(LitMeshConstants, lightDirection) == 64 &&
               offsetof(LitMeshConstants, albedo) == 80);

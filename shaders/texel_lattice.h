@@ -33,6 +33,12 @@ LatticePoint latticePoint(vec2 s, uint side) {
   return p;
 }
 
+// A lum/chroma model's colour (compress/colour_space.h) back to RGB: the orthonormal turn's transpose.
+vec3 lumChromaToRgb(vec3 y) {
+  const float a = 0.57735026919, b = 0.70710678119, c = 0.40824829046; // 1/sqrt3, 1/sqrt2, 1/sqrt6
+  return vec3(a * y.x + b * y.y + c * y.z, a * y.x - b * y.y + c * y.z, a * y.x - 2.0 * c * y.z);
+}
+
 float srgbToLinear(float c) { return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4); }
 
 // Samples are camera codes (8-bit sRGB, 0..255); the frame is linear.

@@ -18,6 +18,7 @@ Command addCompressCommand(CLI::App& root) {
     double rssPerTexture = 0, eps = 0;
     size_t maxTerms = 256, threads = 0;
     bool refine = false, doubleSearch = false;
+    std::string colour = "rgb";
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
@@ -35,6 +36,10 @@ Command addCompressCommand(CLI::App& root) {
                   "missing textures: dc (the paper: zeros that count) | weighted (missing entries, EM-filled)")
       ->check(CLI::IsMember({"dc", "weighted"}));
   app->add_flag("--refine", o->refine, "refine the terms jointly by ALS and keep the fewest that meet the rule");
+  app->add_option("--colour", o->colour,
+                  "colour channels as stored: rgb | lumchroma (orthonormal luminance and two chroma channels; same rule)")
+      ->check(CLI::IsMember({"rgb", "lumchroma"}))
+      ->capture_default_str();
   app->add_flag("--double-search", o->doubleSearch,
                 "run the power method's passes in double instead of float (slower; error norms and the rule are double either way)");
   return {app, [o, rss, eps] {
@@ -45,6 +50,7 @@ Command addCompressCommand(CLI::App& root) {
             options.best = o->method == "best";
             options.channel.refine = o->refine;
             options.channel.doubleSearch = o->doubleSearch;
+            options.colourSpace = o->colour == "lumchroma" ? compress::ColourSpace::LumChroma : compress::ColourSpace::Rgb;
             options.channel.missing = o->missing == "weighted" ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
             options.channel.rule.maxTerms = o->maxTerms;
             if (rss->count()) options.channel.rule.rssPerTexture = o->rssPerTexture;

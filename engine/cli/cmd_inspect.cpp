@@ -40,6 +40,9 @@ Command addInspectCommand(CLI::App& root) {
                           translucent, model.polygonCount());
             else
               std::printf("alpha: none\n");
+            std::printf("colour: %s\n", model.colourSpace == compress::ColourSpace::LumChroma
+                                             ? "lum/chroma (Y = (R+G+B)/sqrt3, C1 = (R-G)/sqrt2, C2 = (R+G-2B)/sqrt6)"
+                                             : "RGB");
             struct Sum {
               size_t tensors = 0, terms = 0, maxTerms = 0, iterations = 0, unmet = 0;
               double bytes = 0, seconds = 0, worstRatio = 0, rate = 0;

@@ -167,6 +167,15 @@ btfx_cli_test(inspect_not_a_model RC 2 STDERR "cz\\.btfdb: magic: not a btfx com
 btfx_cli_test(compress_bad_method RC 2 STDERR "--method" ARGS compress ${scratch}/cz.btfdb -o ${scratch}/x.btfm --method nope)
 btfx_cli_test(compress_bad_max_terms RC 2 STDERR "--max-terms" ARGS compress ${scratch}/cz.btfdb -o ${scratch}/x.btfm --max-terms 0)
 btfx_cli_test(bench_missing_db RC 2 STDERR "no-such\\.btfdb: cannot open" ARGS bench compress --db ${scratch}/no-such.btfdb)
+# Lum/chroma colour (issue 5 item 1): the model says so, and a render of it matches the RGB model's.
+btfx_cli_test(compress_lumchroma RC 0 STDOUT "3 polygons x 3 channels, tpe3"
+              ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-ycc.btfm --method tpe3 --colour lumchroma)
+btfx_cli_test(inspect_lumchroma RC 0 STDOUT "colour: lum/chroma" ARGS inspect ${scratch}/cz-ycc.btfm)
+btfx_cli_test(inspect_rgb RC 0 STDOUT "colour: RGB" ARGS inspect ${scratch}/cz.btfm)
+btfx_cli_test(compress_bad_colour RC 2 ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-bad.btfm --colour hsv)
+set_tests_properties(cli.compress_lumchroma PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_ycc)
+set_tests_properties(cli.inspect_lumchroma PROPERTIES FIXTURES_REQUIRED cz_ycc)
+set_tests_properties(cli.inspect_rgb PROPERTIES FIXTURES_REQUIRED cz_model)
 set_tests_properties(cli.compress_make_db PROPERTIES FIXTURES_SETUP cz_db)
 set_tests_properties(cli.compress_tpe3 cli.compress_best PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_model)
 set_tests_properties(cli.inspect_tpe3 cli.inspect_not_a_model PROPERTIES FIXTURES_REQUIRED "cz_db;cz_model")

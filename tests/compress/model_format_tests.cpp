@@ -198,3 +198,41 @@ TEST_CASE("a tucker entry decodes within its rule, and hostile ranks are refused
   CHECK(decodeModel(withValidCrc(good, ranks + 4, 1000), "m").error().message == "tucker ranks out of range");
   CHECK(decodeModel(withValidCrc(good, ranks + 12, 1), "m").error().field == "tensor 6");
 }
+
+TEST_CASE("a lum/chroma model keeps its flag, decodes back to RGB within the summed rule, and needs 3 channels") {
+  const SyntheticBtfOptions data = test::smallBtf();
+  const PolygonTextures rgb = syntheticPolygon(data, 0);
+  PolygonTextures ycc = rgb;
+  rgbToLumChroma(ycc.values, ycc.grid.textures() * ycc.grid.texels);
+  Model m;
+  m.grid = data.grid;
+  m.channels = 3;
+  m.colourSpace = ColourSpace::LumChroma;
+  m.mesh = test::fanMesh(1);
+  m.tensors = compressPolygon(ycc, paperChannelOptions(Method::Tpe3), "p");
+  const std::vector<std::byte> bytes = encodeModel(m);
+  CHECK((at<uint32_t>(bytes, 12) & 2u) == 2u);
+  const Model back = decodeModel(bytes).take();
+  CHECK(back.colourSpace == ColourSpace::LumChroma);
+  const std::vector<std::vector<double>> decoded = decodeModelColour(back, 0);
+  const size_t n = m.grid.textures() * m.grid.texels;
+  double residual = 0, data2 = 0;
+  for (size_t c = 0; c < 3; ++c)
+    for (size_t k = 0; k < n; ++k) {
+      const double e = decoded[c][k] - double(rgb.values[c * n + k]);
+      residual += e * e;
+      data2 += double(rgb.values[c * n + k]) * double(rgb.values[c * n + k]);
+    }
+  // The turn is orthonormal: the RGB error is the three channels' errors, each within 15^2 per texture.
+  const double bound = 3 * 15.0 * 15.0 * double(m.grid.textures());
+  MESSAGE("lum/chroma RGB residual " << residual << " of bound " << bound << ", |R|/|A| " << std::sqrt(residual / data2));
+  CHECK(residual <= bound);
+  CHECK(residual > 0.1 * bound); // a real expansion, not a lossless one
+  // RGB models read back as RGB; the flag on a model of another channel count is refused.
+  CHECK(decodeModel(encodeModel(smallModel())).take().colourSpace == ColourSpace::Rgb);
+  CHECK(decodeModel(withValidCrc(bytes, 24, 1), "m").error().field == "flags");
+  Model grey = m;
+  grey.channels = 1;
+  grey.tensors.resize(1);
+  CHECK_THROWS_AS(encodeModel(grey), Failure);
+}

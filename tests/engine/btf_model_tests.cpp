@@ -317,3 +317,25 @@ TEST_CASE("alpha: background captured at the contour never bleeds in (paper 5.2)
   CHECK(engine::compareImages(a, b, {1, 0.0}).passed);
   CHECK(codeAt(a, front, centroid, 0) == doctest::Approx(48).epsilon(0.02));
 }
+
+TEST_CASE("a lum/chroma model draws the RGB model's picture, on the decode and the factored path") {
+  test::GpuFixture gpu;
+  const compress::Model rgb = knownModel();
+  compress::PolygonTextures p = knownTextures();
+  compress::rgbToLumChroma(p.values, p.grid.textures() * p.grid.texels);
+  compress::ChannelOptions options = compress::paperChannelOptions(compress::Method::Tpe3);
+  options.rule.rssPerTexture = 0.01;
+  compress::Model ycc = rgb;
+  ycc.tensors = compress::compressPolygon(p, options, "test");
+  ycc.colourSpace = compress::ColourSpace::LumChroma;
+  for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
+    CAPTURE(engine::renderPathName(path));
+    engine::BtfView v = viewFrom(45, 0, 90);
+    v.path = path;
+    const engine::ImageData a = engine::renderBtfModel(gpu.device(), rgb, v);
+    const engine::ImageData b = engine::renderBtfModel(gpu.device(), ycc, v);
+    for (const glm::dvec3& at : {blend(1.0 / 3, 1.0 / 3, 1.0 / 3), blend(0.1, 0.8, 0.1), blend(0.8, 0.1, 0.1)})
+      for (int ch = 0; ch < 3; ++ch) CHECK(std::abs(codeAt(b, v, at, ch) - codeAt(a, v, at, ch)) < 0.6);
+    CHECK(codeAt(b, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02));
+  }
+}
