@@ -74,24 +74,28 @@ static bool sameLattice(const DirectionLattice& a, const DirectionLattice& b) {
          a.elevationStart == b.elevationStart && a.elevationStep == b.elevationStep;
 }
 
-bool BtfModelPass::samePlan(const FrameConditions& c) {
-  // Deformations and caller-given presence cannot be compared cheaply: those frames are always planned.
-  const bool comparable = c.vertexRotations.empty() && !c.present;
-  const bool same = comparable && lastPlan_ && lastPlan_->toCamera == c.toCamera && lastPlan_->toLight == c.toLight &&
-                    sameLattice(lastPlan_->views, c.views) && sameLattice(lastPlan_->lights, c.lights) &&
-                    std::equal(lastPlan_->visible.begin(), lastPlan_->visible.end(), c.visible.begin(), c.visible.end());
-  if (!comparable) lastPlan_.reset();
-  else if (!same) lastPlan_ = PlanKey{c.toCamera, c.toLight, c.views, c.lights, {c.visible.begin(), c.visible.end()}, 0};
-  return same;
+// Deformations and caller-given presence cannot be compared cheaply: those frames are always planned.
+static bool comparable(const FrameConditions& c) { return c.vertexRotations.empty() && !c.present; }
+
+bool BtfModelPass::samePlan(const FrameConditions& c) const {
+  return comparable(c) && lastPlan_ && lastPlan_->toCamera == c.toCamera && lastPlan_->toLight == c.toLight &&
+         sameLattice(lastPlan_->views, c.views) && sameLattice(lastPlan_->lights, c.lights) &&
+         std::equal(lastPlan_->visible.begin(), lastPlan_->visible.end(), c.visible.begin(), c.visible.end());
 }
 
 FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& conditions) {
   const bool reuse = path_ == RenderPath::Decode && samePlan(conditions);
-  const FrameConditions c = withPresence(conditions);
   FrameStats stats;
-  if (reuse) stats = {lastPlan_->texturesUsed, 0}; // the samples buffer and the cache hold the frame already
-  else stats = path_ == RenderPath::Decode ? prepareDecode(cmd, c) : prepareFactored(cmd, c);
-  if (!reuse && lastPlan_) lastPlan_->texturesUsed = stats.texturesUsed;
+  if (reuse) {
+    stats = {lastPlan_->texturesUsed, 0}; // the samples buffer and the cache hold the frame already
+  } else {
+    lastPlan_.reset(); // until this frame's plan is made: a failed plan is never reused
+    const FrameConditions c = withPresence(conditions);
+    stats = path_ == RenderPath::Decode ? prepareDecode(cmd, c) : prepareFactored(cmd, c);
+    if (path_ == RenderPath::Decode && comparable(conditions))
+      lastPlan_ = PlanKey{conditions.toCamera, conditions.toLight, conditions.views, conditions.lights,
+                          {conditions.visible.begin(), conditions.visible.end()}, stats.texturesUsed};
+  }
   recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

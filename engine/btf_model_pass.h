@@ -64,8 +64,8 @@ private:
   void upload(Buffer& buffer, const void* data, size_t bytes);
   // The conditions with the source's presence flags, when it has missing textures.
   FrameConditions withPresence(const FrameConditions& conditions);
-  // Whether the decode path's last plan holds for these conditions; records them for the next frame.
-  bool samePlan(const FrameConditions& conditions);
+  // Whether the decode path's last plan holds for these conditions.
+  bool samePlan(const FrameConditions& conditions) const;
 
   const Device* device_;
   TextureSource* source_;
