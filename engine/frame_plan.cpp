@@ -71,6 +71,22 @@ void TextureCache::touch(uint32_t slot) {
   head_ = slot;
 }
 
+void TextureCache::discard(uint32_t slot) {
+  if (owner_[slot] == ~0ull) return;
+  map_.erase(owner_[slot]);
+  owner_[slot] = ~0ull;
+  lastUsed_[slot] = 0;
+  // To the tail: an empty slot is the next one taken.
+  if (slot == tail_) return;
+  if (prev_[slot] != kNone) next_[prev_[slot]] = next_[slot];
+  else head_ = next_[slot];
+  prev_[next_[slot]] = prev_[slot];
+  prev_[slot] = tail_;
+  next_[slot] = kNone;
+  next_[tail_] = slot;
+  tail_ = slot;
+}
+
 uint32_t TextureCache::slotFor(uint32_t polygon, uint32_t view, uint32_t light, bool& fresh) {
   const uint64_t k = key(polygon, view, light);
   if (auto it = map_.find(k); it != map_.end()) {
@@ -194,7 +210,12 @@ FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c,
         continue;
       }
       bool fresh = false;
-      s.slot[n] = cache.slotFor(polygon, s.view[n], s.light[n], fresh);
+      try {
+        s.slot[n] = cache.slotFor(polygon, s.view[n], s.light[n], fresh);
+      } catch (...) {
+        for (const gpu::DecodeRequest& r : plan.requests) cache.discard(r.slot); // never decoded
+        throw;
+      }
       if (fresh) plan.requests.push_back({polygon, s.view[n], s.light[n], s.slot[n]});
     }
   }

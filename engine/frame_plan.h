@@ -58,6 +58,9 @@ public:
   // The slot of a texture; `fresh` is set when the texture must be decoded into it. Throws
   // Failure(Runtime) when one frame needs more textures than the cache has slots.
   uint32_t slotFor(uint32_t polygon, uint32_t view, uint32_t light, bool& fresh);
+  // Empties a slot (its texture is no longer cached): for textures given slots in a frame that is then
+  // not drawn, whose decodes never ran.
+  void discard(uint32_t slot);
   uint32_t slots() const { return uint32_t(owner_.size()); }
   size_t resident() const { return map_.size(); }
 

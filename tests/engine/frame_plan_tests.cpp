@@ -143,6 +143,20 @@ TEST_CASE("the texture cache evicts in order of last use: a texture used again o
   CHECK(cache.resident() == 3);
   CHECK(cache.slotFor(2, 0, 0, fresh) == b); // the last slot not used in this frame
   CHECK_THROWS_WITH_AS(cache.slotFor(3, 0, 0, fresh), doctest::Contains("more than the texture cache"), Failure);
+  cache.discard(b); // emptied: the next new texture takes it, and (2, 0, 0) is no longer cached
+  CHECK(cache.resident() == 2);
+  cache.beginFrame();
+  CHECK(cache.slotFor(4, 0, 0, fresh) == b);
+  CHECK(fresh);
+}
+
+TEST_CASE("a frame too big for the cache leaves no texture marked cached that was never decoded") {
+  engine::TextureCache small(10);
+  CHECK_THROWS_AS(engine::planFrame(kTwoTriangles, paperConditions(40, 10, 100, 5), small), Failure);
+  CHECK(small.resident() == 0);
+  engine::TextureCache enough(18);
+  const engine::FramePlan plan = engine::planFrame(kTwoTriangles, paperConditions(40, 10, 100, 5), enough);
+  CHECK(plan.requests.size() == 18); // every texture requested, none assumed decoded
 }
 
 TEST_CASE("only triangles the camera can show are sampled: back faces and those outside the view volume get nothing") {
