@@ -37,15 +37,7 @@ void accumulate(const Expansion& e, size_t terms, double sign, Tensor& out) {
     double* row = c.row(Eigen::Index(r)).data();
     row[0] = sign * e.alpha[r];
     size_t len = 1;
-    for (size_t m = 1; m < e.order(); ++m) {
-      const std::span<const double> v = e.factor(m, r);
-      const size_t n = v.size();
-      for (size_t i = len; i-- > 0;) { // expand in place from the back so nothing is overwritten early
-        const double s = row[i];
-        for (size_t j = n; j-- > 0;) row[i * n + j] = s * v[j];
-      }
-      len *= n;
-    }
+    for (size_t m = 1; m < e.order(); ++m) len = outerProductInPlace(row, len, e.factor(m, r));
   }
   Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>> u(
       e.factors[0].data(), Eigen::Index(n0), Eigen::Index(terms)); // term-major = column per term

@@ -261,24 +261,23 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
       const PolygonTextures p = source(i);
       const size_t n = g.textures() * g.texels;
       const double t0 = threadCpuSeconds();
-      std::vector<float> ycc(3 * n);
-      for (size_t k = 0; k < n; ++k)
-        for (size_t c = 0; c < 3; ++c)
-          ycc[c * n + k] = float(kLumChroma[c][0] * p.values[k] + kLumChroma[c][1] * p.values[n + k] +
-                                 kLumChroma[c][2] * p.values[2 * n + k]);
+      std::vector<float> ycc(p.values.begin(), p.values.begin() + std::ptrdiff_t(3 * n));
+      rgbToLumChroma(ycc, n);
       std::vector<ChannelResult> results;
       for (size_t c = 0; c < 3; ++c)
         results.push_back(compressChannel(g, std::span<const float>(ycc).subspan(c * n, n), co, "bench"));
       const double s = threadCpuSeconds() - t0;
       // The RGB residual of the inverse transform of the decoded channels (not the transform's identity).
-      std::vector<std::vector<double>> decoded;
-      for (const ChannelResult& r : results) decoded.push_back(decodeChannel(g, r));
+      std::vector<double> decoded(3 * n);
+      for (size_t c = 0; c < 3; ++c) {
+        const std::vector<double> channel = decodeChannel(g, results[c]);
+        std::copy(channel.begin(), channel.end(), decoded.begin() + std::ptrdiff_t(c * n));
+      }
+      lumChromaToRgb(decoded, n);
       double residual = 0, target = 0, data = 0;
       for (size_t c = 0; c < 3; ++c) {
         for (size_t k = 0; k < n; ++k) {
-          const double rgb = kLumChroma[0][c] * decoded[0][k] + kLumChroma[1][c] * decoded[1][k] +
-                             kLumChroma[2][c] * decoded[2][k];
-          const double e = rgb - double(p.values[c * n + k]);
+          const double e = decoded[c * n + k] - double(p.values[c * n + k]);
           residual += e * e;
           data += double(p.values[c * n + k]) * double(p.values[c * n + k]);
         }

@@ -29,6 +29,15 @@ double dot(std::span<const double> a, std::span<const double> b) {
       .dot(Eigen::Map<const Eigen::VectorXd>(b.data(), Eigen::Index(b.size())));
 }
 
+size_t outerProductInPlace(double* row, size_t len, std::span<const double> v) {
+  const size_t n = v.size();
+  for (size_t i = len; i-- > 0;) { // from the back, so nothing is overwritten before it is read
+    const double s = row[i];
+    for (size_t j = n; j-- > 0;) row[i * n + j] = s * v[j];
+  }
+  return len * n;
+}
+
 void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mode, std::span<double> out,
                     std::vector<double>& scratch) {
   const size_t d = a.order();
@@ -36,17 +45,12 @@ void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mo
   if (mode == 0 && d >= 3) {
     // The texel mode: one (n0 x rest) matrix times the Kronecker product of the other vectors. Rows as
     // long as the rest vectorise better than the trailing-mode products' short ones (n_last long).
+    const size_t n0 = a.dims[0], rest = a.size() / n0;
     thread_local std::vector<double> kron;
-    kron.assign(1, 1.0);
-    for (size_t k = 1; k < d; ++k) {
-      const size_t len = kron.size(), n = a.dims[k];
-      kron.resize(len * n);
-      for (size_t i = len; i-- > 0;) { // expand in place from the back
-        const double v = kron[i];
-        for (size_t j = n; j-- > 0;) kron[i * n + j] = v * x[k][j];
-      }
-    }
-    const size_t n0 = a.dims[0], rest = kron.size();
+    kron.resize(rest);
+    kron[0] = 1.0;
+    size_t len = 1;
+    for (size_t k = 1; k < d; ++k) len = outerProductInPlace(kron.data(), len, {x[k], a.dims[k]});
     Eigen::Map<Eigen::VectorXd> o(out.data(), Eigen::Index(n0));
     if (!a.single.empty()) {
       using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -57,7 +61,6 @@ void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mo
       o.noalias() = Eigen::Map<const RowMatrix>(a.data.data(), Eigen::Index(n0), Eigen::Index(rest)) *
                     Eigen::Map<const Eigen::VectorXd>(kron.data(), Eigen::Index(rest));
     }
-    (void)scratch;
     return;
   }
   // Trailing modes first: each is a row-major (rest x n_last) matrix times a vector.

@@ -42,4 +42,8 @@ void contractAllBut(const Tensor& a, std::span<const double* const> x, size_t mo
 // Dot product of two equally long spans, accumulated in double.
 double dot(std::span<const double> a, std::span<const double> b);
 
+// Turns row[0, len) into its outer product with v, row[i * |v| + j] = row[i] v[j], in place (row must
+// hold len * |v| values); returns the new length. Chained over modes it forms a Kronecker product.
+size_t outerProductInPlace(double* row, size_t len, std::span<const double> v);
+
 } // namespace btfx::compress

@@ -59,12 +59,16 @@ TextureCache::TextureCache(uint32_t slots)
   }
 }
 
-void TextureCache::touch(uint32_t slot) {
-  if (slot == head_) return;
-  // Unlink (slot is not the head, so it has a predecessor), then push at the head.
-  next_[prev_[slot]] = next_[slot];
+void TextureCache::unlink(uint32_t slot) {
+  if (prev_[slot] != kNone) next_[prev_[slot]] = next_[slot];
+  else head_ = next_[slot];
   if (next_[slot] != kNone) prev_[next_[slot]] = prev_[slot];
   else tail_ = prev_[slot];
+}
+
+void TextureCache::touch(uint32_t slot) {
+  if (slot == head_) return;
+  unlink(slot); // not the head, so the list keeps one
   prev_[slot] = kNone;
   next_[slot] = head_;
   prev_[head_] = slot;
@@ -78,9 +82,7 @@ void TextureCache::discard(uint32_t slot) {
   lastUsed_[slot] = 0;
   // To the tail: an empty slot is the next one taken.
   if (slot == tail_) return;
-  if (prev_[slot] != kNone) next_[prev_[slot]] = next_[slot];
-  else head_ = next_[slot];
-  prev_[next_[slot]] = prev_[slot];
+  unlink(slot); // not the tail, so the list keeps one
   prev_[slot] = tail_;
   next_[slot] = kNone;
   next_[tail_] = slot;
@@ -195,10 +197,8 @@ std::vector<uint8_t> visibleTriangles(std::span<const uint32_t> indices, std::sp
   return visible;
 }
 
-FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c, TextureCache& cache) {
-  FramePlan plan;
-  plan.samples = sampleCorners(indices, c);
-  cache.beginFrame();
+// A cache slot for every used sample of the plan, and a decode request for each texture new to the cache.
+static void assignSlots(FramePlan& plan, TextureCache& cache) {
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     VertexSamples& s = plan.samples[i];
     const auto polygon = uint32_t(i / 3);
@@ -210,14 +210,21 @@ FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c,
         continue;
       }
       bool fresh = false;
-      try {
-        s.slot[n] = cache.slotFor(polygon, s.view[n], s.light[n], fresh);
-      } catch (...) {
-        for (const gpu::DecodeRequest& r : plan.requests) cache.discard(r.slot); // never decoded
-        throw;
-      }
+      s.slot[n] = cache.slotFor(polygon, s.view[n], s.light[n], fresh);
       if (fresh) plan.requests.push_back({polygon, s.view[n], s.light[n], s.slot[n]});
     }
+  }
+}
+
+FramePlan planFrame(std::span<const uint32_t> indices, const FrameConditions& c, TextureCache& cache) {
+  FramePlan plan;
+  plan.samples = sampleCorners(indices, c);
+  cache.beginFrame();
+  try {
+    assignSlots(plan, cache);
+  } catch (...) {
+    for (const gpu::DecodeRequest& r : plan.requests) cache.discard(r.slot); // claimed, never decoded
+    throw;
   }
   // Slots used this frame are pinned, so distinct slots are distinct textures.
   std::vector<bool> used(cache.slots(), false);

@@ -74,6 +74,7 @@ private:
   std::vector<uint64_t> lastUsed_;             // slot -> frame
   std::vector<uint32_t> prev_, next_;          // the use list: slot -> neighbours (kNone at the ends)
   uint32_t head_ = 0, tail_ = 0;               // most and least recently used slot
+  void unlink(uint32_t slot);                  // takes a slot out of the use list
   void touch(uint32_t slot);                   // moves a slot to the head
 };
 
