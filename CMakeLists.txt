@@ -30,12 +30,19 @@ find_package(glm CONFIG REQUIRED)
 find_package(glfw3 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 
-# Dependency arrows point one way: compress <- capture <- acquire, compress <- engine; the btfx command links all.
+# Dependency arrows point one way (the README's diagram; tests/layering checks every include):
+# base <- image, format; format <- compress; image <- capture <- acquire (+ format); format, image <- engine;
+# bench links compress and engine; the btfx command (cli/) links everything.
 add_subdirectory(shaders)
+add_subdirectory(base)
+add_subdirectory(image)
+add_subdirectory(format)
 add_subdirectory(compress)
 add_subdirectory(capture)
 add_subdirectory(acquire)
 add_subdirectory(engine)
+add_subdirectory(bench)
+add_subdirectory(cli)
 
 if(BTFX_TESTS)
   enable_testing()

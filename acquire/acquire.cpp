@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "acquire/mesh_io.h"
-#include "compress/base/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace btfx::acquire {
 

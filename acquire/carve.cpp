@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 
 namespace btfx::acquire {
 namespace {
@@ -113,7 +113,7 @@ Octree carveOctree(const std::vector<View>& views, const Eigen::Vector3d& rootLo
     const int n = 1 << level;
     const double size = rootSize / n;
     std::vector<Class> classes(current.size());
-    capture::parallelFor(current.size(), threads, [&](size_t i) {
+    parallelFor(current.size(), threads, [&](size_t i) {
       const auto& c = current[i];
       const Eigen::Vector3d centre = rootLo + size * Eigen::Vector3d(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5);
       classes[i] = classify(views, centre, 0.5 * size);
@@ -160,7 +160,7 @@ capture::Mesh marchingTetrahedra(const std::vector<View>& views, const std::vect
     return Eigen::Vector3d(lo + cell * Eigen::Vector3d(double(k % n), double((k / n) % n), double(k / (n * n))));
   };
   std::vector<double> value(corners.size());
-  capture::parallelFor(corners.size(), threads, [&](size_t i) {
+  parallelFor(corners.size(), threads, [&](size_t i) {
     const uint64_t k = corners[i];
     const uint64_t x = k % n, y = (k / n) % n, z = k / (n * n);
     // The root cube's faces count as outside, so that the surface is closed even if the hull reached them.

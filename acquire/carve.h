@@ -12,7 +12,7 @@
 #include "acquire/silhouette.h"
 #include "capture/format/capture_set.h"
 #include "capture/geometry/mesh.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::acquire {
 

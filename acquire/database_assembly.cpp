@@ -4,7 +4,7 @@
 
 namespace btfx::acquire {
 
-PolygonBatch::PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t capacity)
+PolygonBatch::PolygonBatch(const format::Grid& grid, size_t channels, bool alpha, size_t capacity)
     : grid_(grid), channels_(channels), first_(0), count_(0), hasAlpha_(alpha),
       values_(capacity * channels * grid.textures() * grid.texels, 0),
       alpha_(alpha ? capacity * grid.textures() * grid.texels : 0, 255), present_(capacity * grid.textures(), 0) {}
@@ -18,8 +18,8 @@ void PolygonBatch::reset(size_t first, size_t count) {
   std::fill(present_.begin(), present_.begin() + ptrdiff_t(count * T), uint8_t(0));
 }
 
-compress::PolygonTextures PolygonBatch::polygon(size_t k) const {
-  compress::PolygonTextures p;
+format::PolygonTextures PolygonBatch::polygon(size_t k) const {
+  format::PolygonTextures p;
   p.grid = grid_;
   p.channels = channels_;
   const size_t T = grid_.textures(), n = grid_.texels;
@@ -36,16 +36,16 @@ compress::PolygonTextures PolygonBatch::polygon(size_t k) const {
   return p;
 }
 
-size_t PolygonBatch::bytesPerPolygon(const compress::Grid& grid, size_t channels, bool alpha) {
+size_t PolygonBatch::bytesPerPolygon(const format::Grid& grid, size_t channels, bool alpha) {
   return grid.textures() * (grid.texels * (channels + (alpha ? 1 : 0)) + 1);
 }
 
-size_t PolygonBatch::polygonsForBudget(size_t budgetBytes, const compress::Grid& grid, size_t channels, bool alpha) {
+size_t PolygonBatch::polygonsForBudget(size_t budgetBytes, const format::Grid& grid, size_t channels, bool alpha) {
   return std::max<size_t>(1, budgetBytes / bytesPerPolygon(grid, channels, alpha));
 }
 
-compress::Mesh databaseMesh(const capture::Mesh& mesh) {
-  compress::Mesh out;
+format::Mesh databaseMesh(const capture::Mesh& mesh) {
+  format::Mesh out;
   out.positions.reserve(mesh.positions.size() * 3);
   for (const capture::Vec3& p : mesh.positions) out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
   out.indices.reserve(mesh.triangles.size() * 3);

@@ -9,14 +9,14 @@
 #include <vector>
 
 #include "capture/geometry/mesh.h"
-#include "compress/btf_database.h"
+#include "format/btf_database.h"
 
 namespace btfx::acquire {
 
 class PolygonBatch {
 public:
   // Holds up to capacity polygons; reset() picks the polygons of the next batch.
-  PolygonBatch(const compress::Grid& grid, size_t channels, bool alpha, size_t capacity);
+  PolygonBatch(const format::Grid& grid, size_t channels, bool alpha, size_t capacity);
   // Polygons [first, first + count), count <= capacity: every texture missing, alpha 1. The memory is
   // reused from batch to batch (touched once, not allocated again).
   void reset(size_t first, size_t count);
@@ -30,20 +30,20 @@ public:
   void setPresent(size_t k, size_t texture) { present_[k * grid_.textures() + texture] = 1; }
   bool present(size_t k, size_t texture) const { return present_[k * grid_.textures() + texture] != 0; }
   // Polygon first + k as the database stores it (missing textures' samples 0, their alpha 0).
-  compress::PolygonTextures polygon(size_t k) const;
+  format::PolygonTextures polygon(size_t k) const;
 
   // Bytes a batch needs per polygon, and the polygons a budget holds (at least 1).
-  static size_t bytesPerPolygon(const compress::Grid& grid, size_t channels, bool alpha);
-  static size_t polygonsForBudget(size_t budgetBytes, const compress::Grid& grid, size_t channels, bool alpha);
+  static size_t bytesPerPolygon(const format::Grid& grid, size_t channels, bool alpha);
+  static size_t polygonsForBudget(size_t budgetBytes, const format::Grid& grid, size_t channels, bool alpha);
 
 private:
-  compress::Grid grid_;
+  format::Grid grid_;
   size_t channels_, first_, count_;
   bool hasAlpha_;
   std::vector<uint8_t> values_, alpha_, present_;
 };
 
 // The database's mesh (positions as floats, triangle i = polygon i).
-compress::Mesh databaseMesh(const capture::Mesh& mesh);
+format::Mesh databaseMesh(const capture::Mesh& mesh);
 
 } // namespace btfx::acquire

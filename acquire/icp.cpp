@@ -10,7 +10,7 @@
 
 #include "acquire/closest_point.h"
 #include "acquire/mesh_metrics.h"
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 
 namespace btfx::acquire {
 namespace {
@@ -62,7 +62,7 @@ Matches match(const std::vector<Eigen::Vector3d>& points, const Eigen::Matrix4d&
   Matches m;
   m.nearest.resize(points.size());
   m.residual.resize(points.size());
-  capture::parallelFor(points.size(), threads, [&](size_t i) {
+  parallelFor(points.size(), threads, [&](size_t i) {
     const Eigen::Vector3d x = t.topLeftCorner<3, 3>() * points[i] + t.topRightCorner<3, 1>();
     m.nearest[i] = target.nearest(x);
     m.residual[i] = m.nearest[i].distance;
@@ -203,7 +203,7 @@ IcpResult alignPointsToMesh(const std::vector<Eigen::Vector3d>& source, const ca
 
   std::vector<Run> runs(starts.size());
   std::vector<double> score(starts.size());
-  capture::parallelFor(starts.size(), options.threads, [&](size_t k) {
+  parallelFor(starts.size(), options.threads, [&](size_t k) {
     runs[k] = iterate(coarse, starts[k], index, radius, floorSigma, options.coarseIterations, false, options, 1);
     score[k] = median(match(coarse, runs[k].transform, index, 1).residual);
   });

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "capture/geometry/mesh.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::acquire {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "capture/geometry/mesh.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::acquire {
 

@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "acquire/closest_point.h"
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 
 namespace btfx::acquire {
 namespace {
@@ -29,7 +29,7 @@ struct Random {
 // Mean and maximum of the distances from points to mesh's surface.
 void distancesTo(const std::vector<Eigen::Vector3d>& points, const ClosestPoint& mesh, double& mean, double& max) {
   std::vector<double> d(points.size());
-  capture::parallelFor(points.size(), 0, [&](size_t i) { d[i] = mesh.nearest(points[i]).distance; });
+  parallelFor(points.size(), 0, [&](size_t i) { d[i] = mesh.nearest(points[i]).distance; });
   mean = points.empty() ? 0 : std::accumulate(d.begin(), d.end(), 0.0) / double(d.size());
   max = d.empty() ? 0 : *std::max_element(d.begin(), d.end());
 }

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <string>
 
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::acquire {
 
-compress::Grid databaseGrid(const capture::CaptureSet& set, size_t texelsPerEdge) {
-  compress::Grid g;
+format::Grid databaseGrid(const capture::CaptureSet& set, size_t texelsPerEdge) {
+  format::Grid g;
   g.texels = texelsPerEdge * (texelsPerEdge + 1) / 2;
   g.viewTheta = size_t(set.rig.turntableCount);
   g.viewPhi = set.rig.cameras.size();
@@ -34,12 +34,12 @@ void samplingSteps(const capture::CaptureSet& set, float out[4]) {
   out[3] = l.lightElevationStepDeg != 0 ? float(l.lightElevationStepDeg) : az;
 }
 
-size_t textureIndex(const compress::Grid& g, const capture::LatticeIndex& i) {
+size_t textureIndex(const format::Grid& g, const capture::LatticeIndex& i) {
   return ((size_t(i.vTheta) * g.viewPhi + size_t(i.vPhi)) * g.lightTheta + size_t(i.lTheta)) * g.lightPhi +
          size_t(i.lPhi);
 }
 
-size_t slotTexture(const capture::CaptureSet& set, const compress::Grid& grid, const capture::Slot& s) {
+size_t slotTexture(const capture::CaptureSet& set, const format::Grid& grid, const capture::Slot& s) {
   return textureIndex(grid, capture::latticeIndex(set.rig, set.lattice, s));
 }
 

@@ -9,8 +9,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "capture/render/parallel.h"
-#include "compress/base/progress.h"
+#include "base/parallel.h"
+#include "base/progress.h"
+#include "image/srgb.h"
 
 namespace btfx::acquire {
 namespace {
@@ -32,7 +33,7 @@ public:
 
 private:
   static constexpr int kSteps = 4096; // linear interpolation of the curve: error far below one code value
-  static float exact(float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f; }
+  static float exact(float v) { return image::srgbEncode(v); }
   float encode(float v) const {
     if (!(v > 0)) return 0;
     if (v >= 1) return exact(v); // EXR highlights
@@ -228,7 +229,7 @@ Result<Silhouettes> computeSilhouettes(const capture::CaptureSet& set, const Sil
   size_t present = 0;
   for (size_t i = 0; i < set.images.size(); ++i) present += !set.images[i].empty();
   Progress progress("silhouettes", present);
-  capture::parallelFor(views, options.threads, [&](size_t i) {
+  parallelFor(views, options.threads, [&](size_t i) {
     const int a = int(i) / out.cameraCount, b = int(i) % out.cameraCount;
     results[i] = silhouetteOfView(set, a, b, backgrounds[size_t(b)], encoder, options, progress);
   });

@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "capture/format/capture_set.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::acquire {
 

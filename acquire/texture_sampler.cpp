@@ -5,8 +5,15 @@
 #include <cmath>
 
 #include "capture/render/camera_encode.h"
+#include "image/srgb.h"
 
 namespace btfx::acquire {
+
+capture::Vec3 texelPoint(const capture::Mesh& mesh, size_t triangle, TexelCoord s) {
+  const auto& t = mesh.triangles[triangle];
+  const capture::Vec3 v0 = mesh.positions[t[0]], v1 = mesh.positions[t[1]], v2 = mesh.positions[t[2]];
+  return v0 * (1 - s.s0 - s.s1) + v1 * s.s0 + v2 * s.s1;
+}
 
 std::vector<capture::Vec3> triangleNormals(const capture::Mesh& mesh) {
   std::vector<capture::Vec3> out(mesh.triangles.size());
@@ -90,7 +97,7 @@ constexpr int kLutSize = 4096; // linear steps of 1/4096: the curve's interpolat
 struct CodeLut {
   std::array<float, kLutSize + 1> code;
   CodeLut() {
-    for (int i = 0; i <= kLutSize; ++i) code[size_t(i)] = 255.0f * capture::linearToSrgb(float(i) / kLutSize);
+    for (int i = 0; i <= kLutSize; ++i) code[size_t(i)] = 255.0f * image::linearToSrgb(float(i) / kLutSize);
   }
 };
 } // namespace

@@ -15,10 +15,18 @@
 #include <opencv2/core.hpp>
 
 #include "acquire/alpha.h"
-#include "acquire/texel_lattice.h"
+#include "format/texel_lattice.h"
 #include "acquire/visibility.h"
 
 namespace btfx::acquire {
+
+using format::TexelCoord;
+using format::texelCount;
+using format::texelIndex;
+using format::texelLattice;
+
+// The object-frame point of a texel on triangle t of mesh.
+capture::Vec3 texelPoint(const capture::Mesh& mesh, size_t triangle, TexelCoord s);
 
 struct SamplingOptions {
   float depthTolerance = 0.01f; // relative depth: a texel up to 1% behind the raster counts as the surface

@@ -4,9 +4,8 @@
 #include <memory>
 
 #include "acquire/database_assembly.h"
-#include "acquire/image_loader.h"
 #include "acquire/reindex.h"
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 
 namespace btfx::acquire {
 namespace {
@@ -17,7 +16,7 @@ struct ViewImage {
 };
 
 // The present images of view (a, b) with their texture indices, in file order.
-std::vector<ViewImage> viewImages(const capture::CaptureSet& set, const compress::Grid& grid, int a, int b) {
+std::vector<ViewImage> viewImages(const capture::CaptureSet& set, const format::Grid& grid, int a, int b) {
   std::vector<ViewImage> out;
   for (int g = 0; g < set.rig.lampCircleCount; ++g)
     for (int d = 0; d < int(set.rig.lamps.size()); ++d) {
@@ -27,7 +26,7 @@ std::vector<ViewImage> viewImages(const capture::CaptureSet& set, const compress
   return out;
 }
 
-size_t batchPolygons(const compress::Grid& grid, const TextureOptions& o) {
+size_t batchPolygons(const format::Grid& grid, const TextureOptions& o) {
   return PolygonBatch::polygonsForBudget(o.memoryBudgetBytes, grid, 3, o.alpha.enabled);
 }
 
@@ -64,7 +63,7 @@ size_t sampleImage(const cv::Mat& image, const ViewTexels& vt, BoundaryMatte* ma
 } // namespace
 
 size_t textureStageImageReads(const capture::CaptureSet& set, const capture::Mesh& mesh, const TextureOptions& options) {
-  const compress::Grid grid = databaseGrid(set, options.texelsPerEdge);
+  const format::Grid grid = databaseGrid(set, options.texelsPerEdge);
   const size_t per = batchPolygons(grid, options);
   const size_t batches = (mesh.triangles.size() + per - 1) / per;
   return batches * (set.rig.slotCount() - set.rig.missing.size());
@@ -74,17 +73,17 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
                                    const Silhouettes& silhouettes, const TextureOptions& options,
                                    const std::filesystem::path& path, const std::function<void()>& progress) {
   const capture::Rig& rig = set.rig;
-  const compress::Grid grid = databaseGrid(set, options.texelsPerEdge);
-  compress::DatabaseInfo info;
+  const format::Grid grid = databaseGrid(set, options.texelsPerEdge);
+  format::DatabaseInfo info;
   info.grid = grid;
   info.channels = 3;
-  info.format = compress::SampleFormat::U8;
+  info.format = format::SampleFormat::U8;
   info.hasAlpha = options.alpha.enabled;
   samplingSteps(set, info.stepDegrees);
   info.viewElevationStartDeg = float(set.lattice.viewElevation0Deg);
   info.lightElevationStartDeg = float(set.lattice.lightElevation0Deg);
   info.mesh = databaseMesh(mesh);
-  compress::DatabaseWriter writer(path, info);
+  format::DatabaseWriter writer(path, info);
 
   const std::vector<TexelCoord> lattice = texelLattice(options.texelsPerEdge);
   const std::vector<capture::Vec3> normals = triangleNormals(mesh);
@@ -111,8 +110,8 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
         const ViewTexels vt = viewTexels(mesh, normals, lattice, view, depth, mask, matte.get(), first, count, options.sampling);
         report.partial += vt.partial;
         const std::vector<ViewImage> images = viewImages(set, grid, a, b);
-        capture::parallelFor(images.size(), options.threads, [&](size_t i) {
-          const cv::Mat image = loadImageLinear(set, images[i].slot).take();
+        parallelFor(images.size(), options.threads, [&](size_t i) {
+          const cv::Mat image = capture::loadCaptureImage(set, images[i].slot).take();
           boundaryTextures += sampleImage(image, vt, matte.get(), images[i].texture, batch);
           ++decoded;
           if (progress) progress();

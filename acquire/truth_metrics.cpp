@@ -5,14 +5,15 @@
 
 #include "acquire/mesh_io.h"
 #include "acquire/reindex.h"
-#include "acquire/texel_lattice.h"
+#include "acquire/texture_sampler.h"
 #include "acquire/visibility.h"
 #include "capture/render/brdf.h"
 #include "capture/render/camera_encode.h"
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 #include "capture/render/scene.h"
-#include "compress/base/json.h"
-#include "compress/btf_database.h"
+#include "base/json.h"
+#include "format/btf_database.h"
+#include "image/srgb.h"
 
 namespace btfx::acquire {
 namespace {
@@ -78,16 +79,16 @@ Result<TextureTruthError> textureErrorAgainstTruth(const std::filesystem::path& 
     lighting.ambient = float(material["ambient"].number());
     const capture::Scene scene(std::move(truth), lighting);
 
-    Result<compress::DatabaseReader> opened = compress::DatabaseReader::open(database);
+    Result<format::DatabaseReader> opened = format::DatabaseReader::open(database);
     if (!opened) return opened.error();
-    compress::DatabaseReader& db = opened.value();
-    const compress::DatabaseInfo& info = db.info();
+    format::DatabaseReader& db = opened.value();
+    const format::DatabaseInfo& info = db.info();
     capture::Mesh mesh;
     for (size_t i = 0; i < info.mesh.vertexCount(); ++i)
       mesh.positions.push_back({info.mesh.positions[3 * i], info.mesh.positions[3 * i + 1], info.mesh.positions[3 * i + 2]});
     for (size_t i = 0; i < info.mesh.triangleCount(); ++i)
       mesh.triangles.push_back({info.mesh.indices[3 * i], info.mesh.indices[3 * i + 1], info.mesh.indices[3 * i + 2]});
-    const compress::Grid& grid = info.grid;
+    const format::Grid& grid = info.grid;
     size_t side = 1;
     while (texelCount(side) < grid.texels) ++side;
     const std::vector<TexelCoord> lattice = texelLattice(side);
@@ -96,7 +97,7 @@ Result<TextureTruthError> textureErrorAgainstTruth(const std::filesystem::path& 
     TextureTruthError out;
     size_t missing = 0;
     for (size_t p = 0; p < P; ++p) {
-      const compress::PolygonTextures rec = db.read(p).take();
+      const format::PolygonTextures rec = db.read(p).take();
       for (size_t t = 0; t < T; ++t) missing += rec.present[t] ? 0 : 1;
     }
     out.missingFraction = double(missing) / double(P * T);
@@ -104,7 +105,7 @@ Result<TextureTruthError> textureErrorAgainstTruth(const std::filesystem::path& 
 
     const size_t probes = std::min(probePolygons, P);
     out.probePolygons = probes;
-    std::vector<compress::PolygonTextures> records;
+    std::vector<format::PolygonTextures> records;
     std::vector<size_t> polygons;
     for (size_t i = 0; i < probes; ++i) {
       polygons.push_back(i * P / probes);
@@ -112,9 +113,9 @@ Result<TextureTruthError> textureErrorAgainstTruth(const std::filesystem::path& 
     }
     const std::vector<capture::Slot> slots = set.rig.allSlots();
     std::vector<Sums> sums(probes);
-    capture::parallelFor(probes, threads, [&](size_t i) {
+    parallelFor(probes, threads, [&](size_t i) {
       const size_t p = polygons[i];
-      const compress::PolygonTextures& rec = records[i];
+      const format::PolygonTextures& rec = records[i];
       Sums& s = sums[i];
       std::vector<uint8_t> counted(T, 0);
       for (int a = 0; a < set.rig.turntableCount; ++a)
@@ -133,7 +134,7 @@ Result<TextureTruthError> textureErrorAgainstTruth(const std::filesystem::path& 
               if (!points[k].hit) continue;
               const capture::Vec3 c = shade(scene, points[k], light);
               for (int ch = 0; ch < 3; ++ch) {
-                const double truthCode = 255.0 * capture::linearToSrgb(c[ch]);
+                const double truthCode = 255.0 * image::linearToSrgb(c[ch]);
                 const double e = double(rec.values[(size_t(ch) * T + t) * n + k]) - truthCode;
                 s.squared += e * e;
                 s.absolute += std::abs(e);

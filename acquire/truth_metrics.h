@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "capture/format/capture_set.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::acquire {
 

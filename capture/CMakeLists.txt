@@ -1,4 +1,4 @@
-# btfx_capture: the CPU acquisition pipeline and the virtual capture platform (needs compress, OpenCV, OpenMesh).
+# btfx_capture: the capture set and the virtual capture platform (needs base, image, OpenCV, OpenMesh).
 # format/    the btfx-capture set (FORMAT.md): rig, reader, writer
 # geometry/  meshes, PLY, polygonising and decimating implicit surfaces
 # objects/   the built-in objects and their materials
@@ -25,13 +25,12 @@ add_library(btfx_capture STATIC
   render/scene.cpp
   render/view_render.cpp
   render/camera_encode.cpp
-  render/parallel.cpp
   synth/scan.cpp
   synth/truth.cpp
   synth/synth.cpp
 )
 target_include_directories(btfx_capture PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_capture PUBLIC btfx_compress opencv_core opencv_imgproc opencv_imgcodecs OpenMeshCore OpenMeshTools
+target_link_libraries(btfx_capture PUBLIC btfx_image btfx_base opencv_core opencv_imgproc opencv_imgcodecs OpenMeshCore OpenMeshTools
                                           Eigen3::Eigen Threads::Threads)
 btfx_target_defaults(btfx_capture)
 # OpenMesh's decimater templates trip GCC 12's maybe-uninitialized in their own property code.

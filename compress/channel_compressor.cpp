@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "compress/cpu_time.h"
+#include "base/cpu_time.h"
 #include "compress/missing.h"
 #include "compress/refine.h"
 #include "compress/subspace.h"

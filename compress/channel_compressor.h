@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "compress/base/error.h"
+#include "base/error.h"
 #include "compress/packing.h"
 #include "compress/power_method.h"
 #include "compress/quantize.h"

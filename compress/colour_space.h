@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <span>
 
+#include "format/grid.h"
+
 namespace btfx::compress {
 
-enum class ColourSpace : uint32_t { Rgb = 0, LumChroma = 1 };
+using format::ColourSpace; // what a model says its channels hold
 
 // Rows: Y, C1, C2 in terms of R, G, B. Orthonormal: its inverse is its transpose.
 extern const double kLumChroma[3][3];

@@ -1,10 +1,11 @@
 #include "compress/polygon_compressor.h"
+#include "compress/colour_space.h"
 
 #include <chrono>
 #include <iterator>
 #include <mutex>
 
-#include "compress/parallel.h"
+#include "base/parallel.h"
 
 namespace btfx::compress {
 

@@ -5,11 +5,19 @@
 #include <functional>
 #include <optional>
 
-#include "compress/btf_database.h"
+#include "format/btf_database.h"
 #include "compress/channel_compressor.h"
-#include "compress/model_format.h"
+#include "format/model_format.h"
 
 namespace btfx::compress {
+
+// Compression reads the raw database and writes the compressed model of format/.
+using format::DatabaseInfo;
+using format::DatabaseReader;
+using format::Model;
+using format::ModelChannel;
+using format::PolygonTextures;
+using format::presenceBits;
 
 struct CompressOptions {
   ChannelOptions channel;

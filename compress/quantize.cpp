@@ -4,21 +4,8 @@
 #include <cmath>
 
 namespace btfx::compress {
-namespace {
-
-float vectorScale(const double* x, size_t n) {
-  double big = 0;
-  for (size_t i = 0; i < n; ++i) big = std::max(big, std::abs(x[i]));
-  return float(big);
-}
-
-int16_t quantizeValue(double x, float scale) {
-  if (scale == 0.0f) return 0;
-  const double v = std::round(x / double(scale) * kQuantMax);
-  return int16_t(std::clamp(v, -kQuantMax, kQuantMax));
-}
-
-} // namespace
+using format::quantizeValue;
+using format::vectorScale;
 
 QuantizedExpansion quantize(const Expansion& e) {
   QuantizedExpansion out;

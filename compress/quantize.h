@@ -6,18 +6,13 @@
 #include <vector>
 
 #include "compress/expansion.h"
+#include "format/quantized.h"
 
 namespace btfx::compress {
 
-constexpr double kQuantMax = 32767.0; // int16 range, symmetric so that -x quantises to -q
-
-struct QuantizedExpansion {
-  std::vector<size_t> dims;
-  std::vector<float> alpha;               // per term
-  std::vector<std::vector<int16_t>> q;    // q[m]: terms x dims[m], term-major
-  std::vector<std::vector<float>> scales; // scales[m]: per term
-  size_t terms() const { return alpha.size(); }
-};
+using format::kQuantMax;
+using format::QuantizedDc;
+using format::QuantizedExpansion;
 
 // Quantises every vector of `e` with its own scale. Non-finite input is a programmer error (checked
 // upstream).
@@ -26,11 +21,7 @@ QuantizedExpansion quantize(const Expansion& e);
 // The expansion the stored numbers decode to, in double (what a reader reconstructs).
 Expansion dequantize(const QuantizedExpansion& q);
 
-// DC values stored as int16 with one float scale per channel tensor (2 bytes per texture).
-struct QuantizedDc {
-  float scale = 0;
-  std::vector<int16_t> q;
-};
+// DC values as int16 with one float scale per channel tensor (2 bytes per texture).
 QuantizedDc quantizeDc(const std::vector<double>& dc);
 std::vector<double> dequantizeDc(const QuantizedDc& dc);
 

@@ -43,12 +43,6 @@ RowMatrix dequantizeRows(const std::vector<int16_t>& q, const std::vector<float>
 
 } // namespace
 
-size_t tuckerBytes(const QuantizedTucker& t) {
-  size_t n = 2 * t.core.size() + 4 * t.coreScales.size();
-  for (size_t m = 0; m < t.q.size(); ++m) n += 2 * t.q[m].size() + 4 * t.scales[m].size();
-  return n;
-}
-
 Tensor decodeTucker(const QuantizedTucker& t) {
   Tensor out(t.dims);
   if (t.coreSize() == 0) return out;

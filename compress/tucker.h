@@ -13,20 +13,12 @@
 #include <vector>
 
 #include "compress/tensor.h"
+#include "format/quantized.h"
 
 namespace btfx::compress {
 
-struct QuantizedTucker {
-  std::vector<size_t> dims, ranks;        // packed mode sizes (Nt, views, lights) and kept ranks
-  std::vector<std::vector<int16_t>> q;    // q[m]: ranks[m] x dims[m], one basis vector (column of U_m) per row
-  std::vector<std::vector<float>> scales; // scales[m][k]: U_m[i][k] = scales[m][k] * q[m][k][i] / 32767
-  std::vector<int16_t> core;              // [k0][k1][k2]
-  std::vector<float> coreScales;          // per k0: G[k0][k1][k2] = coreScales[k0] * core[...] / 32767
-  size_t coreSize() const { return ranks.empty() ? 0 : ranks[0] * ranks[1] * ranks[2]; }
-};
-
-// Stored bytes: 2 per factor and core element, 4 per scale.
-size_t tuckerBytes(const QuantizedTucker& t);
+using format::QuantizedTucker;
+using format::tuckerBytes;
 
 struct TuckerStats {
   double residualSquared = 0; // ||a - decode||^2 after quantisation

@@ -1,34 +1,33 @@
 # btfx_engine: Vulkan rendering of compressed models, headless on lavapipe or in a GLFW window.
+# vk/      Vulkan objects: device, buffers, images, shaders, pipelines, render targets, the window
+# render/  what is drawn with them: the frame plan, texture sources and cache, the passes, scenes
+# vk/ never includes render/ (tests/layering checks it).
 add_library(btfx_engine STATIC
-  vk_check.cpp
-  device.cpp
-  buffer.cpp
-  texel_buffer.cpp
-  image.cpp
-  shader.cpp
-  pipeline.cpp
-  render_target.cpp
-  image_data.cpp
-  image_diff.cpp
-  mesh.cpp
-  sampling.cpp
-  rotation_fit.cpp
-  frame_plan.cpp
-  btf_model_pass.cpp
-  deformation.cpp
-  scene.cpp
-  camera.cpp
-  lit_mesh_pass.cpp
-  decode_pass.cpp
-  gpu_model.cpp
-  model_decode_pass.cpp
-  texture_source.cpp
-  database_source.cpp
-  window.cpp
+  vk/vk_check.cpp
+  vk/device.cpp
+  vk/buffer.cpp
+  vk/texel_buffer.cpp
+  vk/image.cpp
+  vk/shader.cpp
+  vk/pipeline.cpp
+  vk/render_target.cpp
+  vk/window.cpp
+  render/mesh.cpp
+  render/sampling.cpp
+  render/rotation_fit.cpp
+  render/frame_plan.cpp
+  render/btf_model_pass.cpp
+  render/deformation.cpp
+  render/scene.cpp
+  render/camera.cpp
+  render/lit_mesh_pass.cpp
+  render/decode_pass.cpp
+  render/gpu_model.cpp
+  render/model_decode_pass.cpp
+  render/texture_source.cpp
+  render/database_source.cpp
 )
 target_include_directories(btfx_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_engine PUBLIC btfx_compress btfx_shader_layout Vulkan::Vulkan
-                                  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR glfw)
+target_link_libraries(btfx_engine PUBLIC btfx_format btfx_image btfx_base btfx_shader_layout Vulkan::Vulkan
+                                  PRIVATE Eigen3::Eigen glfw)
 btfx_target_defaults(btfx_engine)
-
-add_subdirectory(cli)

@@ -1,4 +1,5 @@
-# Test suites mirror the libraries: tests/compress, tests/capture, tests/engine, each one doctest
+# Test suites mirror the libraries (tests/base, tests/image, tests/format, tests/compress, tests/capture,
+# tests/acquire, tests/engine), each one doctest
 # executable registered with CTest test by test. GPU tests carry the CTest label "gpu".
 include(doctest)
 
@@ -18,8 +19,15 @@ function(btfx_add_test_suite name)
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(base)
+add_subdirectory(image)
+add_subdirectory(format)
 add_subdirectory(compress)
 add_subdirectory(capture)
 add_subdirectory(acquire)
 add_subdirectory(engine)
 add_subdirectory(cli)
+
+# The layering of the README's diagram: a library includes only the libraries below it.
+add_test(NAME layering.includes COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tests/layering/check_includes.cmake)
+set_tests_properties(layering.includes PROPERTIES LABELS cpu)

@@ -7,10 +7,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "capture/format/capture_writer.h" // slotIndex
 #include "capture/format/image_header.h"
 #include "capture/format/rig_json.h"
-#include "compress/base/json.h"
+#include "base/json.h"
+#include "image/linear_image.h"
 
 namespace btfx::capture {
 namespace fs = std::filesystem;
@@ -99,45 +99,13 @@ Result<CaptureSet> readCaptureSet(const fs::path& dir, bool checkImageHeaders) {
   }
 }
 
-Result<cv::Mat> loadLinearImage(const fs::path& path, int width, int height) {
-  cv::Mat raw;
-  try {
-    raw = cv::imread(path.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
-  } catch (const cv::Exception& e) {
-    return inputError(path.string(), {}, std::string("cannot decode the image: ") + e.what());
-  }
-  if (raw.empty()) return inputError(path.string(), {}, "cannot decode the image");
-  if (raw.cols != width || raw.rows != height)
-    return inputError(path.string(), {}, "image is " + sizeText(raw.cols, raw.rows) + ", expected " + sizeText(width, height));
-  if (raw.channels() == 1) cv::merge(std::vector<cv::Mat>{raw, raw, raw}, raw);
-  if (raw.channels() == 4) {
-    std::vector<cv::Mat> ch;
-    cv::split(raw, ch);
-    ch.resize(3);
-    cv::merge(ch, raw);
-  }
-  if (raw.channels() != 3) return inputError(path.string(), {}, "expected 1, 3 or 4 channels");
-  cv::Mat out(raw.size(), CV_32FC3);
-  if (raw.depth() == CV_32F) return raw;
-  if (raw.depth() != CV_8U && raw.depth() != CV_16U) return inputError(path.string(), {}, "unsupported pixel type");
-  const double scale = raw.depth() == CV_8U ? 1.0 / 255.0 : 1.0 / 65535.0;
-  raw.convertTo(out, CV_32FC3, scale);
-  out.forEach<cv::Vec3f>([](cv::Vec3f& p, const int*) {
-    for (int c = 0; c < 3; ++c) {
-      const float v = p[c];
-      p[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-    }
-  });
-  return out;
-}
-
 Result<cv::Mat> loadCaptureImage(const CaptureSet& set, const Slot& slot) {
   assert(!set.image(slot).empty());
-  return loadLinearImage(set.image(slot), set.rig.width, set.rig.height);
+  return image::readLinear(set.image(slot), set.rig.width, set.rig.height);
 }
 
 Result<cv::Mat> loadBackgroundImage(const CaptureSet& set, int b) {
-  return loadLinearImage(set.dir / set.rig.cameras[size_t(b)].background, set.rig.width, set.rig.height);
+  return image::readLinear(set.dir / set.rig.cameras[size_t(b)].background, set.rig.width, set.rig.height);
 }
 
 } // namespace btfx::capture

@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "capture/format/rig.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::capture {
 
@@ -33,7 +33,5 @@ Result<CaptureSet> readCaptureSet(const std::filesystem::path& dir, bool checkIm
 Result<cv::Mat> loadCaptureImage(const CaptureSet& set, const Slot& slot);
 // The same for camera b's background image.
 Result<cv::Mat> loadBackgroundImage(const CaptureSet& set, int b);
-// The same for any image file, checked against width x height.
-Result<cv::Mat> loadLinearImage(const std::filesystem::path& path, int width, int height);
 
 } // namespace btfx::capture

@@ -3,16 +3,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "capture/format/rig_json.h"
-#include "compress/base/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace btfx::capture {
 namespace fs = std::filesystem;
-
-size_t slotIndex(const Rig& rig, const Slot& s) {
-  return ((size_t(s.a) * rig.cameras.size() + size_t(s.b)) * size_t(rig.lampCircleCount) + size_t(s.g)) *
-             rig.lamps.size() +
-         size_t(s.d);
-}
 
 CaptureWriter::CaptureWriter(fs::path dir, Rig rig)
     : rig_(rigFromJson(rigToJson(rig), "(rig being written)")), // the reader's checks, applied before any work

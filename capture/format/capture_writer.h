@@ -44,7 +44,4 @@ private:
   std::vector<char> backgroundWritten_;
 };
 
-// Linear slot number in file order (a, b, g, d), as Rig::allSlots lists them.
-size_t slotIndex(const Rig& rig, const Slot& slot);
-
 } // namespace btfx::capture

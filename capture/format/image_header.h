@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <span>
 
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::capture {
 

@@ -23,6 +23,12 @@ size_t Rig::slotCount() const {
 
 bool Rig::isMissing(const Slot& s) const { return std::binary_search(missing.begin(), missing.end(), s); }
 
+size_t slotIndex(const Rig& rig, const Slot& s) {
+  return ((size_t(s.a) * rig.cameras.size() + size_t(s.b)) * size_t(rig.lampCircleCount) + size_t(s.g)) *
+             rig.lamps.size() +
+         size_t(s.d);
+}
+
 std::vector<Slot> Rig::allSlots() const {
   std::vector<Slot> out;
   out.reserve(slotCount());

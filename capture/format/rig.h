@@ -42,6 +42,9 @@ struct Rig {
   std::vector<Slot> allSlots() const;
 };
 
+// Linear slot number in file order (a, b, g, d), as Rig::allSlots lists them.
+size_t slotIndex(const Rig& rig, const Slot& slot);
+
 // The database lattice indices of one slot (paper section 3, capture/FORMAT.md "Database lattice").
 struct LatticeIndex {
   int vTheta = 0, vPhi = 0, lTheta = 0, lPhi = 0;

@@ -6,7 +6,7 @@
 
 #include <Eigen/LU>
 
-#include "compress/base/json.h"
+#include "base/json.h"
 
 namespace btfx::capture {
 namespace {

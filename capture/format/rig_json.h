@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "capture/format/rig.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::capture {
 

@@ -1,7 +1,7 @@
 #include "capture/format/staging_folder.h"
 
-#include "compress/base/atomic_file.h" // temporarySibling
-#include "compress/base/error.h"
+#include "base/atomic_file.h" // temporarySibling
+#include "base/error.h"
 
 namespace btfx::capture {
 namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
 #include "capture/objects/object.h"
-#include "compress/base/error.h"
+#include "base/error.h"
 
 namespace btfx::capture {
 

@@ -1,4 +1,5 @@
 #include "capture/objects/pattern.h"
+#include "image/srgb.h"
 
 #include <cmath>
 
@@ -74,8 +75,7 @@ float sampleMask(const cv::Mat& mask, float u, float v) {
 }
 
 Vec3 srgbToLinear(Vec3 c) {
-  auto f = [](float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); };
-  return {f(c.x), f(c.y), f(c.z)};
+  return {image::srgbToLinear(c.x), image::srgbToLinear(c.y), image::srgbToLinear(c.z)};
 }
 
 } // namespace btfx::capture

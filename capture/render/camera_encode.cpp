@@ -1,4 +1,5 @@
 #include "capture/render/camera_encode.h"
+#include "image/srgb.h"
 
 #include <array>
 #include <cmath>
@@ -16,7 +17,7 @@ struct Tables {
   std::array<float, kLutSize + 1> srgb255;
   std::array<float, kNormalTableSize> normal;
   Tables() {
-    for (int i = 0; i <= kLutSize; ++i) srgb255[size_t(i)] = 255.0f * linearToSrgb(float(i) / kLutSize);
+    for (int i = 0; i <= kLutSize; ++i) srgb255[size_t(i)] = 255.0f * image::linearToSrgb(float(i) / kLutSize);
     // Inverse normal CDF at the bin centres, by bisection on erfc (done once).
     for (int i = 0; i < kNormalTableSize; ++i) {
       const double p = (i + 0.5) / kNormalTableSize;
@@ -36,11 +37,6 @@ const Tables& tables() {
 }
 
 } // namespace
-
-float linearToSrgb(float v) {
-  v = v < 0 ? 0 : (v > 1 ? 1 : v);
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
 
 uint64_t mixHash(uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;

@@ -13,9 +13,6 @@ namespace btfx::capture {
 // input give the same bytes).
 cv::Mat encodeSrgb8(const float* linear, int width, int height, float noiseSigma, uint64_t seed, uint64_t key);
 
-// sRGB transfer function of one linear value, in [0, 1] (clipped).
-float linearToSrgb(float linear);
-
 // A well-mixed 64-bit hash (SplitMix64 finaliser).
 uint64_t mixHash(uint64_t x);
 

@@ -7,13 +7,13 @@
 #include "capture/format/capture_writer.h"
 #include "capture/format/staging_folder.h"
 #include "capture/render/camera_encode.h"
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 #include "capture/render/scene.h"
 #include "capture/render/view_render.h"
 #include "capture/synth/scan.h"
 #include "capture/synth/truth.h"
-#include "compress/base/error.h"
-#include "compress/base/progress.h"
+#include "base/error.h"
+#include "base/progress.h"
 
 namespace btfx::capture {
 namespace fs = std::filesystem;

@@ -7,9 +7,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "capture/render/camera_encode.h"
-#include "capture/render/parallel.h"
+#include "base/parallel.h"
 #include "capture/synth/scan.h"
-#include "compress/base/atomic_file.h"
+#include "base/atomic_file.h"
+#include "image/srgb.h"
 
 namespace btfx::capture {
 namespace fs = std::filesystem;
@@ -96,8 +97,8 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
   const std::vector<Vec3> normals = vertexNormals(object.mesh);
   for (size_t i = 0; i < object.mesh.positions.size(); ++i) {
     const Vec3 a = object.material->at(object.mesh.positions[i], normals[i]).albedo;
-    colours.push_back({uint8_t(std::lround(255 * linearToSrgb(a.x))), uint8_t(std::lround(255 * linearToSrgb(a.y))),
-                       uint8_t(std::lround(255 * linearToSrgb(a.z)))});
+    colours.push_back({uint8_t(std::lround(255 * image::linearToSrgb(a.x))), uint8_t(std::lround(255 * image::linearToSrgb(a.y))),
+                       uint8_t(std::lround(255 * image::linearToSrgb(a.z)))});
   }
   writeFileAtomic(dir / "mesh.ply", plyBytes(object.mesh, normals, colours));
 

@@ -10,7 +10,7 @@
 #include "capture/render/scene.h"
 #include "capture/render/view_render.h"
 #include "capture/synth/synth.h"
-#include "compress/base/progress.h"
+#include "base/progress.h"
 
 namespace btfx::capture {
 

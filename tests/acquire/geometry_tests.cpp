@@ -13,7 +13,7 @@
 #include "acquire/geometry.h"
 #include "acquire/mesh_io.h"
 #include "capture/synth/synth.h"
-#include "compress/base/json.h"
+#include "base/json.h"
 
 using namespace btfx;
 using namespace btfx::acquire;

@@ -13,6 +13,7 @@
 #include "acquire/silhouette.h"
 #include "analytic_scene.h"
 #include "capture/format/capture_writer.h"
+#include "image/srgb.h"
 
 using namespace btfx;
 using namespace btfx::acquire;
@@ -28,15 +29,13 @@ constexpr double kFill = 0.05;
 // The backdrop is the ball's unlit colour: an image shows no difference there, only other lamps do.
 const Eigen::Vector3d kBackdrop = kFill * kAlbedo;
 
-double encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
-
 cv::Mat photograph(const cv::Mat3d& linear, std::mt19937_64& random) {
   std::normal_distribution<double> noise(0, kNoiseCodes);
   cv::Mat3b out(linear.size());
   for (int y = 0; y < linear.rows; ++y)
     for (int x = 0; x < linear.cols; ++x)
       for (int c = 0; c < 3; ++c)
-        out(y, x)[c] = cv::saturate_cast<uint8_t>(255 * encode(std::clamp(linear(y, x)[c], 0.0, 1.0)) + noise(random));
+        out(y, x)[c] = cv::saturate_cast<uint8_t>(255 * image::linearToSrgb(linear(y, x)[c]) + noise(random));
   return out;
 }
 

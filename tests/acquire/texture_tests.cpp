@@ -7,14 +7,16 @@
 #include <fstream>
 #include <set>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "acquire/database_assembly.h"
-#include "acquire/image_loader.h"
 #include "acquire/reindex.h"
-#include "acquire/texel_lattice.h"
+#include "acquire/texture_sampler.h"
 #include "acquire/texture_stage.h"
 #include "acquire/truth_metrics.h"
 #include "capture/format/rig_json.h"
-#include "compress/btf_database.h"
+#include "format/btf_database.h"
+#include "image/srgb.h"
 #include "small_capture.h"
 
 using namespace btfx;
@@ -88,7 +90,7 @@ TEST_CASE("re-indexing: every slot's view and light directions lie on their latt
     capture::CaptureSet set;
     set.rig = rig;
     set.lattice = capture::validateRigLattice(rig, "rig.json");
-    const compress::Grid grid = databaseGrid(set, 16);
+    const format::Grid grid = databaseGrid(set, 16);
     CHECK(grid.textures() == rig.slotCount());
     std::set<size_t> textures;
     for (const capture::Slot& s : rig.allSlots()) {
@@ -124,8 +126,8 @@ TEST_CASE("small rig: the database opens, has the mesh's polygons, missing slots
   const SmallRun& run = smallRun();
   const fs::path db = testing::scratchDir("small.btfdb");
   const TextureReport report = writeTextureDatabase(run.set, run.mesh, run.silhouettes, smallOptions(), db);
-  compress::DatabaseReader reader = compress::DatabaseReader::open(db).take();
-  const compress::DatabaseInfo& info = reader.info();
+  format::DatabaseReader reader = format::DatabaseReader::open(db).take();
+  const format::DatabaseInfo& info = reader.info();
   REQUIRE(info.polygonCount() == run.mesh.triangles.size());
   CHECK(info.grid.texels == 10);
   CHECK(info.grid.textures() == 96);
@@ -138,7 +140,7 @@ TEST_CASE("small rig: the database opens, has the mesh's polygons, missing slots
   CHECK(info.stepDegrees[3] == doctest::Approx(60));
   size_t present = 0;
   for (size_t p = 0; p < info.polygonCount(); ++p) {
-    const compress::PolygonTextures rec = reader.read(p).take();
+    const format::PolygonTextures rec = reader.read(p).take();
     for (const capture::Slot& s : run.set.rig.missing) CHECK(rec.present[slotTexture(run.set, info.grid, s)] == 0);
     for (size_t t = 0; t < info.grid.textures(); ++t) {
       present += rec.present[t];
@@ -204,13 +206,18 @@ TEST_CASE("an unreadable image is an input error naming it, and no database is l
     CHECK(e.path().filename().string().find("corrupt.btfdb.tmp") == std::string::npos);
 }
 
-TEST_CASE("the texture stage's image decode equals capture's loadCaptureImage") {
+TEST_CASE("the image decoder's sRGB table equals the exact sRGB curve per code") {
   const SmallRun& run = smallRun();
   for (const capture::Slot& s : {capture::Slot{0, 0, 0, 0}, capture::Slot{3, 1, 2, 2}}) {
-    const cv::Mat fast = loadImageLinear(run.set, s).take();
-    const cv::Mat reference = capture::loadCaptureImage(run.set, s).take();
-    REQUIRE(fast.type() == CV_32FC3);
-    REQUIRE(fast.size() == reference.size());
-    CHECK(cv::norm(fast, reference, cv::NORM_INF) < 1e-5);
+    const cv::Mat decoded = capture::loadCaptureImage(run.set, s).take();
+    const cv::Mat codes = cv::imread(run.set.image(s).string(), cv::IMREAD_COLOR);
+    REQUIRE(decoded.type() == CV_32FC3);
+    REQUIRE(codes.type() == CV_8UC3);
+    REQUIRE(decoded.size() == codes.size());
+    cv::Mat exact(codes.size(), CV_32FC3);
+    for (int y = 0; y < codes.rows; ++y)
+      for (int x = 0; x < codes.cols; ++x)
+        for (int c = 0; c < 3; ++c) exact.at<cv::Vec3f>(y, x)[c] = float(image::srgbToLinear(codes.at<cv::Vec3b>(y, x)[c] / 255.0));
+    CHECK(cv::norm(decoded, exact, cv::NORM_INF) < 1e-5);
   }
 }

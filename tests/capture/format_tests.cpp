@@ -12,7 +12,7 @@
 #include "capture/format/capture_writer.h"
 #include "capture/format/image_header.h"
 #include "capture/format/rig_json.h"
-#include "compress/base/json.h"
+#include "base/json.h"
 
 using namespace btfx;
 using namespace btfx::capture;

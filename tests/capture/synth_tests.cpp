@@ -15,7 +15,7 @@
 #include "capture/format/rig_json.h"
 #include "capture/objects/object.h"
 #include "capture/synth/synth.h"
-#include "compress/base/json.h"
+#include "base/json.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>

@@ -5,11 +5,13 @@
 
 #include "compress/channel_compressor.h"
 #include "compress/polygon_compressor.h"
-#include "compress/synthetic_btf.h"
-#include "test_data.h"
+#include "bench/synthetic_btf.h"
+#include "support/test_data.h"
 
 using namespace btfx;
 using namespace btfx::compress;
+using namespace btfx::format;
+using namespace btfx::bench;
 
 namespace {
 

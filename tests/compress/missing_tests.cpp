@@ -4,11 +4,13 @@
 
 #include "compress/missing.h"
 #include "compress/polygon_compressor.h"
-#include "compress/synthetic_btf.h"
-#include "test_data.h"
+#include "bench/synthetic_btf.h"
+#include "support/test_data.h"
 
 using namespace btfx;
 using namespace btfx::compress;
+using namespace btfx::format;
+using namespace btfx::bench;
 
 TEST_CASE("the first fill takes the same view's captured textures, then the same light's") {
   const Grid g{2, 2, 1, 2, 1}; // 2 texels, 2 views, 2 lights

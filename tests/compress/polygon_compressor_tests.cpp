@@ -1,12 +1,14 @@
 #include <doctest/doctest.h>
 
-#include "compress/btf_database.h"
-#include "compress/model_format.h"
+#include "format/btf_database.h"
+#include "format/model_format.h"
 #include "compress/polygon_compressor.h"
-#include "test_data.h"
+#include "support/test_data.h"
 
 using namespace btfx;
 using namespace btfx::compress;
+using namespace btfx::format;
+using namespace btfx::bench;
 
 TEST_CASE("compressing a database gives byte-identical models for any thread count") {
   const auto dir = test::freshDir("polygon_compressor");

@@ -6,10 +6,12 @@
 #include "compress/polygon_compressor.h"
 #include "compress/power_method.h"
 #include "compress/refine.h"
-#include "test_data.h"
+#include "support/test_data.h"
 #include "test_tensors.h"
 
 using namespace btfx::compress;
+using namespace btfx::format;
+using namespace btfx::bench;
 
 TEST_CASE("ALS refinement recovers a non-orthogonal rank-3 tensor in 3 terms where greedy needs more") {
   const Expansion truth = test::lowRank({10, 8, 9}, {5.0, 4.0, 3.0}, false, 21);
@@ -27,7 +29,7 @@ TEST_CASE("ALS refinement recovers a non-orthogonal rank-3 tensor in 3 terms whe
 }
 
 TEST_CASE("refinement never raises the error and needs no more terms than greedy on BTF data") {
-  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 4);
+  const PolygonTextures p = syntheticPolygon(btfx::test::smallBtf(), 4);
   ChannelOptions o = paperChannelOptions(Method::Tpe3);
   const ChannelResult greedy = compressChannel(p.grid, p.channel(0), o);
   o.refine = true;
@@ -38,7 +40,7 @@ TEST_CASE("refinement never raises the error and needs no more terms than greedy
 }
 
 TEST_CASE("the per-tensor method choice keeps the smallest tensor that meets the rule") {
-  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 6);
+  const PolygonTextures p = syntheticPolygon(btfx::test::smallBtf(), 6);
   const std::vector<ModelChannel> best = compressPolygonBest(p, paperChannelOptions(Method::Tpe3), "p");
   for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
     const std::vector<ModelChannel> one = compressPolygon(p, paperChannelOptions(m), "p");

@@ -4,12 +4,14 @@
 
 #include "compress/channel_compressor.h"
 #include "compress/polygon_compressor.h"
-#include "compress/synthetic_btf.h"
+#include "bench/synthetic_btf.h"
 #include "compress/tucker.h"
-#include "test_data.h"
+#include "support/test_data.h"
 
 using namespace btfx;
 using namespace btfx::compress;
+using namespace btfx::format;
+using namespace btfx::bench;
 
 TEST_CASE("an exact multilinear rank (3, 2, 4) tensor is found with those ranks") {
   const std::vector<size_t> dims = {20, 12, 16};

@@ -4,10 +4,8 @@ btfx_add_test_suite(btfx_engine_cpu_tests LABELS cpu SOURCES
   rotation_fit_tests.cpp
   frame_plan_tests.cpp
   deformation_tests.cpp
-  image_data_tests.cpp
-  image_diff_tests.cpp
   mesh_tests.cpp
-  LIBS btfx_engine)
+  LIBS btfx_engine btfx_bench)
 
 # GPU tests: lavapipe with the validation layer on. The Vulkan loader and lavapipe keep allocations
 # past exit in modules they have unloaded, which LeakSanitizer cannot attribute, so leak checking is off
@@ -19,5 +17,5 @@ btfx_add_test_suite(btfx_engine_gpu_tests LABELS gpu SOURCES
   raster_tests.cpp
   model_decode_tests.cpp
   btf_model_tests.cpp
-  LIBS btfx_engine
+  LIBS btfx_engine btfx_bench
   ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)

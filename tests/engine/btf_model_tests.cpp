@@ -3,13 +3,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "compress/colour_space.h"
 #include "compress/polygon_compressor.h"
-#include "compress/btf_database.h"
-#include "engine/btf_model_pass.h"
-#include "engine/database_source.h"
-#include "engine/deformation.h"
-#include "engine/image_diff.h"
-#include "engine/render_target.h"
+#include "format/btf_database.h"
+#include "engine/render/btf_model_pass.h"
+#include "engine/render/database_source.h"
+#include "engine/render/deformation.h"
+#include "image/image_diff.h"
+#include "engine/vk/render_target.h"
 #include "support/gpu_fixture.h"
 
 using namespace btfx;
@@ -26,8 +27,8 @@ const glm::dvec3 kCorners[3] = {{-0.5, -0.4, 0}, {0.5, -0.4, 0}, {0, 0.5, 0}}; /
 // One triangle whose textures are known in closed form: red = 40 + 20 v + 2 l (the condition only),
 // green = 100 + 50 s0 (a texel gradient along corner 0 to corner 1), blue = 128. Lattice: views 4 x 2
 // (90 degrees apart, elevations 0 and 30), lights 4 x 3 (elevations -30, 0, 30), 6 texels (side 3).
-compress::PolygonTextures knownTextures() {
-  compress::PolygonTextures p;
+format::PolygonTextures knownTextures() {
+  format::PolygonTextures p;
   p.grid = {6, 4, 2, 4, 3};
   p.channels = 3;
   const size_t T = p.grid.textures(), n = 3;
@@ -45,18 +46,18 @@ compress::PolygonTextures knownTextures() {
   return p;
 }
 
-compress::Mesh knownMesh() {
-  compress::Mesh mesh;
+format::Mesh knownMesh() {
+  format::Mesh mesh;
   for (const glm::dvec3& c : kCorners) mesh.positions.insert(mesh.positions.end(), {float(c.x), float(c.y), float(c.z)});
   mesh.indices = {0, 1, 2};
   return mesh;
 }
 
-compress::Model knownModel(compress::Method method = compress::Method::Tpe3) {
-  const compress::PolygonTextures p = knownTextures();
+format::Model knownModel(format::Method method = format::Method::Tpe3) {
+  const format::PolygonTextures p = knownTextures();
   compress::ChannelOptions options = compress::paperChannelOptions(method);
   options.rule.rssPerTexture = 0.01; // near exact: this test checks rendering, not compression
-  compress::Model m;
+  format::Model m;
   m.grid = p.grid;
   m.channels = 3;
   m.stepDegrees[0] = 90, m.stepDegrees[1] = 30, m.stepDegrees[2] = 90, m.stepDegrees[3] = 30;
@@ -76,11 +77,11 @@ engine::BtfView viewFrom(double cameraAzimuth, double turntable, double lightAzi
 }
 
 // The 8-bit code of channel ch at the pixel where object point p (at turntable angle) lands.
-double codeAt(const engine::ImageData& image, const engine::BtfView& v, glm::dvec3 p, int ch) {
+double codeAt(const image::ImageData& image, const engine::BtfView& v, glm::dvec3 p, int ch) {
   const double a = v.turntableDegrees * std::numbers::pi / 180;
   const glm::dvec3 world(std::cos(a) * p.x + std::sin(a) * p.z, p.y, -std::sin(a) * p.x + std::cos(a) * p.z);
   const glm::dvec2 px = v.camera.project(world);
-  return 255.0 * engine::linearToSrgb(image.pixel(int(std::lround(px.x)), int(std::lround(px.y)))[ch]);
+  return 255.0 * image::linearToSrgb(image.pixel(int(std::lround(px.x)), int(std::lround(px.y)))[ch]);
 }
 
 glm::dvec3 blend(double b0, double b1, double b2) { return b0 * kCorners[0] + b1 * kCorners[1] + b2 * kCorners[2]; }
@@ -89,28 +90,28 @@ glm::dvec3 blend(double b0, double b1, double b2) { return b0 * kCorners[0] + b1
 
 TEST_CASE("a compressed model renders the textures its conditions select") {
   test::GpuFixture gpu;
-  const compress::Model model = knownModel();
+  const format::Model model = knownModel();
   const glm::dvec3 centroid = blend(1.0 / 3, 1.0 / 3, 1.0 / 3);
 
   SUBCASE("on a lattice point: one texture (view 0, light 4)") {
     const engine::BtfView v = viewFrom(0, 0, 90);
-    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    const image::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
     CHECK(codeAt(image, v, centroid, 0) == doctest::Approx(48).epsilon(0.02));
     CHECK(codeAt(image, v, centroid, 2) == doctest::Approx(128).epsilon(0.02));
   }
   SUBCASE("halfway between two view samples: their mean (views 0 and 2)") {
     const engine::BtfView v = viewFrom(45, 0, 90);
-    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    const image::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
     CHECK(codeAt(image, v, centroid, 0) == doctest::Approx(68).epsilon(0.02));
   }
   SUBCASE("the turntable turns the object frame: 90 degrees on, the same texture as the first case") {
     const engine::BtfView v = viewFrom(90, 90, 180);
-    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    const image::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
     CHECK(codeAt(image, v, centroid, 0) == doctest::Approx(48).epsilon(0.02));
   }
   SUBCASE("texels interpolate across the triangle's lattice") {
     const engine::BtfView v = viewFrom(0, 0, 90);
-    const engine::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
+    const image::ImageData image = engine::renderBtfModel(gpu.device(), model, v);
     // green = 100 + 50 s0, s0 the weight of corner 1.
     CHECK(codeAt(image, v, centroid, 1) == doctest::Approx(100 + 50.0 / 3).epsilon(0.02));
     CHECK(codeAt(image, v, blend(0.1, 0.8, 0.1), 1) == doctest::Approx(140).epsilon(0.02));
@@ -122,7 +123,7 @@ TEST_CASE("a compressed model renders the textures its conditions select") {
 
 TEST_CASE("a still frame reuses the last plan and cache; a moved light is planned and decoded anew") {
   test::GpuFixture gpu;
-  const compress::Model model = knownModel();
+  const format::Model model = knownModel();
   engine::ModelTextureSource source(gpu.device(), model);
   engine::BtfModelPass pass(gpu.device(), source, engine::RenderPath::Decode, engine::cacheSlotsFor(source, false));
   engine::BtfView v = viewFrom(45, 0, 90); // between two view samples: several textures
@@ -139,15 +140,15 @@ TEST_CASE("a still frame reuses the last plan and cache; a moved light is planne
     return target.readback();
   };
   engine::FrameStats first, still, moved;
-  const engine::ImageData a = frame(first);
-  const engine::ImageData b = frame(still);
+  const image::ImageData a = frame(first);
+  const image::ImageData b = frame(still);
   CHECK(first.texturesDecoded > 0);
   CHECK(still.texturesDecoded == 0);
   CHECK(still.texturesUsed == first.texturesUsed);
   CHECK(codeAt(b, v, centroid, 0) == codeAt(a, v, centroid, 0));
   CHECK(codeAt(b, v, centroid, 0) == doctest::Approx(68).epsilon(0.02));
   v.lightDirection = direction(0, 0); // light sample 1 instead of 4: red 40 + 20 v + 2 l drops by 6
-  const engine::ImageData c = frame(moved);
+  const image::ImageData c = frame(moved);
   CHECK(moved.texturesDecoded > 0);
   CHECK(codeAt(c, v, centroid, 0) == doctest::Approx(62).epsilon(0.02));
 }
@@ -156,15 +157,15 @@ TEST_CASE("deforming by a rigid turn looks the same as turning the turntable") {
   // A deformation that turns the whole mesh by 90 degrees about +y moves the geometry and, through R_d,
   // the lookup directions: the same picture as the object turned 90 degrees on the turntable.
   test::GpuFixture gpu;
-  const compress::Model model = knownModel();
+  const format::Model model = knownModel();
   engine::BtfView turned = viewFrom(90, 90, 180);
   engine::BtfView deformed = viewFrom(90, 0, 180);
   for (size_t i = 0; i < model.mesh.positions.size(); i += 3)
     deformed.deformedPositions.insert(deformed.deformedPositions.end(),
                                       {model.mesh.positions[i + 2], model.mesh.positions[i + 1], -model.mesh.positions[i]});
-  const engine::ImageData a = engine::renderBtfModel(gpu.device(), model, turned);
-  const engine::ImageData b = engine::renderBtfModel(gpu.device(), model, deformed);
-  const engine::DiffReport r = engine::compareImages(b, a, {2, 0.002});
+  const image::ImageData a = engine::renderBtfModel(gpu.device(), model, turned);
+  const image::ImageData b = engine::renderBtfModel(gpu.device(), model, deformed);
+  const image::DiffReport r = image::compareImages(b, a, {2, 0.002});
   MESSAGE("deformed vs turned: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
   CHECK(r.passed);
   CHECK(codeAt(b, turned, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
@@ -173,16 +174,16 @@ TEST_CASE("deforming by a rigid turn looks the same as turning the turntable") {
 TEST_CASE("a model that mixes methods tensor by tensor draws what a single-method model draws") {
   // Red by SVD, green by 4D TPE, blue by Tucker, against the all-3D-TPE model: every one near exact.
   test::GpuFixture gpu;
-  compress::Model mixed = knownModel(compress::Method::Svd);
-  mixed.tensors[1] = knownModel(compress::Method::Tpe4).tensors[1];
-  mixed.tensors[2] = knownModel(compress::Method::Tucker).tensors[2];
-  REQUIRE(mixed.tensors[2].method == compress::Method::Tucker);
-  const compress::Model single = knownModel(compress::Method::Tpe3);
+  format::Model mixed = knownModel(format::Method::Svd);
+  mixed.tensors[1] = knownModel(format::Method::Tpe4).tensors[1];
+  mixed.tensors[2] = knownModel(format::Method::Tucker).tensors[2];
+  REQUIRE(mixed.tensors[2].method == format::Method::Tucker);
+  const format::Model single = knownModel(format::Method::Tpe3);
   for (engine::BtfView v : {viewFrom(0, 0, 90), viewFrom(37, 20, 130)})
     for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
       v.path = path;
-      const engine::DiffReport r =
-          engine::compareImages(engine::renderBtfModel(gpu.device(), mixed, v), engine::renderBtfModel(gpu.device(), single, v), {1, 0.0});
+      const image::DiffReport r =
+          image::compareImages(engine::renderBtfModel(gpu.device(), mixed, v), engine::renderBtfModel(gpu.device(), single, v), {1, 0.0});
       MESSAGE(std::string(engine::renderPathName(path)) << ": mixed vs single: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
       CHECK(r.passed);
     }
@@ -192,19 +193,19 @@ TEST_CASE("the factored path draws the decode path's picture, for every method")
   // Both paths compute the same linear function of the stored numbers in a different order, so they
   // agree to float round-off: within 1 code (8-bit sRGB) everywhere.
   test::GpuFixture gpu;
-  for (const compress::Method method :
-       {compress::Method::Svd, compress::Method::Tpe3, compress::Method::Tpe4, compress::Method::Tucker}) {
-    const std::string name(compress::methodName(method));
+  for (const format::Method method :
+       {format::Method::Svd, format::Method::Tpe3, format::Method::Tpe4, format::Method::Tucker}) {
+    const std::string name(format::methodName(method));
     CAPTURE(name);
-    const compress::Model model = knownModel(method);
+    const format::Model model = knownModel(method);
     for (engine::BtfView v : {viewFrom(0, 0, 90), viewFrom(37, 20, 130), viewFrom(-30, 10, 300)}) {
       for (const bool deformed : {false, true}) {
         if (deformed) v.deformedPositions = engine::twistPositions(model.mesh.positions, 60.0);
         v.path = engine::RenderPath::Decode;
-        const engine::ImageData a = engine::renderBtfModel(gpu.device(), model, v);
+        const image::ImageData a = engine::renderBtfModel(gpu.device(), model, v);
         v.path = engine::RenderPath::Factored;
-        const engine::ImageData b = engine::renderBtfModel(gpu.device(), model, v);
-        const engine::DiffReport r = engine::compareImages(b, a, {1, 0.0});
+        const image::ImageData b = engine::renderBtfModel(gpu.device(), model, v);
+        const image::DiffReport r = image::compareImages(b, a, {1, 0.0});
         MESSAGE("factored vs decode: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
         CHECK(r.passed);
         // The triangle covers part of the frame: the comparison is not of two empty images.
@@ -218,27 +219,27 @@ TEST_CASE("a raw database renders through the same pass as its compressed model,
   test::GpuFixture gpu;
   const std::filesystem::path dir = std::filesystem::path(BTFX_TEST_OUTPUT_DIR) / "btf_model";
   std::filesystem::create_directories(dir);
-  auto writeDatabase = [&](const std::filesystem::path& path, const compress::PolygonTextures& p) {
-    compress::DatabaseInfo info;
+  auto writeDatabase = [&](const std::filesystem::path& path, const format::PolygonTextures& p) {
+    format::DatabaseInfo info;
     info.grid = p.grid;
     info.channels = 3;
-    info.format = compress::SampleFormat::U8;
+    info.format = format::SampleFormat::U8;
     const float steps[4] = {90, 30, 90, 30};
     std::copy(steps, steps + 4, info.stepDegrees);
     info.mesh = knownMesh();
-    compress::DatabaseWriter writer(path, info);
+    format::DatabaseWriter writer(path, info);
     writer.write(p);
     writer.commit();
   };
-  compress::PolygonTextures p = knownTextures();
+  format::PolygonTextures p = knownTextures();
   writeDatabase(dir / "known.btfdb", p);
-  const compress::Model model = knownModel();
+  const format::Model model = knownModel();
 
   const engine::BtfView between = viewFrom(45, 0, 90); // halfway between views 0 and 2, light 4
   engine::DatabaseTextureSource database(gpu.device(), dir / "known.btfdb");
-  const engine::ImageData raw = engine::renderView(gpu.device(), database, between);
-  const engine::ImageData compressed = engine::renderBtfModel(gpu.device(), model, between);
-  const engine::DiffReport r = engine::compareImages(compressed, raw, {1, 0.0});
+  const image::ImageData raw = engine::renderView(gpu.device(), database, between);
+  const image::ImageData compressed = engine::renderBtfModel(gpu.device(), model, between);
+  const image::DiffReport r = image::compareImages(compressed, raw, {1, 0.0});
   MESSAGE("compressed model vs raw database: PSNR " << r.psnr << " dB, largest difference " << r.maxDifference);
   CHECK(r.passed);
   CHECK(codeAt(raw, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02));
@@ -252,7 +253,7 @@ TEST_CASE("a raw database renders through the same pass as its compressed model,
     for (size_t t = 0; t < p.grid.texels; ++t) p.values[(c * p.grid.textures() + missing) * p.grid.texels + t] = 0;
   writeDatabase(dir / "known_missing.btfdb", p);
   engine::DatabaseTextureSource holes(gpu.device(), dir / "known_missing.btfdb");
-  const engine::ImageData renormalised = engine::renderView(gpu.device(), holes, between);
+  const image::ImageData renormalised = engine::renderView(gpu.device(), holes, between);
   CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
   CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) == doctest::Approx(128).epsilon(0.02));
 
@@ -267,8 +268,8 @@ TEST_CASE("alpha: background captured at the contour never bleeds in (paper 5.2)
   // background there: alpha 0 and a planted magenta. Halfway between them, without alpha the magenta
   // is half the colour; with alpha it drops out and the polygon covers half the pixel.
   test::GpuFixture gpu;
-  compress::PolygonTextures p = knownTextures();
-  const compress::Grid& g = p.grid;
+  format::PolygonTextures p = knownTextures();
+  const format::Grid& g = p.grid;
   p.alpha.assign(g.textures() * g.texels, 1.0f);
   for (size_t vphi = 0; vphi < g.viewPhi; ++vphi)
     for (size_t l = 0; l < g.lights(); ++l) {
@@ -280,9 +281,9 @@ TEST_CASE("alpha: background captured at the contour never bleeds in (paper 5.2)
         p.values[(2 * g.textures() + texture) * g.texels + t] = 250.0f;
       }
     }
-  compress::ChannelOptions options = compress::paperChannelOptions(compress::Method::Tpe3);
+  compress::ChannelOptions options = compress::paperChannelOptions(format::Method::Tpe3);
   options.rule.rssPerTexture = 0.01;
-  compress::Model model;
+  format::Model model;
   model.grid = g;
   model.channels = 3;
   model.stepDegrees[0] = 90, model.stepDegrees[1] = 30, model.stepDegrees[2] = 90, model.stepDegrees[3] = 30;
@@ -296,44 +297,44 @@ TEST_CASE("alpha: background captured at the contour never bleeds in (paper 5.2)
   v.background = {0, 0, 0, 1};
   const glm::dvec3 centroid = blend(1.0 / 3, 1.0 / 3, 1.0 / 3);
   v.alpha = false;
-  const engine::ImageData off = engine::renderBtfModel(gpu.device(), model, v);
+  const image::ImageData off = engine::renderBtfModel(gpu.device(), model, v);
   CHECK(codeAt(off, v, centroid, 0) == doctest::Approx((48 + 250) / 2.0).epsilon(0.02));
   CHECK(codeAt(off, v, centroid, 2) == doctest::Approx((128 + 250) / 2.0).epsilon(0.02));
   v.alpha = true;
-  const engine::ImageData on = engine::renderBtfModel(gpu.device(), model, v);
+  const image::ImageData on = engine::renderBtfModel(gpu.device(), model, v);
   // Half coverage over a black frame: linear colour halves; decoded it is the clean colour's.
-  auto linearAt = [&](const engine::ImageData& image, int ch) {
+  auto linearAt = [&](const image::ImageData& image, int ch) {
     const glm::dvec2 px = v.camera.project(centroid);
     return double(image.pixel(int(std::lround(px.x)), int(std::lround(px.y)))[ch]);
   };
-  CHECK(linearAt(on, 0) == doctest::Approx(0.5 * engine::srgbToLinear(48.0 / 255)).epsilon(0.03));
-  CHECK(linearAt(on, 2) == doctest::Approx(0.5 * engine::srgbToLinear(128.0 / 255)).epsilon(0.03));
-  CHECK(linearAt(on, 1) == doctest::Approx(0.5 * engine::srgbToLinear((100.0 + 50.0 / 3) / 255)).epsilon(0.03));
+  CHECK(linearAt(on, 0) == doctest::Approx(0.5 * image::srgbToLinear(48.0 / 255)).epsilon(0.03));
+  CHECK(linearAt(on, 2) == doctest::Approx(0.5 * image::srgbToLinear(128.0 / 255)).epsilon(0.03));
+  CHECK(linearAt(on, 1) == doctest::Approx(0.5 * image::srgbToLinear((100.0 + 50.0 / 3) / 255)).epsilon(0.03));
   // At a view that saw the object, alpha changes nothing.
   engine::BtfView front = viewFrom(0, 0, 90);
-  const engine::ImageData a = engine::renderBtfModel(gpu.device(), model, front);
+  const image::ImageData a = engine::renderBtfModel(gpu.device(), model, front);
   front.alpha = false;
-  const engine::ImageData b = engine::renderBtfModel(gpu.device(), model, front);
-  CHECK(engine::compareImages(a, b, {1, 0.0}).passed);
+  const image::ImageData b = engine::renderBtfModel(gpu.device(), model, front);
+  CHECK(image::compareImages(a, b, {1, 0.0}).passed);
   CHECK(codeAt(a, front, centroid, 0) == doctest::Approx(48).epsilon(0.02));
 }
 
 TEST_CASE("a lum/chroma model draws the RGB model's picture, on the decode and the factored path") {
   test::GpuFixture gpu;
-  const compress::Model rgb = knownModel();
-  compress::PolygonTextures p = knownTextures();
+  const format::Model rgb = knownModel();
+  format::PolygonTextures p = knownTextures();
   compress::rgbToLumChroma(p.values, p.grid.textures() * p.grid.texels);
-  compress::ChannelOptions options = compress::paperChannelOptions(compress::Method::Tpe3);
+  compress::ChannelOptions options = compress::paperChannelOptions(format::Method::Tpe3);
   options.rule.rssPerTexture = 0.01;
-  compress::Model ycc = rgb;
+  format::Model ycc = rgb;
   ycc.tensors = compress::compressPolygon(p, options, "test");
-  ycc.colourSpace = compress::ColourSpace::LumChroma;
+  ycc.colourSpace = format::ColourSpace::LumChroma;
   for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
     CAPTURE(engine::renderPathName(path));
     engine::BtfView v = viewFrom(45, 0, 90);
     v.path = path;
-    const engine::ImageData a = engine::renderBtfModel(gpu.device(), rgb, v);
-    const engine::ImageData b = engine::renderBtfModel(gpu.device(), ycc, v);
+    const image::ImageData a = engine::renderBtfModel(gpu.device(), rgb, v);
+    const image::ImageData b = engine::renderBtfModel(gpu.device(), ycc, v);
     for (const glm::dvec3& at : {blend(1.0 / 3, 1.0 / 3, 1.0 / 3), blend(0.1, 0.8, 0.1), blend(0.8, 0.1, 0.1)})
       for (int ch = 0; ch < 3; ++ch) CHECK(std::abs(codeAt(b, v, at, ch) - codeAt(a, v, at, ch)) < 0.6);
     CHECK(codeAt(b, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02));

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "engine/camera.h"
+#include "engine/render/camera.h"
 
 using namespace btfx;
 

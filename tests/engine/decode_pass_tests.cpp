@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "engine/decode_pass.h"
+#include "engine/render/decode_pass.h"
 #include "support/gpu_fixture.h"
 
 using namespace btfx;

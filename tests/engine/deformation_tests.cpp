@@ -5,17 +5,17 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "compress/base/error.h"
-#include "engine/deformation.h"
-#include "engine/mesh.h"
+#include "base/error.h"
+#include "engine/render/deformation.h"
+#include "engine/render/mesh.h"
 
 using namespace btfx;
 
 namespace {
 
-compress::Mesh sphereMesh() {
+format::Mesh sphereMesh() {
   const engine::Mesh s = engine::makeSphere(1.0f, 12, 6);
-  compress::Mesh m;
+  format::Mesh m;
   for (const auto& v : s.vertices) m.positions.insert(m.positions.end(), {v.position.x, v.position.y, v.position.z});
   m.indices = s.indices;
   return m;
@@ -31,7 +31,7 @@ double maxDifference(const glm::dmat3& a, const glm::dmat3& b) {
 } // namespace
 
 TEST_CASE("a rigidly turned mesh gives every vertex that rotation") {
-  const compress::Mesh mesh = sphereMesh();
+  const format::Mesh mesh = sphereMesh();
   const glm::dmat3 r = glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.9, glm::normalize(glm::dvec3(1, 2, -0.5))));
   std::vector<float> turned(mesh.positions.size());
   for (size_t i = 0; i < turned.size(); i += 3) {
@@ -46,7 +46,7 @@ TEST_CASE("a rigidly turned mesh gives every vertex that rotation") {
 }
 
 TEST_CASE("a twist turns each vertex by the twist at its height") {
-  const compress::Mesh mesh = sphereMesh();
+  const format::Mesh mesh = sphereMesh();
   const std::vector<float> twisted = engine::twistPositions(mesh.positions, 10.0);
   const std::vector<glm::dmat3> rotations = engine::vertexRotations(mesh, twisted);
   // The rotation at height y is about the y axis by 10 y degrees, up to the shear the twist adds (which

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "engine/buffer.h"
+#include "engine/vk/buffer.h"
 #include "support/gpu_fixture.h"
 
 using namespace btfx;

@@ -6,8 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "compress/base/error.h"
-#include "engine/frame_plan.h"
+#include "base/error.h"
+#include "engine/render/frame_plan.h"
 
 using namespace btfx;
 

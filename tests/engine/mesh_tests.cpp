@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "engine/mesh.h"
+#include "engine/render/mesh.h"
 
 using namespace btfx;
 

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "compress/channel_compressor.h"
-#include "compress/synthetic_btf.h"
-#include "engine/gpu_model.h"
-#include "engine/model_decode_pass.h"
+#include "bench/synthetic_btf.h"
+#include "engine/render/gpu_model.h"
+#include "engine/render/model_decode_pass.h"
 #include "support/gpu_fixture.h"
 
 using namespace btfx;
@@ -16,12 +16,12 @@ namespace {
 // A small compressed model of synthetic polygons (texture, specular lobe, blank diagonal), all three
 // channels by `method`, and the CPU decode of each channel tensor (from the stored 16-bit numbers).
 struct SmallModel {
-  compress::Model model;
+  format::Model model;
   std::vector<std::vector<double>> cpu; // [polygon * channels + c][texture * texels + texel]
 };
 
-SmallModel makeModel(compress::Method method, bool separateDc) {
-  compress::SyntheticBtfOptions o;
+SmallModel makeModel(format::Method method, bool separateDc) {
+  bench::SyntheticBtfOptions o;
   o.grid = {21, 4, 2, 4, 3}; // side-6 texel triangle, 8 views, 12 lights
   o.channels = 3;
   SmallModel s;
@@ -29,14 +29,14 @@ SmallModel makeModel(compress::Method method, bool separateDc) {
   s.model.channels = 3;
   const uint32_t polygons = 3;
   for (uint32_t p = 0; p < polygons; ++p) {
-    const compress::PolygonTextures textures = compress::syntheticPolygon(o, p);
+    const format::PolygonTextures textures = bench::syntheticPolygon(o, p);
     for (uint32_t c = 0; c < 3; ++c) {
       compress::ChannelOptions options;
       options.method = method;
       options.separateDc = separateDc;
       options.rule.rssPerTexture = 2.0; // many terms: exercise the term loop
       const compress::ChannelResult r = compress::compressChannel(o.grid, textures.channel(c), options);
-      compress::ModelChannel mc;
+      format::ModelChannel mc;
       mc.method = r.method;
       mc.dc = r.dc;
       mc.terms = r.terms;
@@ -56,18 +56,18 @@ TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers a
   test::GpuFixture gpu;
   engine::ModelDecodePass pass(gpu.device());
   struct Case {
-    compress::Method method;
+    format::Method method;
     bool dc;
   };
-  for (Case c : {Case{compress::Method::Tpe3, true}, Case{compress::Method::Tpe4, true}, Case{compress::Method::Svd, false},
-                 Case{compress::Method::Svd, true}, Case{compress::Method::Tucker, true}}) {
-    CAPTURE(compress::methodName(c.method));
+  for (Case c : {Case{format::Method::Tpe3, true}, Case{format::Method::Tpe4, true}, Case{format::Method::Svd, false},
+                 Case{format::Method::Svd, true}, Case{format::Method::Tucker, true}}) {
+    CAPTURE(format::methodName(c.method));
     CAPTURE(c.dc);
     const SmallModel s = makeModel(c.method, c.dc);
-    const bool tucker = c.method == compress::Method::Tucker;
+    const bool tucker = c.method == format::Method::Tucker;
     REQUIRE((tucker ? s.model.tensors[0].tucker.ranks[0] : s.model.tensors[0].terms.terms()) > 2);
     const engine::GpuModel model(gpu.device(), s.model);
-    const compress::Grid& g = s.model.grid;
+    const format::Grid& g = s.model.grid;
 
     // Every texture of polygon 1, and a few of the others, in scrambled slots.
     std::vector<gpu::DecodeRequest> requests;
@@ -88,7 +88,7 @@ TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers a
           worst = std::max(worst, std::abs(cpu - got));
           largest = std::max(largest, std::abs(cpu));
         }
-    MESSAGE(compress::methodName(c.method) << ": largest |gpu - cpu| " << worst << " on values up to " << largest);
+    MESSAGE(format::methodName(c.method) << ": largest |gpu - cpu| " << worst << " on values up to " << largest);
     CHECK(largest > 10.0);
     // float32 sums against double; 8-bit quantisation is 100 times coarser. Tucker is drawn in SVD form,
     // its per-texture coefficients re-quantised to 16 bits (engine/gpu_model.cpp): still 40 times finer.
@@ -99,7 +99,7 @@ TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers a
 TEST_CASE("decode requests outside the model are refused") {
   test::GpuFixture gpu;
   engine::ModelDecodePass pass(gpu.device());
-  const SmallModel s = makeModel(compress::Method::Tpe3, true);
+  const SmallModel s = makeModel(format::Method::Tpe3, true);
   const engine::GpuModel model(gpu.device(), s.model);
   const gpu::DecodeRequest bad[] = {{3, 0, 0, 0}};
   CHECK_THROWS_AS(pass.decode(model, bad), Failure);
@@ -111,7 +111,7 @@ TEST_CASE("a model past the 128 MiB one binding spans decodes right, its last po
   // Three polygons of SVD tensors with 4096 terms each: 3 x 3 x 4096 x (136 + 2592) int16 = 201 MB of
   // factors, beyond lavapipe's maxStorageBufferRange; the factors are reached by device address.
   test::GpuFixture gpu;
-  compress::Model model;
+  format::Model model;
   model.grid = {136, 12, 3, 12, 6};
   model.channels = 3;
   const size_t terms = 4096, texels = model.grid.texels, textures = model.grid.textures();
@@ -119,9 +119,9 @@ TEST_CASE("a model past the 128 MiB one binding spans decodes right, its last po
   auto next = [&state] { return state = state * 1664525u + 1013904223u; };
   for (uint32_t p = 0; p < 3; ++p) {
     for (uint32_t c = 0; c < 3; ++c) {
-      compress::ModelChannel mc;
-      mc.method = compress::Method::Svd;
-      compress::QuantizedExpansion& e = mc.terms;
+      format::ModelChannel mc;
+      mc.method = format::Method::Svd;
+      format::QuantizedExpansion& e = mc.terms;
       e.dims = {texels, textures};
       e.alpha.assign(terms, 1.0f);
       e.scales.assign(2, std::vector<float>(terms, 1.0f));
@@ -142,7 +142,7 @@ TEST_CASE("a model past the 128 MiB one binding spans decodes right, its last po
   REQUIRE(out.size() == 3 * texels);
   double worst = 0, largest = 0;
   for (uint32_t c = 0; c < 3; ++c) {
-    const compress::QuantizedExpansion& e = model.tensors[2 * 3 + c].terms;
+    const format::QuantizedExpansion& e = model.tensors[2 * 3 + c].terms;
     const size_t texture = size_t(request.view) * model.grid.lights() + request.light;
     for (size_t t = 0; t < texels; t += 15) {
       double sum = 0;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/lit_mesh_pass.h"
+#include "engine/render/lit_mesh_pass.h"
 #include "support/gpu_fixture.h"
 #include "support/image_check.h"
 
@@ -16,7 +16,7 @@ float luminance(const float* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.072
 
 TEST_CASE("image diff: a lit torus through the raster path matches its reference") {
   test::GpuFixture gpu;
-  const engine::ImageData image = engine::renderLitMesh(gpu.device(), engine::defaultLitMeshScene(256, 192));
+  const image::ImageData image = engine::renderLitMesh(gpu.device(), engine::defaultLitMeshScene(256, 192));
   test::checkAgainstReference("lit_torus", image);
 }
 
@@ -30,12 +30,12 @@ TEST_CASE("a mesh lands where the camera model projects it, front faces out") {
   scene.lightDirection = {1.0f, 0.0f, 0.0f}; // from +x only
   scene.ambient = 0.0f;
   scene.background = {0, 0, 0, 1};
-  const engine::ImageData image = engine::renderLitMesh(gpu.device(), scene);
+  const image::ImageData image = engine::renderLitMesh(gpu.device(), scene);
 
   // Coverage centroid against the projected centre (alpha marks coverage: the background's alpha is 1
   // too, so use the colour of a full-ambient render instead).
   scene.ambient = 1.0f;
-  const engine::ImageData coverage = engine::renderLitMesh(gpu.device(), scene);
+  const image::ImageData coverage = engine::renderLitMesh(gpu.device(), scene);
   double sx = 0, sy = 0, n = 0;
   for (int y = 0; y < coverage.height; ++y)
     for (int x = 0; x < coverage.width; ++x)

@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "engine/rotation_fit.h"
+#include "engine/render/rotation_fit.h"
 
 using namespace btfx;
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <random>
 
-#include "engine/sampling.h"
+#include "engine/render/sampling.h"
 
 using namespace btfx;
 

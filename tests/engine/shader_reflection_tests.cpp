@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "engine/shader.h"
+#include "engine/vk/shader.h"
 #include "shaders/layout.h"
 #include "support/gpu_fixture.h"
 

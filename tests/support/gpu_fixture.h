@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "engine/device.h"
+#include "engine/vk/device.h"
 
 namespace btfx::test {
 

@@ -1,0 +1,92 @@
+// btfx compress DB -o MODEL: paper section 4 over a raw BTF database (compress/polygon_compressor.h).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "base/error.h"
+#include "base/progress.h"
+#include "format/btf_database.h"
+#include "format/model_format.h"
+#include "compress/polygon_compressor.h"
+#include "cli/command.h"
+
+namespace btfx::cli {
+
+Command addCompressCommand(CLI::App& root) {
+  struct Options {
+    std::string database, output, method = "tpe3", missing = "dc";
+    double rssPerTexture = 0, eps = 0;
+    size_t maxTerms = 256, threads = 0;
+    bool refine = false, doubleSearch = false;
+    std::string colour = "rgb";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
+  app->add_option("database", o->database, "raw BTF database (compress/FORMATS.md)")->required();
+  app->add_option("-o,--output", o->output, "compressed model to write")->required();
+  app->add_option("--method", o->method, "svd | tpe3 | tpe4 | tucker | best (per channel tensor, fewest bytes of svd, tpe3, tpe4)")
+      ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "tucker", "best"}));
+  auto* rss = app->add_option("--rss-per-texture", o->rssPerTexture,
+                              "stop at ||R|| <= RSS * sqrt(textures) per polygon (default 15, the paper's)");
+  auto* eps = app->add_option("--eps", o->eps, "stop at (||R|| / ||A||)^2 < EPS");
+  rss->excludes(eps);
+  app->add_option("--max-terms", o->maxTerms, "most terms per channel tensor")->check(CLI::Range(1, 4096));
+  app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
+  app->add_option("--missing", o->missing,
+                  "missing textures: dc (the paper: zeros that count) | weighted (missing entries, EM-filled)")
+      ->check(CLI::IsMember({"dc", "weighted"}));
+  app->add_flag("--refine", o->refine, "refine the terms jointly by ALS and keep the fewest that meet the rule");
+  app->add_option("--colour", o->colour,
+                  "colour channels as stored: rgb | lumchroma (orthonormal luminance and two chroma channels; same rule)")
+      ->check(CLI::IsMember({"rgb", "lumchroma"}))
+      ->capture_default_str();
+  app->add_flag("--double-search", o->doubleSearch,
+                "run the power method's passes in double instead of float (slower; error norms and the rule are double either way)");
+  return {app, [o, rss, eps] {
+            compress::CompressOptions options;
+            format::Method method = format::Method::Tpe3;
+            format::parseMethod(o->method, method);
+            options.channel = compress::paperChannelOptions(method);
+            options.best = o->method == "best";
+            options.channel.refine = o->refine;
+            options.channel.doubleSearch = o->doubleSearch;
+            options.colourSpace = o->colour == "lumchroma" ? format::ColourSpace::LumChroma : format::ColourSpace::Rgb;
+            options.channel.missing = o->missing == "weighted" ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
+            options.channel.rule.maxTerms = o->maxTerms;
+            if (rss->count()) options.channel.rule.rssPerTexture = o->rssPerTexture;
+            if (eps->count()) {
+              options.channel.rule.rssPerTexture.reset();
+              options.channel.rule.eps = o->eps;
+            }
+            options.threads = o->threads;
+            format::DatabaseReader db = format::DatabaseReader::open(o->database).take();
+            format::Model model;
+            {
+              Progress progress("compress", db.info().polygonCount());
+              model = compress::compressDatabase(db, options, [&] { progress.advance(); });
+            }
+            format::writeModel(o->output, model);
+            size_t terms = 0, unmet = 0;
+            for (const format::ModelChannel& t : model.tensors) {
+              terms += t.method == format::Method::Tucker ? t.tucker.ranks[0] : t.terms.terms();
+              unmet += t.residualSquared > t.targetSquared ? 1 : 0;
+            }
+            size_t alphaTensors = 0, alphaTerms = 0;
+            for (size_t p = 0; p < model.polygonCount(); ++p)
+              if (const format::ModelChannel* a = model.alphaChannel(p)) {
+                ++alphaTensors;
+                alphaTerms += a->terms.terms();
+                unmet += a->residualSquared > a->targetSquared ? 1 : 0;
+              }
+            const std::string alpha =
+                alphaTensors ? ", alpha on " + std::to_string(alphaTensors) + " polygons (" +
+                                   std::to_string(double(alphaTerms) / double(alphaTensors)).substr(0, 5) + " terms)"
+                             : "";
+            std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s%s\n", o->output.c_str(),
+                        model.polygonCount(), model.channels, o->method.c_str(),
+                        double(terms) / double(model.tensors.size()), alpha.c_str(),
+                        unmet ? (", " + std::to_string(unmet) + " tensors stopped by --max-terms").c_str() : "");
+          }};
+}
+
+} // namespace btfx::cli

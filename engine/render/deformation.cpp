@@ -1,0 +1,65 @@
+#include "engine/render/deformation.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "base/error.h"
+#include "engine/render/rotation_fit.h"
+
+namespace btfx::engine {
+namespace {
+
+glm::dvec3 at(std::span<const float> p, uint32_t v) { return {p[3 * v], p[3 * v + 1], p[3 * v + 2]}; }
+
+// Area-weighted vertex normals.
+std::vector<glm::dvec3> vertexNormals(const format::Mesh& mesh, std::span<const float> p) {
+  std::vector<glm::dvec3> n(mesh.vertexCount(), glm::dvec3(0));
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];
+    const glm::dvec3 face = glm::cross(at(p, b) - at(p, a), at(p, c) - at(p, a));
+    n[a] += face, n[b] += face, n[c] += face;
+  }
+  return n;
+}
+
+} // namespace
+
+std::vector<glm::dmat3> vertexRotations(const format::Mesh& mesh, std::span<const float> deformed) {
+  if (deformed.size() != mesh.positions.size())
+    throw Failure(runtimeError("deformed mesh has " + std::to_string(deformed.size() / 3) + " vertices, the model " +
+                               std::to_string(mesh.vertexCount())));
+  const std::span<const float> original(mesh.positions);
+  const std::vector<glm::dvec3> n0 = vertexNormals(mesh, original), n1 = vertexNormals(mesh, deformed);
+  // Each vertex's pairs: its normal, then the edges to its neighbours (each triangle adds two).
+  std::vector<std::vector<glm::dvec3>> before(mesh.vertexCount()), after(mesh.vertexCount());
+  for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+    before[v].push_back(n0[v]);
+    after[v].push_back(n1[v]);
+  }
+  for (size_t t = 0; t < mesh.triangleCount(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.indices[3 * t + size_t(k)];
+      for (int j = 1; j < 3; ++j) {
+        const uint32_t w = mesh.indices[3 * t + size_t((k + j) % 3)];
+        before[v].push_back(at(original, w) - at(original, v));
+        after[v].push_back(at(deformed, w) - at(deformed, v));
+      }
+    }
+  std::vector<glm::dmat3> rotations(mesh.vertexCount());
+  for (size_t v = 0; v < mesh.vertexCount(); ++v) rotations[v] = fitRotation(before[v], after[v]).rotation;
+  return rotations;
+}
+
+std::vector<float> twistPositions(std::span<const float> positions, double degreesPerUnit) {
+  std::vector<float> out(positions.begin(), positions.end());
+  for (size_t i = 0; i + 2 < out.size(); i += 3) {
+    const double a = degreesPerUnit * positions[i + 1] * std::numbers::pi / 180.0;
+    const double x = positions[i], z = positions[i + 2];
+    // Right-handed rotation about +y, as the turntable turns.
+    out[i] = float(std::cos(a) * x + std::sin(a) * z);
+    out[i + 2] = float(-std::sin(a) * x + std::cos(a) * z);
+  }
+  return out;
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,77 @@
+#include "engine/render/gpu_model.h"
+
+#include <bit>
+#include <vector>
+
+#include "format/tucker_terms.h"
+#include "engine/vk/device.h"
+#include "shaders/layout.h"
+
+namespace btfx::engine {
+namespace {
+
+void checkRange(const Device& device, size_t bytes, const char* what) {
+  if (bytes > device.properties().limits.maxStorageBufferRange)
+    throw Failure(runtimeError(std::string("model too large for one storage buffer: ") + what + " needs " +
+                               std::to_string(bytes) + " bytes, the device binds at most " +
+                               std::to_string(device.properties().limits.maxStorageBufferRange)));
+}
+
+} // namespace
+
+GpuModel::GpuModel(const Device& device, const format::Model& model)
+    : grid_(model.grid), channels_(model.channels), stride_(model.channels + (model.hasAlpha() ? 1 : 0)),
+      polygons_(uint32_t(model.polygonCount())),
+      colourSpace_(model.colourSpace == format::ColourSpace::LumChroma ? BTFX_COLOUR_LUM_CHROMA : BTFX_COLOUR_RGB) {
+  std::vector<gpu::ModelTensor> table;
+  std::vector<int16_t> q;
+  std::vector<float> f;
+  table.reserve(size_t(polygons_) * stride_);
+  // An opaque polygon's alpha: no terms, no DC, the constant 1.
+  const format::ModelChannel opaque{};
+  for (size_t i = 0; i < size_t(polygons_) * stride_; ++i) {
+    const size_t polygon = i / stride_, channel = i % stride_;
+    const format::ModelChannel* alpha = channel == channels_ ? model.alphaChannel(polygon) : nullptr;
+    const format::ModelChannel& stored =
+        channel < channels_ ? model.tensors[polygon * channels_ + channel] : (alpha != nullptr ? *alpha : opaque);
+    const format::ModelChannel converted =
+        stored.method == format::Method::Tucker ? format::svdFormOfTucker(stored) : format::ModelChannel{};
+    const format::ModelChannel& t = stored.method == format::Method::Tucker ? converted : stored;
+    const float constant = channel == channels_ && alpha == nullptr ? 1.0f : 0.0f;
+    const auto method = uint32_t(t.method);
+    if (method > 2) throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
+    const uint32_t terms = uint32_t(t.terms.terms());
+    gpu::ModelTensor e{};
+    e.header = {method, terms, uint32_t(q.size()), uint32_t(f.size())};
+    for (const auto& mode : t.terms.q) q.insert(q.end(), mode.begin(), mode.end());
+    f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
+    for (const auto& s : t.terms.scales) f.insert(f.end(), s.begin(), s.end());
+    const auto coefficients = uint32_t(coefficientCount_);
+    coefficientCount_ += 3 * (size_t(terms) + 1);
+    if (t.dc.q.empty()) {
+      e.dc = {BTFX_NO_DC, 0, coefficients, std::bit_cast<uint32_t>(constant)};
+    } else {
+      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), coefficients, std::bit_cast<uint32_t>(constant)};
+      q.insert(q.end(), t.dc.q.begin(), t.dc.q.end());
+    }
+    table.push_back(e);
+  }
+  if (q.empty()) q.push_back(0); // buffers are never empty
+  if (f.empty()) f.push_back(0);
+  checkRange(device, table.size() * sizeof(gpu::ModelTensor), "the tensor table");
+  checkRange(device, f.size() * sizeof(float), "the scales");
+  checkRange(device, coefficientCount_ * sizeof(float), "the factored path's coefficients");
+  tensors_ = makeStorageBuffer<gpu::ModelTensor>(device, table);
+  // lavapipe's maxMemoryAllocationSize (and one heap) is 2 GiB; past it vkAllocateMemory would fail less clearly.
+  constexpr size_t kMaxFactorBytes = size_t(2) << 30;
+  if (q.size() * sizeof(int16_t) > kMaxFactorBytes)
+    throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(q.size() * sizeof(int16_t)) +
+                               " bytes, more than the 2 GiB one allocation may hold"));
+  quantized_ = Buffer(device, q.size() * sizeof(int16_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                      MemoryUse::Upload);
+  quantized_.write(q.data(), q.size() * sizeof(int16_t));
+  factorsAddress_ = quantized_.address();
+  floats_ = makeStorageBuffer<float>(device, f);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,81 @@
+#include "engine/vk/render_target.h"
+
+#include <cstring>
+
+#include "engine/vk/buffer.h"
+#include "engine/vk/device.h"
+
+namespace btfx::engine {
+
+RenderTarget::RenderTarget(const Device& device, uint32_t width, uint32_t height)
+    : device_(&device),
+      color_(device, width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+      depth_(device, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) {}
+
+void RenderTarget::begin(VkCommandBuffer cmd, std::array<float, 4> clear) {
+  transitionImage(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  colorLayout_ = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = color_.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  std::memcpy(color.clearValue.color.float32, clear.data(), sizeof(float) * 4);
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = depth_.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+
+  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = {{0, 0}, {width(), height()}};
+  info.layerCount = 1;
+  info.colorAttachmentCount = 1;
+  info.pColorAttachments = &color;
+  info.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &info);
+
+  VkViewport viewport{0, 0, float(width()), float(height()), 0, 1};
+  VkRect2D scissor{{0, 0}, {width(), height()}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void RenderTarget::end(VkCommandBuffer cmd) { vkCmdEndRendering(cmd); }
+
+image::ImageData RenderTarget::readback() {
+  const VkDeviceSize bytes = VkDeviceSize(width()) * height() * 16;
+  Buffer staging(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  device_->submitAndWait([&](VkCommandBuffer cmd) {
+    transitionImage(cmd, color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width(), height(), 1};
+    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
+  });
+  colorLayout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  image::ImageData out{int(width()), int(height())};
+  std::memcpy(out.rgba.data(), staging.mapped(), size_t(bytes));
+  return out;
+}
+
+} // namespace btfx::engine
+
+namespace btfx::engine {
+
+void RenderTarget::recordBlit(VkCommandBuffer cmd, VkImage dst, VkExtent2D dstSize) {
+  transitionImage(cmd, color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  colorLayout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  VkImageBlit region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.srcOffsets[1] = {int32_t(width()), int32_t(height()), 1};
+  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstOffsets[1] = {int32_t(dstSize.width), int32_t(dstSize.height), 1};
+  vkCmdBlitImage(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &region, VK_FILTER_LINEAR);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,172 @@
+#include "engine/vk/window.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+
+#include "engine/vk/device.h"
+#include "engine/vk/image.h"
+#include "engine/vk/render_target.h"
+#include "engine/vk/vk_check.h"
+
+namespace btfx::engine {
+
+std::vector<const char*> openWindowSystem() {
+  if (!glfwInit()) {
+    const char* why = nullptr;
+    glfwGetError(&why);
+    throw Failure(runtimeError(std::string("cannot open a window: ") + (why ? why : "glfwInit failed") +
+                               " (is DISPLAY set? headless machines can use xvfb-run)"));
+  }
+  if (!glfwVulkanSupported()) throw Failure(runtimeError("cannot open a window: GLFW finds no Vulkan loader"));
+  uint32_t count = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&count);
+  if (!names) throw Failure(runtimeError("cannot open a window: no Vulkan surface extension for this window system"));
+  return {names, names + count};
+}
+
+Window::Window(const Device& device, int width, int height, const char* title) : device_(device) {
+  if (!device.presentable()) throw Failure(runtimeError("Window: the device was created headless"));
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
+  if (!window_) throw Failure(runtimeError("cannot create a window"));
+  VK_CHECK(glfwCreateWindowSurface(device.instance(), window_, nullptr, &surface_));
+  VkBool32 supported = VK_FALSE;
+  VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device.physical(), device.queueFamily(), surface_, &supported));
+  if (!supported) throw Failure(runtimeError(device.name() + " cannot present to this window"));
+
+  VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VK_CHECK(vkCreateSemaphore(device.handle(), &semaphoreInfo, nullptr, &acquired_));
+  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  VK_CHECK(vkCreateFence(device.handle(), &fenceInfo, nullptr, &inFlight_));
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = device.commandPool();
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(device.handle(), &alloc, &cmd_));
+  createSwapchain();
+}
+
+void Window::createSwapchain() {
+  VkSurfaceCapabilitiesKHR caps;
+  VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device_.physical(), surface_, &caps));
+  uint32_t count = 0;
+  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device_.physical(), surface_, &count, nullptr));
+  std::vector<VkSurfaceFormatKHR> formats(count);
+  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device_.physical(), surface_, &count, formats.data()));
+  if (formats.empty()) throw Failure(runtimeError("the window surface offers no formats"));
+  // An sRGB format, so the blit from the linear frame encodes sRGB as the PNG path does.
+  VkSurfaceFormatKHR format = formats[0];
+  for (const auto& f : formats)
+    if (f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) format = f;
+
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  extent_ = caps.currentExtent.width != UINT32_MAX
+                ? caps.currentExtent
+                : VkExtent2D{std::clamp(uint32_t(w), caps.minImageExtent.width, caps.maxImageExtent.width),
+                             std::clamp(uint32_t(h), caps.minImageExtent.height, caps.maxImageExtent.height)};
+  VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+  info.surface = surface_;
+  info.minImageCount = std::max(caps.minImageCount, 2u);
+  if (caps.maxImageCount) info.minImageCount = std::min(info.minImageCount, caps.maxImageCount);
+  info.imageFormat = format.format;
+  info.imageColorSpace = format.colorSpace;
+  info.imageExtent = extent_;
+  info.imageArrayLayers = 1;
+  info.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.preTransform = caps.currentTransform;
+  info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  info.presentMode = VK_PRESENT_MODE_FIFO_KHR; // always available
+  info.clipped = VK_TRUE;
+  info.oldSwapchain = swapchain_;
+  VkSwapchainKHR created;
+  VK_CHECK(vkCreateSwapchainKHR(device_.handle(), &info, nullptr, &created));
+  destroySwapchain();
+  swapchain_ = created;
+  VK_CHECK(vkGetSwapchainImagesKHR(device_.handle(), swapchain_, &count, nullptr));
+  images_.resize(count);
+  VK_CHECK(vkGetSwapchainImagesKHR(device_.handle(), swapchain_, &count, images_.data()));
+  VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  renderDone_.resize(count);
+  for (auto& s : renderDone_) VK_CHECK(vkCreateSemaphore(device_.handle(), &semaphoreInfo, nullptr, &s));
+}
+
+void Window::destroySwapchain() {
+  if (!swapchain_) return;
+  vkDeviceWaitIdle(device_.handle());
+  for (VkSemaphore s : renderDone_) vkDestroySemaphore(device_.handle(), s, nullptr);
+  renderDone_.clear();
+  vkDestroySwapchainKHR(device_.handle(), swapchain_, nullptr);
+  swapchain_ = VK_NULL_HANDLE;
+}
+
+Window::~Window() {
+  vkDeviceWaitIdle(device_.handle());
+  destroySwapchain();
+  if (cmd_) vkFreeCommandBuffers(device_.handle(), device_.commandPool(), 1, &cmd_);
+  if (inFlight_) vkDestroyFence(device_.handle(), inFlight_, nullptr);
+  if (acquired_) vkDestroySemaphore(device_.handle(), acquired_, nullptr);
+  if (surface_) vkDestroySurfaceKHR(device_.instance(), surface_, nullptr);
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
+
+void Window::frame(RenderTarget& target, const std::function<void(VkCommandBuffer)>& record) {
+  glfwPollEvents();
+  VK_CHECK(vkWaitForFences(device_.handle(), 1, &inFlight_, VK_TRUE, UINT64_MAX));
+  uint32_t index = 0;
+  VkResult r = vkAcquireNextImageKHR(device_.handle(), swapchain_, UINT64_MAX, acquired_, VK_NULL_HANDLE, &index);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR) {
+    createSwapchain();
+    return; // the semaphore was not signalled; try again next frame
+  }
+  if (r != VK_SUBOPTIMAL_KHR) VK_CHECK(r);
+  VK_CHECK(vkResetFences(device_.handle(), 1, &inFlight_));
+
+  VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+  record(cmd_);
+  transitionImage(cmd_, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  target.recordBlit(cmd_, images_[index], extent_);
+  transitionImage(cmd_, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+
+  VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  wait.semaphore = acquired_;
+  wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  signal.semaphore = renderDone_[index];
+  signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cmdInfo.commandBuffer = cmd_;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.waitSemaphoreInfoCount = 1;
+  submit.pWaitSemaphoreInfos = &wait;
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cmdInfo;
+  submit.signalSemaphoreInfoCount = 1;
+  submit.pSignalSemaphoreInfos = &signal;
+  VK_CHECK(vkQueueSubmit2(device_.queue(), 1, &submit, inFlight_));
+
+  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  present.waitSemaphoreCount = 1;
+  present.pWaitSemaphores = &renderDone_[index];
+  present.swapchainCount = 1;
+  present.pSwapchains = &swapchain_;
+  present.pImageIndices = &index;
+  r = vkQueuePresentKHR(device_.queue(), &present);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) createSwapchain();
+  else VK_CHECK(r);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,238 @@
+#include "format/btf_database.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "format/byte_io.h"
+#include "format/crc32.h"
+
+namespace btfx::format {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'T', 'F', 'X', 'R', 'A', 'W', '\0'};
+constexpr size_t kHeaderBytes = 128;
+constexpr uint32_t kFlagAlpha = 1;
+
+std::string infoProblem(const DatabaseInfo& i) {
+  const Grid& g = i.grid;
+  if (g.texels == 0 || g.texels > kMaxTexels) return "texel count out of range";
+  for (size_t n : {g.viewTheta, g.viewPhi, g.lightTheta, g.lightPhi})
+    if (n == 0 || n > kMaxAngleSteps) return "angle step count out of range";
+  if (g.textures() > kMaxTextures) return "too many textures per polygon";
+  if (i.channels == 0 || i.channels > kMaxChannels) return "channel count out of range";
+  if (i.polygonCount() == 0 || i.polygonCount() > kMaxPolygons) return "polygon count out of range";
+  if (i.mesh.vertexCount() > kMaxVertices) return "too many vertices";
+  if (recordSize(i) > kMaxRecordBytes) return "polygon record too large";
+  for (float s : i.stepDegrees)
+    if (!std::isfinite(s) || s <= 0) return "sampling interval not positive";
+  if (!elevationStartValid(i.viewElevationStartDeg) || !elevationStartValid(i.lightElevationStartDeg))
+    return "elevation start not in [-90, 90]";
+  if (i.format != SampleFormat::U8 && i.format != SampleFormat::F32) return "unknown sample format";
+  return meshProblem(i.mesh);
+}
+
+size_t presentBytes(const Grid& g) { return (g.textures() + 3) / 4 * 4; }
+
+std::vector<std::byte> headerBytes(const DatabaseInfo& i) {
+  ByteWriter w;
+  w.putArray(std::span<const char>(kMagic, 8));
+  w.put(kDatabaseVersion);
+  w.put(uint32_t(i.hasAlpha ? kFlagAlpha : 0));
+  w.put(uint32_t(i.format));
+  w.put(i.channels);
+  for (size_t n : {i.grid.texels, i.grid.viewTheta, i.grid.viewPhi, i.grid.lightTheta, i.grid.lightPhi})
+    w.put(uint32_t(n));
+  w.put(uint32_t(i.polygonCount()));
+  w.put(uint32_t(i.mesh.vertexCount()));
+  for (float s : i.stepDegrees) w.put(s);
+  w.put(i.viewElevationStartDeg);
+  w.put(i.lightElevationStartDeg);
+  while (w.size() < kHeaderBytes) w.put(uint8_t(0)); // reserved, then the CRC at 124
+  w.putArray(std::span<const float>(i.mesh.positions));
+  w.putArray(std::span<const uint32_t>(i.mesh.indices));
+  return std::move(w.bytes());
+}
+
+uint32_t headerCrc(std::span<const std::byte> headerAndMesh) {
+  // The CRC field itself (bytes 124..127) is not covered.
+  return crc32(headerAndMesh.subspan(kHeaderBytes), crc32(headerAndMesh.first(kHeaderBytes - 4)));
+}
+
+} // namespace
+
+uint64_t recordSize(const DatabaseInfo& i) {
+  const uint64_t samples = uint64_t(i.channels) * i.grid.textures() * i.grid.texels;
+  const uint64_t sampleBytes = i.format == SampleFormat::U8 ? samples : samples * 4;
+  const uint64_t alphaBytes = i.hasAlpha ? uint64_t(i.grid.textures()) * i.grid.texels : 0;
+  return (presentBytes(i.grid) + sampleBytes + alphaBytes + 3) / 4 * 4 + 4;
+}
+
+DatabaseWriter::DatabaseWriter(const std::filesystem::path& path, DatabaseInfo info)
+    : info_(std::move(info)), file_(path) {
+  if (const std::string problem = infoProblem(info_); !problem.empty())
+    throw Failure(inputError(path.string(), "header", problem));
+  std::vector<std::byte> bytes = headerBytes(info_);
+  const uint32_t crc = headerCrc(bytes);
+  std::memcpy(bytes.data() + kHeaderBytes - 4, &crc, 4);
+  file_.write(bytes);
+}
+
+void DatabaseWriter::write(const PolygonTextures& p) {
+  const Grid& g = info_.grid;
+  const std::string where = "polygon " + std::to_string(written_);
+  if (written_ >= info_.polygonCount()) throw Failure(inputError({}, where, "more polygons than the mesh has"));
+  if (p.grid.texels != g.texels || p.grid.textures() != g.textures() || p.channels != info_.channels ||
+      p.values.size() != info_.channels * g.textures() * g.texels || p.present.size() != g.textures())
+    throw Failure(inputError({}, where, "textures do not match the database's grid"));
+  if (info_.hasAlpha != !p.alpha.empty() || (info_.hasAlpha && p.alpha.size() != g.textures() * g.texels))
+    throw Failure(inputError({}, where, "alpha does not match the database"));
+  ByteWriter w;
+  for (uint8_t present : p.present) w.put(uint8_t(present ? 1 : 0));
+  w.padTo(4);
+  for (size_t c = 0; c < info_.channels; ++c)
+    for (size_t t = 0; t < g.textures(); ++t)
+      for (size_t i = 0; i < g.texels; ++i) {
+        const float v = p.present[t] ? p.values[(c * g.textures() + t) * g.texels + i] : 0.0f;
+        if (!std::isfinite(v)) throw Failure(inputError({}, where, "sample is not finite"));
+        if (info_.format == SampleFormat::U8) w.put(uint8_t(std::clamp(std::round(v), 0.0f, 255.0f)));
+        else w.put(v);
+      }
+  if (info_.hasAlpha)
+    for (float a : p.alpha) w.put(uint8_t(std::clamp(std::round(a * 255.0f), 0.0f, 255.0f)));
+  w.padTo(4);
+  w.put(crc32(w.bytes()));
+  file_.write(w.bytes());
+  ++written_;
+}
+
+void DatabaseWriter::commit() {
+  if (written_ != info_.polygonCount())
+    throw Failure(inputError({}, "polygons", "wrote " + std::to_string(written_) + " of " +
+                                                 std::to_string(info_.polygonCount())));
+  file_.commit();
+}
+
+Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*in) return inputError(file, {}, "cannot open");
+  std::error_code ec;
+  const uint64_t fileSize = std::filesystem::file_size(path, ec);
+  if (ec) return inputError(file, {}, "cannot read its size");
+  std::vector<std::byte> head(kHeaderBytes);
+  if (fileSize < kHeaderBytes || !in->read(reinterpret_cast<char*>(head.data()), kHeaderBytes))
+    return inputError(file, "header", "truncated: shorter than the 128-byte header");
+  if (std::memcmp(head.data(), kMagic, 8) != 0) return inputError(file, "magic", "not a btfx raw BTF database");
+  ByteReader r(head);
+  r.skip(8);
+  uint32_t version = 0, flags = 0, format = 0, channels = 0, dims[5] = {}, polygons = 0, vertices = 0;
+  r.get(version);
+  if (version != kDatabaseVersion)
+    return inputError(file, "version",
+                      "version " + std::to_string(version) + " (this btfx reads " +
+                          std::to_string(kDatabaseVersion) + ")");
+  r.get(flags);
+  r.get(format);
+  r.get(channels);
+  for (uint32_t& d : dims) r.get(d);
+  r.get(polygons);
+  r.get(vertices);
+  DatabaseInfo info;
+  for (float& s : info.stepDegrees) r.get(s);
+  r.get(info.viewElevationStartDeg);
+  r.get(info.lightElevationStartDeg);
+  if (flags & ~kFlagAlpha) return inputError(file, "flags", "unknown flags set");
+  if (format > 1) return inputError(file, "sample format", "unknown sample format " + std::to_string(format));
+  info.hasAlpha = flags & kFlagAlpha;
+  info.format = SampleFormat(format);
+  info.channels = channels;
+  info.grid = {dims[0], dims[1], dims[2], dims[3], dims[4]};
+  // Bound every count before anything is allocated from it.
+  if (polygons == 0 || polygons > kMaxPolygons) return inputError(file, "polygon count", "out of range");
+  if (vertices > kMaxVertices) return inputError(file, "vertex count", "out of range");
+  if (dims[0] == 0 || dims[0] > kMaxTexels) return inputError(file, "texel count", "out of range");
+  for (int k = 1; k < 5; ++k)
+    if (dims[k] == 0 || dims[k] > kMaxAngleSteps) return inputError(file, "angle steps", "out of range");
+  if (info.grid.textures() > kMaxTextures) return inputError(file, "textures", "too many textures per polygon");
+  if (channels == 0 || channels > kMaxChannels) return inputError(file, "channels", "out of range");
+  const uint64_t meshBytes = uint64_t(vertices) * 12 + uint64_t(polygons) * 12;
+  info.mesh.indices.resize(0);
+  DatabaseInfo sizing = info;
+  sizing.mesh.indices.assign(3, 0); // recordSize needs no mesh
+  const uint64_t record = recordSize(sizing);
+  if (record > kMaxRecordBytes) return inputError(file, "header", "polygon record too large");
+  const uint64_t expected = kHeaderBytes + meshBytes + record * polygons;
+  if (fileSize < expected) return inputError(file, "size", "truncated: " + std::to_string(fileSize) + " bytes, header implies " + std::to_string(expected));
+  if (fileSize > expected) return inputError(file, "size", "trailing bytes after the last polygon");
+
+  std::vector<std::byte> all(kHeaderBytes + meshBytes);
+  std::memcpy(all.data(), head.data(), kHeaderBytes);
+  if (!in->read(reinterpret_cast<char*>(all.data() + kHeaderBytes), std::streamsize(meshBytes)))
+    return inputError(file, "mesh", "truncated");
+  uint32_t storedCrc = 0;
+  std::memcpy(&storedCrc, head.data() + kHeaderBytes - 4, 4);
+  if (headerCrc(all) != storedCrc) return inputError(file, "header", "checksum mismatch (corrupt header or mesh)");
+  ByteReader m(std::span<const std::byte>(all).subspan(kHeaderBytes));
+  m.getArray(info.mesh.positions, size_t(vertices) * 3);
+  m.getArray(info.mesh.indices, size_t(polygons) * 3);
+  for (float s : info.stepDegrees)
+    if (!std::isfinite(s) || s <= 0) return inputError(file, "sampling interval", "not positive");
+  if (!elevationStartValid(info.viewElevationStartDeg))
+    return inputError(file, "view elevation start", "not in [-90, 90] degrees");
+  if (!elevationStartValid(info.lightElevationStartDeg))
+    return inputError(file, "light elevation start", "not in [-90, 90] degrees");
+  if (const std::string problem = meshProblem(info.mesh); !problem.empty()) return inputError(file, "mesh", problem);
+
+  DatabaseReader reader;
+  reader.path_ = path;
+  reader.info_ = std::move(info);
+  reader.recordsOffset_ = kHeaderBytes + meshBytes;
+  reader.recordBytes_ = record;
+  reader.in_ = std::move(in);
+  return reader;
+}
+
+Result<PolygonTextures> DatabaseReader::read(size_t polygon) {
+  const std::string file = path_.string(), where = "polygon " + std::to_string(polygon);
+  if (polygon >= info_.polygonCount()) return inputError(file, where, "no such polygon");
+  std::vector<std::byte> bytes(recordBytes_);
+  in_->clear();
+  in_->seekg(std::streamoff(recordsOffset_ + polygon * recordBytes_));
+  if (!in_->read(reinterpret_cast<char*>(bytes.data()), std::streamsize(recordBytes_)))
+    return inputError(file, where, "truncated record");
+  uint32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + recordBytes_ - 4, 4);
+  if (crc32(std::span<const std::byte>(bytes).first(recordBytes_ - 4)) != stored)
+    return inputError(file, where, "checksum mismatch (corrupt record)");
+  const Grid& g = info_.grid;
+  PolygonTextures p;
+  p.grid = g;
+  p.channels = info_.channels;
+  ByteReader r(bytes);
+  std::vector<uint8_t> present;
+  r.getArray(present, g.textures());
+  for (uint8_t v : present)
+    if (v > 1) return inputError(file, where, "present flag neither 0 nor 1");
+  p.present = std::move(present);
+  r.seek(presentBytes(g));
+  const size_t samples = info_.channels * g.textures() * g.texels;
+  if (info_.format == SampleFormat::U8) {
+    std::vector<uint8_t> raw;
+    r.getArray(raw, samples);
+    p.values.assign(raw.begin(), raw.end());
+  } else {
+    r.getArray(p.values, samples);
+    for (float v : p.values)
+      if (!std::isfinite(v)) return inputError(file, where, "sample is not finite");
+  }
+  if (info_.hasAlpha) {
+    std::vector<uint8_t> raw;
+    r.getArray(raw, g.textures() * g.texels);
+    p.alpha.resize(raw.size());
+    for (size_t i = 0; i < raw.size(); ++i) p.alpha[i] = float(raw[i]) / 255.0f;
+  }
+  return p;
+}
+
+} // namespace btfx::format

@@ -1,0 +1,395 @@
+#include "format/model_format.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "base/atomic_file.h"
+#include "format/byte_io.h"
+#include "format/crc32.h"
+#include "format/btf_database.h"
+
+namespace btfx::format {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'T', 'F', 'X', 'M', 'D', 'L', '\0'};
+constexpr size_t kHeaderBytes = 128;
+constexpr size_t kEntryBytes = 64;
+constexpr size_t kAlign = 16;
+constexpr uint32_t kEntryHasDc = 1;
+constexpr uint32_t kEntryOpaque = 2; // alpha entries only: the polygon has no alpha (no terms, no arrays)
+constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
+constexpr uint32_t kFlagLumChroma = 2; // header: the three colour channels are lum/chroma (colour_space.h)
+
+uint64_t alignUp(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+
+// Copies a vector's bytes to dst and returns the end; an empty vector (whose data() may be null) copies nothing.
+template <typename T>
+std::byte* copyOut(std::byte* dst, const std::vector<T>& v) {
+  if (!v.empty()) std::memcpy(dst, v.data(), v.size() * sizeof(T));
+  return dst + v.size() * sizeof(T);
+}
+
+// Places a block of `size` bytes at or after `offset`, aligned, not straddling a storage window.
+uint64_t placeBlock(uint64_t offset, uint64_t size) {
+  offset = alignUp(offset, kAlign);
+  if (size <= kStorageWindow && offset / kStorageWindow != (offset + size - 1) / kStorageWindow)
+    offset = alignUp(offset, kStorageWindow);
+  return offset;
+}
+
+struct Layout {
+  uint64_t factors = 0, scales = 0, dc = 0;
+};
+
+uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms) {
+  uint64_t n = 0;
+  for (size_t d : dims) n += d;
+  return n * terms * 2;
+}
+uint64_t scaleBytes(const std::vector<size_t>& dims, uint64_t terms) { return (dims.size() + 1) * terms * 4; }
+
+// Tucker arrays: factors U0, U1, U2 then the core (int16); scales start with u32 ranks r0, r1, r2, 0.
+constexpr uint64_t kTuckerRankBytes = 16;
+uint64_t tuckerFactorBytes(const std::vector<size_t>& dims, const uint64_t r[3]) {
+  return 2 * (dims[0] * r[0] + dims[1] * r[1] + dims[2] * r[2] + r[0] * r[1] * r[2]);
+}
+uint64_t tuckerScaleBytes(const uint64_t r[3]) { return kTuckerRankBytes + 4 * (2 * r[0] + r[1] + r[2]); }
+
+uint64_t entryFactorBytes(const ModelChannel& t, const std::vector<size_t>& dims) {
+  if (t.method != Method::Tucker) return factorBytes(dims, t.terms.terms());
+  const uint64_t r[3] = {t.tucker.ranks[0], t.tucker.ranks[1], t.tucker.ranks[2]};
+  return tuckerFactorBytes(dims, r);
+}
+uint64_t entryScaleBytes(const ModelChannel& t, const std::vector<size_t>& dims) {
+  if (t.method != Method::Tucker) return scaleBytes(dims, t.terms.terms());
+  const uint64_t r[3] = {t.tucker.ranks[0], t.tucker.ranks[1], t.tucker.ranks[2]};
+  return tuckerScaleBytes(r);
+}
+uint32_t entryTerms(const ModelChannel& t) {
+  return uint32_t(t.method == Method::Tucker ? t.tucker.ranks[0] : t.terms.terms());
+}
+
+// Whether a Tucker channel's arrays agree with its ranks and the grid's packed dims.
+bool tuckerConsistent(const QuantizedTucker& t, const std::vector<size_t>& dims) {
+  if (t.dims != dims || t.ranks.size() != 3 || t.q.size() != 3 || t.scales.size() != 3) return false;
+  for (size_t m = 0; m < 3; ++m)
+    if (t.ranks[m] > dims[m] || t.q[m].size() != t.ranks[m] * dims[m] || t.scales[m].size() != t.ranks[m]) return false;
+  return t.core.size() == t.coreSize() && t.coreScales.size() == t.ranks[0] && t.ranks[0] <= kMaxModelTerms;
+}
+
+Error bad(const std::string& file, const std::string& field, const std::string& message) {
+  return inputError(file, field, message);
+}
+
+} // namespace
+
+std::vector<uint32_t> presenceBits(std::span<const uint8_t> present) {
+  std::vector<uint32_t> words((present.size() + 31) / 32, 0);
+  for (size_t t = 0; t < present.size(); ++t)
+    if (present[t]) words[t / 32] |= 1u << (t % 32);
+  return words;
+}
+
+std::vector<std::byte> encodeModel(const Model& model) {
+  const Grid& g = model.grid;
+  if (!meshProblem(model.mesh).empty()) throw Failure(inputError({}, "mesh", meshProblem(model.mesh)));
+  if (model.tensors.size() != model.polygonCount() * model.channels)
+    throw Failure(inputError({}, "tensors", "count does not match polygons x channels"));
+  if (!model.alpha.empty() && model.alpha.size() != model.polygonCount())
+    throw Failure(inputError({}, "alpha", "count does not match polygons"));
+  if (model.colourSpace == ColourSpace::LumChroma && model.channels != 3)
+    throw Failure(inputError({}, "colour space", "lum/chroma needs 3 colour channels"));
+  const uint64_t words = model.presenceWords();
+  if (!model.presence.empty() && model.presence.size() != model.polygonCount() * words)
+    throw Failure(inputError({}, "presence", "size does not match polygons x presence words"));
+  if (!elevationStartValid(model.viewElevationStartDeg) || !elevationStartValid(model.lightElevationStartDeg))
+    throw Failure(inputError({}, "elevation start", "not in [-90, 90] degrees"));
+
+  // Every entry of the table: colour tensors, then one alpha entry per polygon (null = opaque).
+  std::vector<const ModelChannel*> entries;
+  for (const ModelChannel& t : model.tensors) entries.push_back(&t);
+  for (const auto& a : model.alpha) entries.push_back(a ? &*a : nullptr);
+
+  const uint64_t meshBytes = model.mesh.positions.size() * 4 + model.mesh.indices.size() * 4;
+  const uint64_t tableOffset = kHeaderBytes + meshBytes;
+  const uint64_t payloadOffset = alignUp(tableOffset + entries.size() * kEntryBytes, kAlign);
+
+  const uint64_t presenceBytes = model.polygonCount() * words * 4;
+  const uint64_t presenceOffset = placeBlock(0, presenceBytes);
+  std::vector<Layout> layouts(entries.size());
+  uint64_t cursor = presenceOffset + presenceBytes;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i]) continue;
+    const ModelChannel& t = *entries[i];
+    const std::vector<size_t> dims = packedDims(t.method, g);
+    if (t.method == Method::Tucker ? !tuckerConsistent(t.tucker, dims)
+                                   : t.terms.dims != dims || t.terms.terms() > kMaxModelTerms)
+      throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
+    layouts[i].factors = placeBlock(cursor, entryFactorBytes(t, dims));
+    cursor = layouts[i].factors + entryFactorBytes(t, dims);
+    layouts[i].scales = placeBlock(cursor, entryScaleBytes(t, dims));
+    cursor = layouts[i].scales + entryScaleBytes(t, dims);
+    layouts[i].dc = placeBlock(cursor, g.textures() * 2);
+    cursor = layouts[i].dc + (t.dc.q.empty() ? 0 : g.textures() * 2);
+  }
+  const uint64_t payloadBytes = alignUp(cursor, kAlign);
+
+  ByteWriter w;
+  w.putArray(std::span<const char>(kMagic, 8));
+  w.put(kModelVersion);
+  w.put(uint32_t((model.alpha.empty() ? 0 : kFlagAlpha) | (model.colourSpace == ColourSpace::LumChroma ? kFlagLumChroma : 0)));
+  w.put(uint32_t(model.polygonCount()));
+  w.put(uint32_t(model.mesh.vertexCount()));
+  w.put(model.channels);
+  for (size_t n : {g.texels, g.viewTheta, g.viewPhi, g.lightTheta, g.lightPhi}) w.put(uint32_t(n));
+  for (float s : model.stepDegrees) w.put(s);
+  w.put(payloadOffset);
+  w.put(payloadBytes);
+  w.put(model.viewElevationStartDeg);
+  w.put(model.lightElevationStartDeg);
+  w.put(presenceOffset);
+  w.put(uint32_t(words));
+  w.padTo(kHeaderBytes);
+  w.putArray(std::span<const float>(model.mesh.positions));
+  w.putArray(std::span<const uint32_t>(model.mesh.indices));
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i]) { // an opaque polygon's alpha entry: no arrays
+      w.put(uint32_t(Method::Svd));
+      w.put(uint32_t(0));
+      w.put(kEntryOpaque);
+      for (int k = 0; k < 13; ++k) w.put(uint32_t(0));
+      continue;
+    }
+    const ModelChannel& t = *entries[i];
+    w.put(uint32_t(t.method));
+    w.put(entryTerms(t));
+    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc));
+    w.put(t.powerIterations);
+    w.put(layouts[i].factors);
+    w.put(layouts[i].scales);
+    w.put(layouts[i].dc);
+    w.put(t.dc.scale);
+    w.put(t.seconds);
+    w.put(t.residualSquared);
+    w.put(t.targetSquared);
+  }
+  w.padTo(kAlign);
+  std::vector<std::byte>& bytes = w.bytes();
+  bytes.resize(payloadOffset + payloadBytes + 4, std::byte{0});
+  std::byte* presence = bytes.data() + payloadOffset + presenceOffset;
+  if (model.presence.empty()) { // every texture present: all T bits set, none beyond
+    std::vector<uint32_t> all = presenceBits(std::vector<uint8_t>(g.textures(), 1));
+    for (size_t p = 0; p < model.polygonCount(); ++p) std::memcpy(presence + p * words * 4, all.data(), words * 4);
+  } else {
+    for (size_t p = 0; p < model.polygonCount(); ++p)
+      if (const uint32_t last = model.presence[(p + 1) * words - 1]; g.textures() % 32 && last >> (g.textures() % 32))
+        throw Failure(inputError({}, "presence", "bits set beyond the last texture"));
+    std::memcpy(presence, model.presence.data(), presenceBytes);
+  }
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i]) continue;
+    const ModelChannel& t = *entries[i];
+    std::byte* f = bytes.data() + payloadOffset + layouts[i].factors;
+    if (t.method == Method::Tucker) {
+      const QuantizedTucker& k = t.tucker;
+      for (const std::vector<int16_t>& q : k.q) f = copyOut(f, q);
+      copyOut(f, k.core);
+      std::byte* s = bytes.data() + payloadOffset + layouts[i].scales;
+      const uint32_t ranks[4] = {uint32_t(k.ranks[0]), uint32_t(k.ranks[1]), uint32_t(k.ranks[2]), 0};
+      std::memcpy(s, ranks, kTuckerRankBytes);
+      s += kTuckerRankBytes;
+      for (const std::vector<float>& sc : k.scales) s = copyOut(s, sc);
+      copyOut(s, k.coreScales);
+      copyOut(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q);
+      continue;
+    }
+    for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
+    std::byte* s = copyOut(bytes.data() + payloadOffset + layouts[i].scales, t.terms.alpha);
+    for (const std::vector<float>& sc : t.terms.scales) s = copyOut(s, sc);
+    copyOut(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q);
+  }
+  const uint32_t crc = crc32(std::span<const std::byte>(bytes).first(bytes.size() - 4));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  return std::move(bytes);
+}
+
+void writeModel(const std::filesystem::path& path, const Model& model) {
+  writeFileAtomic(path, encodeModel(model));
+}
+
+Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& file) {
+  if (bytes.size() < kHeaderBytes + 4) return bad(file, "header", "truncated: too short for a model");
+  if (std::memcmp(bytes.data(), kMagic, 8) != 0) return bad(file, "magic", "not a btfx compressed model");
+  ByteReader r(bytes);
+  r.skip(8);
+  uint32_t version = 0, flags = 0, polygons = 0, vertices = 0, channels = 0, dims[5] = {}, words = 0;
+  r.get(version);
+  if (version != kModelVersion)
+    return bad(file, "version",
+               "version " + std::to_string(version) + " (this btfx reads " + std::to_string(kModelVersion) + ")");
+  r.get(flags);
+  r.get(polygons);
+  r.get(vertices);
+  r.get(channels);
+  for (uint32_t& d : dims) r.get(d);
+  Model model;
+  for (float& s : model.stepDegrees) r.get(s);
+  uint64_t payloadOffset = 0, payloadBytes = 0, presenceOffset = 0;
+  r.get(payloadOffset);
+  r.get(payloadBytes);
+  r.get(model.viewElevationStartDeg);
+  r.get(model.lightElevationStartDeg);
+  r.get(presenceOffset);
+  r.get(words);
+  if (flags & ~(kFlagAlpha | kFlagLumChroma)) return bad(file, "flags", "unknown flags set");
+  if (polygons == 0 || polygons > kMaxPolygons) return bad(file, "polygon count", "out of range");
+  if (vertices > kMaxVertices) return bad(file, "vertex count", "out of range");
+  if (channels == 0 || channels > kMaxChannels) return bad(file, "channels", "out of range");
+  if (dims[0] == 0 || dims[0] > kMaxTexels) return bad(file, "texel count", "out of range");
+  for (int k = 1; k < 5; ++k)
+    if (dims[k] == 0 || dims[k] > kMaxAngleSteps) return bad(file, "angle steps", "out of range");
+  model.grid = {dims[0], dims[1], dims[2], dims[3], dims[4]};
+  if (model.grid.textures() > kMaxTextures) return bad(file, "textures", "too many per polygon");
+  model.channels = channels;
+  if ((flags & kFlagLumChroma) && channels != 3) return bad(file, "flags", "lum/chroma colour needs 3 channels");
+  model.colourSpace = (flags & kFlagLumChroma) ? ColourSpace::LumChroma : ColourSpace::Rgb;
+  for (float s : model.stepDegrees)
+    if (!std::isfinite(s) || s <= 0) return bad(file, "sampling interval", "not positive");
+  if (!elevationStartValid(model.viewElevationStartDeg))
+    return bad(file, "view elevation start", "not in [-90, 90] degrees");
+  if (!elevationStartValid(model.lightElevationStartDeg))
+    return bad(file, "light elevation start", "not in [-90, 90] degrees");
+  if (words != model.presenceWords()) return bad(file, "presence words", "do not match the texture count");
+  // Section sizes, all bounded above, so none of these sums overflows.
+  const uint64_t meshBytes = uint64_t(vertices) * 12 + uint64_t(polygons) * 12;
+  const uint64_t tensors = uint64_t(polygons) * channels;
+  const uint64_t entries = tensors + ((flags & kFlagAlpha) ? polygons : 0);
+  const uint64_t tableEnd = kHeaderBytes + meshBytes + entries * kEntryBytes;
+  if (tableEnd > bytes.size()) return bad(file, "table", "truncated");
+  if (payloadOffset != alignUp(tableEnd, kAlign) || payloadBytes > bytes.size() ||
+      payloadOffset > bytes.size() - payloadBytes || payloadOffset + payloadBytes + 4 != bytes.size())
+    return bad(file, "payload", "size does not match the file (truncated or trailing bytes)");
+  uint32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
+  if (crc32(bytes.first(bytes.size() - 4)) != stored) return bad(file, "checksum", "mismatch (corrupt file)");
+
+  r.seek(kHeaderBytes);
+  r.getArray(model.mesh.positions, size_t(vertices) * 3);
+  r.getArray(model.mesh.indices, size_t(polygons) * 3);
+  if (const std::string problem = meshProblem(model.mesh); !problem.empty()) return bad(file, "mesh", problem);
+  const std::span<const std::byte> payload = bytes.subspan(payloadOffset, payloadBytes);
+  auto fits = [&](uint64_t off, uint64_t size) { return off <= payload.size() && size <= payload.size() - off; };
+
+  const uint64_t presenceBytes = uint64_t(polygons) * words * 4;
+  if (presenceOffset % 4 || !fits(presenceOffset, presenceBytes)) return bad(file, "presence", "array outside the payload");
+  ByteReader pr(payload.subspan(presenceOffset, presenceBytes));
+  pr.getArray(model.presence, size_t(polygons) * words);
+  if (const size_t tail = model.grid.textures() % 32; tail)
+    for (uint64_t p = 0; p < polygons; ++p)
+      if (model.presence[(p + 1) * words - 1] >> tail)
+        return bad(file, "presence", "bits set beyond the last texture (polygon " + std::to_string(p) + ")");
+
+  model.tensors.resize(tensors);
+  if (flags & kFlagAlpha) model.alpha.resize(polygons);
+  for (uint64_t i = 0; i < entries; ++i) {
+    const bool isAlpha = i >= tensors;
+    const std::string field = isAlpha ? "alpha entry " + std::to_string(i - tensors) : "tensor " + std::to_string(i);
+    uint32_t method = 0, terms = 0, entryFlags = 0, iterations = 0;
+    uint64_t factors = 0, scales = 0, dc = 0;
+    ModelChannel t;
+    r.get(method);
+    r.get(terms);
+    r.get(entryFlags);
+    r.get(iterations);
+    r.get(factors);
+    r.get(scales);
+    r.get(dc);
+    r.get(t.dc.scale);
+    r.get(t.seconds);
+    r.get(t.residualSquared);
+    r.get(t.targetSquared);
+    if (isAlpha && entryFlags == kEntryOpaque) {
+      if (terms != 0) return bad(file, field, "an opaque polygon's entry has terms");
+      continue; // alpha[p] stays nullopt
+    }
+    if (method > uint32_t(kLastMethod)) return bad(file, field, "unknown method " + std::to_string(method));
+    if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
+    if (entryFlags & ~kEntryHasDc) return bad(file, field, "unknown flags");
+    t.method = Method(method);
+    t.powerIterations = iterations;
+    const std::vector<size_t> mdims = packedDims(t.method, model.grid);
+    uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms), db = model.grid.textures() * 2;
+    uint64_t ranks[3] = {};
+    if (t.method == Method::Tucker) {
+      uint32_t rankHeader[4] = {};
+      if (scales % 4 || !fits(scales, kTuckerRankBytes)) return bad(file, field, "array outside the payload");
+      std::memcpy(rankHeader, payload.data() + scales, kTuckerRankBytes);
+      for (size_t m = 0; m < 3; ++m) ranks[m] = rankHeader[m];
+      const bool empty = ranks[0] == 0 && ranks[1] == 0 && ranks[2] == 0;
+      if (ranks[0] != terms || rankHeader[3] != 0 || (!empty && (ranks[1] == 0 || ranks[2] == 0)) ||
+          ranks[0] > mdims[0] || ranks[1] > mdims[1] || ranks[2] > mdims[2])
+        return bad(file, field, "tucker ranks out of range");
+      fb = tuckerFactorBytes(mdims, ranks);
+      sb = tuckerScaleBytes(ranks);
+    }
+    if (!fits(factors, fb) || factors % 2 || !fits(scales, sb) || scales % 4 ||
+        ((entryFlags & kEntryHasDc) && (!fits(dc, db) || dc % 2)))
+      return bad(file, field, "array outside the payload");
+    ByteReader f(payload.subspan(factors, fb)), s(payload.subspan(scales, sb));
+    if (t.method == Method::Tucker) {
+      QuantizedTucker& k = t.tucker;
+      k.dims = mdims;
+      k.ranks.assign(ranks, ranks + 3);
+      k.q.resize(3);
+      k.scales.resize(3);
+      for (size_t m = 0; m < 3; ++m) f.getArray(k.q[m], size_t(ranks[m] * mdims[m]));
+      f.getArray(k.core, size_t(ranks[0] * ranks[1] * ranks[2]));
+      s.skip(kTuckerRankBytes);
+      for (size_t m = 0; m < 3; ++m) s.getArray(k.scales[m], size_t(ranks[m]));
+      s.getArray(k.coreScales, size_t(ranks[0]));
+      for (const auto& sc : k.scales)
+        for (float v : sc)
+          if (!std::isfinite(v)) return bad(file, field, "scale not finite");
+      for (float v : k.coreScales)
+        if (!std::isfinite(v)) return bad(file, field, "core scale not finite");
+      t.terms.dims = mdims;
+      t.terms.q.resize(3);
+      t.terms.scales.resize(3);
+    } else {
+    t.terms.dims = mdims;
+    t.terms.q.resize(mdims.size());
+    t.terms.scales.resize(mdims.size());
+    for (size_t m = 0; m < mdims.size(); ++m) f.getArray(t.terms.q[m], size_t(terms) * mdims[m]);
+    s.getArray(t.terms.alpha, terms);
+    for (size_t m = 0; m < mdims.size(); ++m) s.getArray(t.terms.scales[m], terms);
+    for (float v : t.terms.alpha)
+      if (!std::isfinite(v)) return bad(file, field, "coefficient not finite");
+    for (const auto& sc : t.terms.scales)
+      for (float v : sc)
+        if (!std::isfinite(v)) return bad(file, field, "scale not finite");
+    }
+    if (entryFlags & kEntryHasDc) {
+      ByteReader d(payload.subspan(dc, db));
+      d.getArray(t.dc.q, model.grid.textures());
+      if (!std::isfinite(t.dc.scale)) return bad(file, field, "DC scale not finite");
+    }
+    if (isAlpha) model.alpha[i - tensors] = std::move(t);
+    else model.tensors[i] = std::move(t);
+  }
+  return model;
+}
+
+Result<Model> readModel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) return bad(file, {}, "cannot open");
+  if (size > kMaxModelBytes) return bad(file, {}, "larger than any model btfx writes");
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::byte> bytes(size);
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size))) return bad(file, {}, "cannot read");
+  return decodeModel(bytes, file);
+}
+
+} // namespace btfx::format

@@ -1,0 +1,47 @@
+#pragma once
+// 16-bit storage of the numbers a compressed model holds (the paper assumes 2-byte numbers): every factor
+// vector is int16 values q with a float scale s, x ~ s * q / 32767, s = max |x|; coefficients and scales
+// are float32. compress/quantize.h turns expansions into this form; format/tucker_terms.h and the engine
+// read it.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace btfx::format {
+
+constexpr double kQuantMax = 32767.0; // int16 range, symmetric so that -x quantises to -q
+
+// Rank-1 terms: alpha_r x_r^0 (x) x_r^1 (x) ..., each vector quantised with its own scale.
+struct QuantizedExpansion {
+  std::vector<size_t> dims;
+  std::vector<float> alpha;               // per term
+  std::vector<std::vector<int16_t>> q;    // q[m]: terms x dims[m], term-major
+  std::vector<std::vector<float>> scales; // scales[m]: per term
+  size_t terms() const { return alpha.size(); }
+};
+
+// DC values stored as int16 with one float scale per channel tensor (2 bytes per texture).
+struct QuantizedDc {
+  float scale = 0;
+  std::vector<int16_t> q;
+};
+
+// A Tucker tensor (compress/tucker.h): three bases and a core.
+struct QuantizedTucker {
+  std::vector<size_t> dims, ranks;        // packed mode sizes (Nt, views, lights) and kept ranks
+  std::vector<std::vector<int16_t>> q;    // q[m]: ranks[m] x dims[m], one basis vector (column of U_m) per row
+  std::vector<std::vector<float>> scales; // scales[m][k]: U_m[i][k] = scales[m][k] * q[m][k][i] / 32767
+  std::vector<int16_t> core;              // [k0][k1][k2]
+  std::vector<float> coreScales;          // per k0: G[k0][k1][k2] = coreScales[k0] * core[...] / 32767
+  size_t coreSize() const { return ranks.empty() ? 0 : ranks[0] * ranks[1] * ranks[2]; }
+};
+
+// Stored bytes of a Tucker channel: 2 per factor and core element, 4 per scale.
+size_t tuckerBytes(const QuantizedTucker& t);
+
+// The scale of a vector: max |x| as float.
+float vectorScale(const double* x, size_t n);
+// x as an int16 code under `scale` (0 when the scale is 0), rounded to nearest and clamped.
+int16_t quantizeValue(double x, float scale);
+
+} // namespace btfx::format

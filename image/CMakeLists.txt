@@ -1,0 +1,11 @@
+# btfx_image: images on the CPU (OpenCV, OpenEXR): the one sRGB transfer function (srgb.h), the one
+# decoder of PNG/EXR files to linear pixels (linear_image.h), RGBA float images with PNG/EXR writing
+# (image_data.h) and the comparison CI render diffs use (image_diff.h).
+add_library(btfx_image STATIC
+  linear_image.cpp
+  image_data.cpp
+  image_diff.cpp
+)
+target_include_directories(btfx_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(btfx_image PUBLIC btfx_base opencv_core PRIVATE opencv_imgcodecs OpenEXR::OpenEXR)
+btfx_target_defaults(btfx_image)

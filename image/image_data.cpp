@@ -1,0 +1,95 @@
+#include "image/image_data.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Imath/ImathBox.h>
+#include <OpenEXR/ImfArray.h>
+#include <OpenEXR/ImfRgbaFile.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "base/atomic_file.h"
+#include "base/error.h"
+#include "image/linear_image.h"
+
+namespace btfx::image {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+} // namespace
+
+void writeImage(const std::filesystem::path& path, const ImageData& image) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".png") {
+    cv::Mat mat(image.height, image.width, CV_8UC4);
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const float* p = image.pixel(x, y);
+        // OpenCV stores BGRA; alpha is linear coverage, not sRGB-encoded.
+        mat.at<cv::Vec4b>(y, x) = {linearToSrgb8(p[2]), linearToSrgb8(p[1]), linearToSrgb8(p[0]),
+                                   uint8_t(std::lround(std::clamp(p[3], 0.0f, 1.0f) * 255.0f))};
+      }
+    writeViaTemporary(path, [&](const std::filesystem::path& temp) {
+      if (!cv::imwrite(temp.string(), mat)) throw Failure(Error{ErrorKind::Runtime, path.string(), {}, "cannot write PNG"});
+    });
+  } else if (ext == ".exr") {
+    writeViaTemporary(path, [&](const std::filesystem::path& temp) {
+      std::vector<Imf::Rgba> pixels(size_t(image.width) * size_t(image.height));
+      for (size_t i = 0; i < pixels.size(); ++i)
+        pixels[i] = Imf::Rgba(image.rgba[i * 4], image.rgba[i * 4 + 1], image.rgba[i * 4 + 2], image.rgba[i * 4 + 3]);
+      try {
+        Imf::RgbaOutputFile file(temp.c_str(), image.width, image.height, Imf::WRITE_RGBA);
+        file.setFrameBuffer(pixels.data(), 1, size_t(image.width));
+        file.writePixels(image.height);
+      } catch (const std::exception& e) {
+        throw Failure(Error{ErrorKind::Runtime, path.string(), {}, std::string("cannot write EXR: ") + e.what()});
+      }
+    });
+  } else {
+    throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
+  }
+}
+
+ImageData readImage(const std::filesystem::path& path) {
+  const std::string ext = lowerExtension(path);
+  if (!std::filesystem::is_regular_file(path)) throw Failure(inputError(path.string(), {}, "no such image file"));
+  if (ext == ".exr") {
+    try {
+      Imf::RgbaInputFile file(path.c_str());
+      const Imath::Box2i dw = file.dataWindow();
+      const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+      if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
+        throw Failure(inputError(path.string(), "dataWindow", "image size out of range"));
+      std::vector<Imf::Rgba> pixels(size_t(w) * size_t(h));
+      file.setFrameBuffer(pixels.data() - dw.min.x - ptrdiff_t(dw.min.y) * w, 1, size_t(w));
+      file.readPixels(dw.min.y, dw.max.y);
+      ImageData out(w, h);
+      for (size_t i = 0; i < pixels.size(); ++i) {
+        out.rgba[i * 4] = pixels[i].r, out.rgba[i * 4 + 1] = pixels[i].g;
+        out.rgba[i * 4 + 2] = pixels[i].b, out.rgba[i * 4 + 3] = pixels[i].a;
+      }
+      return out;
+    } catch (const Failure&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw Failure(inputError(path.string(), {}, std::string("not a readable EXR file: ") + e.what()));
+    }
+  }
+  if (ext != ".png") throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
+  const cv::Mat bgra = readLinear(path, Channels::Bgra).take();
+  ImageData out(bgra.cols, bgra.rows);
+  for (int y = 0; y < bgra.rows; ++y)
+    for (int x = 0; x < bgra.cols; ++x) {
+      const cv::Vec4f p = bgra.at<cv::Vec4f>(y, x);
+      float* o = out.pixel(x, y);
+      o[0] = p[2], o[1] = p[1], o[2] = p[0], o[3] = p[3];
+    }
+  return out;
+}
+
+} // namespace btfx::image

@@ -1,0 +1,29 @@
+#pragma once
+// Images on the CPU: linear RGBA float pixels, row-major, top row first. PNG files hold 8-bit (or 16-bit)
+// sRGB; EXR files hold linear half/float. Readers are safe on hostile files (sizes checked, codec errors
+// caught) and report Input errors naming the file; writers go through a temporary and a rename.
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "image/srgb.h"
+
+namespace btfx::image {
+
+struct ImageData {
+  int width = 0, height = 0;
+  std::vector<float> rgba; // linear, 4 floats a pixel
+
+  ImageData() = default;
+  ImageData(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0.0f) {}
+  float* pixel(int x, int y) { return &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
+  const float* pixel(int x, int y) const { return &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
+};
+
+// Writes by extension: .png (8-bit sRGB, with alpha) or .exr (linear half RGBA). Other extensions are
+// an Input error. Throws Failure.
+void writeImage(const std::filesystem::path& path, const ImageData& image);
+// Reads .png (8 or 16 bit, gray/RGB/RGBA) or .exr. Throws Failure(Input) naming the file.
+ImageData readImage(const std::filesystem::path& path);
+
+} // namespace btfx::image

@@ -1,0 +1,161 @@
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <iterator>
+
+#include "format/btf_database.h"
+#include "format/crc32.h"
+#include "bench/synthetic_btf.h"
+#include "support/test_data.h"
+
+using namespace btfx;
+using namespace btfx::format;
+using namespace btfx::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+DatabaseInfo smallInfo(size_t polygons, SampleFormat format, bool alpha) {
+  DatabaseInfo info;
+  info.grid = test::smallBtf().grid;
+  info.format = format;
+  info.hasAlpha = alpha;
+  info.mesh = test::fanMesh(polygons);
+  return info;
+}
+
+PolygonTextures polygon(size_t i, bool alpha) {
+  PolygonTextures p = syntheticPolygon(test::smallBtf(), i);
+  if (alpha) {
+    p.alpha.resize(p.grid.textures() * p.grid.texels);
+    for (size_t k = 0; k < p.alpha.size(); ++k) p.alpha[k] = float(k % 256) / 255.0f;
+  }
+  return p;
+}
+
+fs::path writeDb(const fs::path& path, size_t polygons, SampleFormat format, bool alpha) {
+  DatabaseWriter w(path, smallInfo(polygons, format, alpha));
+  for (size_t i = 0; i < polygons; ++i) w.write(polygon(i, alpha));
+  w.commit();
+  return path;
+}
+
+std::string slurp(const fs::path& p) {
+  // Sized read: GCC 12 -O2 flags istreambuf_iterator with -Wnull-dereference.
+  std::string s(fs::file_size(p), '\0');
+  std::ifstream(p, std::ios::binary).read(s.data(), std::streamsize(s.size()));
+  return s;
+}
+void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+} // namespace
+
+TEST_CASE("a raw database round-trips, missing textures stay marked missing") {
+  const fs::path dir = test::freshDir("btf_database");
+  for (SampleFormat format : {SampleFormat::U8, SampleFormat::F32})
+    for (bool alpha : {false, true}) {
+      const fs::path path = writeDb(dir / "db.btfdb", 3, format, alpha);
+      DatabaseReader r = DatabaseReader::open(path).take();
+      CHECK(r.info().polygonCount() == 3);
+      CHECK(r.info().mesh.indices == test::fanMesh(3).indices);
+      for (size_t i = 0; i < 3; ++i) {
+        const PolygonTextures want = polygon(i, alpha), got = r.read(i).take();
+        CHECK(got.present == want.present);
+        CHECK(got.values == want.values); // 8-bit synthetic data is exact in both formats
+        if (alpha)
+          for (size_t k = 0; k < got.alpha.size(); k += 97) CHECK(got.alpha[k] == doctest::Approx(want.alpha[k]).epsilon(1e-6));
+      }
+      CHECK_FALSE(r.read(3).ok());
+    }
+}
+
+TEST_CASE("every truncated prefix of a raw database is rejected on open") {
+  const fs::path dir = test::freshDir("btf_database_truncated");
+  const std::string bytes = slurp(writeDb(dir / "db.btfdb", 2, SampleFormat::U8, false));
+  const fs::path cut = dir / "cut.btfdb";
+  // Every prefix up to the header and mesh, then a stride through the records, then the last bytes.
+  for (size_t n = 0; n < bytes.size(); n += (n < 400 || n + 64 > bytes.size()) ? 1 : 61) {
+    spit(cut, bytes.substr(0, n));
+    const Result<DatabaseReader> r = DatabaseReader::open(cut);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().kind == ErrorKind::Input);
+  }
+}
+
+TEST_CASE("corrupt, wrong-version and hostile raw databases give clear errors") {
+  const fs::path dir = test::freshDir("btf_database_bad");
+  const std::string good = slurp(writeDb(dir / "db.btfdb", 2, SampleFormat::U8, false));
+  const fs::path bad = dir / "bad.btfdb";
+  auto openWith = [&](size_t offset, char value) {
+    std::string b = good;
+    b[offset] = value;
+    spit(bad, b);
+    return DatabaseReader::open(bad);
+  };
+  SUBCASE("wrong magic") { CHECK(openWith(0, 'X').error().field == "magic"); }
+  SUBCASE("wrong version") {
+    const auto r = openWith(8, 9);
+    CHECK(r.error().describe() == bad.string() + ": version: version 9 (this btfx reads 2)");
+  }
+  SUBCASE("hostile texel count: no huge allocation, a size error") { CHECK(openWith(27, char(0x7f)).error().field == "texel count"); }
+  SUBCASE("hostile polygon count") { CHECK_FALSE(openWith(47, char(0x01)).ok()); }
+  SUBCASE("flipped mesh byte fails the header checksum") {
+    CHECK(openWith(130, char(good[130] ^ 0x40)).error().message.find("checksum") != std::string::npos);
+  }
+  SUBCASE("flipped sample byte fails that polygon's checksum only") {
+    std::string b = good;
+    b[b.size() - 20] ^= 0x01;
+    spit(bad, b);
+    DatabaseReader r = DatabaseReader::open(bad).take();
+    CHECK(r.read(0).ok());
+    CHECK(r.read(1).error().describe() == bad.string() + ": polygon 1: checksum mismatch (corrupt record)");
+  }
+  SUBCASE("trailing bytes") {
+    spit(bad, good + "x");
+    CHECK(DatabaseReader::open(bad).error().message == "trailing bytes after the last polygon");
+  }
+}
+
+TEST_CASE("the writer refuses inconsistent polygons and leaves no file when abandoned") {
+  const fs::path dir = test::freshDir("btf_database_writer");
+  {
+    DatabaseWriter w(dir / "db.btfdb", smallInfo(2, SampleFormat::U8, false));
+    PolygonTextures p = polygon(0, false);
+    p.present.pop_back();
+    CHECK_THROWS_AS(w.write(p), Failure);
+    w.write(polygon(0, false));
+    CHECK_THROWS_AS(w.commit(), Failure); // one polygon short
+  }
+  CHECK_FALSE(fs::exists(dir / "db.btfdb"));
+  CHECK(std::distance(fs::directory_iterator(dir), {}) == 0);
+}
+
+TEST_CASE("the lattice's first elevations round-trip, and bad ones are refused by writer and reader") {
+  const fs::path dir = test::freshDir("btf_database_elevation");
+  DatabaseInfo info = smallInfo(1, SampleFormat::U8, false);
+  CHECK(info.viewElevationStartDeg == 0.0f); // the default rig's, so existing writers need no change
+  CHECK(info.lightElevationStartDeg == -60.0f);
+  info.lightElevationStartDeg = -30; // the small rig
+  {
+    DatabaseWriter w(dir / "db.btfdb", info);
+    w.write(polygon(0, false));
+    w.commit();
+  }
+  CHECK(DatabaseReader::open(dir / "db.btfdb").take().info().lightElevationStartDeg == -30.0f);
+  CHECK(DatabaseReader::open(dir / "db.btfdb").take().info().viewElevationStartDeg == 0.0f);
+
+  info.viewElevationStartDeg = 95;
+  CHECK_THROWS_AS(DatabaseWriter(dir / "bad.btfdb", info), Failure);
+  // A hostile header with a valid checksum: the reader names the field.
+  std::string b = slurp(dir / "db.btfdb");
+  const float hostile = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(b.data() + 72, &hostile, 4);
+  const size_t meshBytes = 12 * info.mesh.vertexCount() + 12 * info.mesh.triangleCount();
+  const auto* bytes = reinterpret_cast<const std::byte*>(b.data());
+  const uint32_t crc = crc32(std::span(bytes + 128, meshBytes), crc32(std::span(bytes, 124)));
+  std::memcpy(b.data() + 124, &crc, 4);
+  spit(dir / "hostile.btfdb", b);
+  CHECK(DatabaseReader::open(dir / "hostile.btfdb").error().field == "light elevation start");
+}

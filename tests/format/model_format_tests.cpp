@@ -1,0 +1,241 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "format/crc32.h"
+#include "format/model_format.h"
+#include "compress/colour_space.h"
+#include "compress/polygon_compressor.h"
+#include "support/test_data.h"
+
+using namespace btfx;
+using namespace btfx::compress;
+using namespace btfx::format;
+using namespace btfx::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Three polygons (tpe3, svd, tucker), three channels, methods mixed per polygon (the format allows a per-polygon choice);
+// presence from the data; alpha on polygon 0 only (the others are opaque).
+Model smallModel() {
+  SyntheticBtfOptions data = test::smallBtf();
+  Model m;
+  m.grid = data.grid;
+  m.channels = 3;
+  m.mesh = test::fanMesh(3);
+  m.lightElevationStartDeg = -30;
+  for (size_t i = 0; i < 3; ++i) {
+    data.alphaFraction = i == 0 ? 1.0 : 0.0;
+    PolygonTextures p = syntheticPolygon(data, i);
+    if (i != 0) p.alpha.assign(p.grid.textures() * p.grid.texels, 1.0f);
+    const Method methods[] = {Method::Tpe3, Method::Svd, Method::Tucker};
+    const ChannelOptions options = paperChannelOptions(methods[i]);
+    for (ModelChannel& c : compressPolygon(p, options, "p")) m.tensors.push_back(std::move(c));
+    const std::vector<uint32_t> bits = presenceBits(p.present);
+    m.presence.insert(m.presence.end(), bits.begin(), bits.end());
+    m.alpha.push_back(compressAlpha(p, options, false, "p"));
+  }
+  return m;
+}
+
+// Rewrites a u32 at `offset` and fixes the checksum, as a hostile writer would.
+std::vector<std::byte> withValidCrc(std::vector<std::byte> b, size_t offset, uint32_t value) {
+  std::memcpy(b.data() + offset, &value, 4);
+  const uint32_t crc = crc32(std::span<const std::byte>(b).first(b.size() - 4));
+  std::memcpy(b.data() + b.size() - 4, &crc, 4);
+  return b;
+}
+
+template <typename T>
+T at(const std::vector<std::byte>& b, size_t offset) {
+  T v;
+  std::memcpy(&v, b.data() + offset, sizeof(T));
+  return v;
+}
+
+} // namespace
+
+TEST_CASE("a model round-trips and decodes to the same samples") {
+  const Model m = smallModel();
+  const std::vector<std::byte> bytes = encodeModel(m);
+  const Model back = decodeModel(bytes).take();
+  REQUIRE(back.tensors.size() == m.tensors.size());
+  CHECK(back.mesh.positions == m.mesh.positions);
+  for (size_t i = 0; i < m.tensors.size(); ++i) {
+    CHECK(back.tensors[i].method == m.tensors[i].method);
+    CHECK(back.tensors[i].terms.q == m.tensors[i].terms.q);
+    CHECK(back.tensors[i].tucker.core == m.tensors[i].tucker.core);
+    CHECK(back.tensors[i].tucker.ranks == m.tensors[i].tucker.ranks);
+    CHECK(back.tensors[i].dc.q == m.tensors[i].dc.q);
+    CHECK(decodeModelChannel(back.grid, back.tensors[i]) == decodeModelChannel(m.grid, m.tensors[i]));
+  }
+  const fs::path dir = test::freshDir("model_format");
+  writeModel(dir / "m.btfm", m);
+  CHECK(readModel(dir / "m.btfm").take().tensors.size() == m.tensors.size());
+}
+
+TEST_CASE("every truncated prefix of a model is rejected with an input error") {
+  const std::vector<std::byte> bytes = encodeModel(smallModel());
+  for (size_t n = 0; n < bytes.size(); ++n) {
+    const Result<Model> r = decodeModel(std::span(bytes).first(n));
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().kind == ErrorKind::Input);
+  }
+}
+
+TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
+  const std::vector<std::byte> good = encodeModel(smallModel());
+  auto with = [&](size_t offset, uint32_t value) {
+    std::vector<std::byte> b = good;
+    std::memcpy(b.data() + offset, &value, 4);
+    return decodeModel(b, "m.btfm");
+  };
+  CHECK(with(8, 1).error().describe() == "m.btfm: version: version 1 (this btfx reads 2)");
+  CHECK(with(16, 0xFFFFFFFFu).error().field == "polygon count");
+  CHECK(with(28, 0x7FFFFFFFu).error().field == "texel count");
+  CHECK_FALSE(with(20, 1000000).ok()); // vertex count that the file cannot hold
+  std::vector<std::byte> flipped = good;
+  flipped[good.size() / 2] ^= std::byte{0x10};
+  CHECK(decodeModel(flipped, "m.btfm").error().describe() == "m.btfm: checksum: mismatch (corrupt file)");
+  std::vector<std::byte> longer = good;
+  longer.push_back(std::byte{0});
+  CHECK_FALSE(decodeModel(longer).ok());
+}
+
+TEST_CASE("factor arrays are 16-byte aligned in the payload") {
+  const Model m = smallModel();
+  const std::vector<std::byte> bytes = encodeModel(m);
+  uint64_t payloadOffset = 0;
+  std::memcpy(&payloadOffset, bytes.data() + 64, 8);
+  CHECK(payloadOffset % 16 == 0);
+}
+
+TEST_CASE("elevation starts, presence and alpha round-trip; alpha decodes within its rule") {
+  const Model m = smallModel();
+  REQUIRE(m.alphaChannel(0) != nullptr);
+  CHECK(m.alphaChannel(1) == nullptr);
+  const Model back = decodeModel(encodeModel(m)).take();
+  CHECK(back.viewElevationStartDeg == 0.0f);
+  CHECK(back.lightElevationStartDeg == -30.0f);
+  CHECK(back.presence == m.presence);
+  const PolygonTextures p0 = syntheticPolygon(test::smallBtf(), 0);
+  size_t missing = 0;
+  for (size_t t = 0; t < m.grid.textures(); ++t) {
+    CHECK(back.present(0, t) == bool(p0.present[t]));
+    missing += p0.present[t] ? 0 : 1;
+  }
+  CHECK(missing > 0); // the data has missing textures, so the mask is exercised
+  CHECK(back.presenceOf(1).size() == back.presenceWords());
+  REQUIRE(back.hasAlpha());
+  REQUIRE(back.alphaChannel(0) != nullptr);
+  CHECK(back.alphaChannel(1) == nullptr);
+  // The alpha channel decodes by the colour path, in [0, 1] units, within its (8-bit) rule.
+  SyntheticBtfOptions data = test::smallBtf();
+  data.alphaFraction = 1;
+  const std::vector<float> want = alphaSamples(syntheticPolygon(data, 0));
+  const ModelChannel& alpha0 = *back.alpha[0];
+  const std::vector<double> got = decodeModelChannel(back.grid, alpha0);
+  REQUIRE(got.size() == want.size());
+  double rss = 0;
+  for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - want[k]) * (got[k] - want[k]);
+  CHECK(rss <= alpha0.targetSquared * 1.0001);
+  CHECK(std::sqrt(alpha0.targetSquared) == doctest::Approx(15.0 / 255 * std::sqrt(double(m.grid.textures()))));
+  // A model without presence or alpha (older callers) writes every texture present and no alpha.
+  Model plain = m;
+  plain.presence.clear();
+  plain.alpha.clear();
+  const Model plainBack = decodeModel(encodeModel(plain)).take();
+  CHECK_FALSE(plainBack.hasAlpha());
+  for (size_t t = 0; t < m.grid.textures(); ++t) CHECK(plainBack.present(1, t));
+}
+
+TEST_CASE("hostile presence, alpha and elevation fields are refused even with a valid checksum") {
+  const Model m = smallModel();
+  const std::vector<std::byte> good = encodeModel(m);
+  const uint64_t payload = at<uint64_t>(good, 64), presence = at<uint64_t>(good, 88);
+  const uint32_t words = at<uint32_t>(good, 96);
+  CHECK(words == m.presenceWords());
+  CHECK(decodeModel(withValidCrc(good, 96, words + 1), "m").error().field == "presence words");
+  CHECK(decodeModel(withValidCrc(good, 80, 0x7FC00000u), "m").error().field == "view elevation start"); // NaN
+  CHECK(decodeModel(withValidCrc(good, 84, 0x42C80000u), "m").error().field == "light elevation start"); // 100
+  CHECK(decodeModel(withValidCrc(good, 12, 6), "m").error().field == "flags");
+  // A bit beyond the last texture (216 textures: bits 24..31 of word 6 are unused).
+  const size_t lastWord = payload + presence + 4 * (words - 1);
+  CHECK(decodeModel(withValidCrc(good, lastWord, at<uint32_t>(good, lastWord) | 0x80000000u), "m").error().field ==
+        "presence");
+  CHECK(decodeModel(withValidCrc(good, 88, 0x7FFFFFF0u), "m").error().field == "presence");
+  // Polygon 1's alpha entry (the last of the table) is opaque: giving it terms is refused.
+  const size_t meshBytes = 12 * m.mesh.vertexCount() + 12 * m.mesh.triangleCount();
+  const size_t alpha1 = 128 + meshBytes + 64 * (m.tensors.size() + 1);
+  CHECK(at<uint32_t>(good, alpha1 + 8) == 2u);
+  CHECK(decodeModel(withValidCrc(good, alpha1 + 4, 3), "m").error().field == "alpha entry 1");
+  // Polygon 0's alpha entry with an offset outside the payload.
+  const size_t alpha0 = alpha1 - 64;
+  CHECK(decodeModel(withValidCrc(good, alpha0 + 16, 0xFFFFFF00u), "m").error().field == "alpha entry 0");
+}
+
+TEST_CASE("a tucker entry decodes within its rule, and hostile ranks are refused") {
+  const Model m = smallModel();
+  const std::vector<std::byte> good = encodeModel(m);
+  const Model back = decodeModel(good).take();
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 2);
+  for (size_t c = 0; c < 3; ++c) {
+    const ModelChannel& t = back.tensors[2 * 3 + c];
+    REQUIRE(t.method == Method::Tucker);
+    CHECK(t.tucker.ranks[0] < m.grid.texels); // a real truncation
+    const std::vector<double> got = decodeModelChannel(back.grid, t);
+    double rss = 0;
+    for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - p.channel(c)[k]) * (got[k] - p.channel(c)[k]);
+    CHECK(rss == doctest::Approx(t.residualSquared).epsilon(1e-6));
+    CHECK(rss <= t.targetSquared);
+  }
+  // The rank header of polygon 2's first tensor: r0 no longer equal to the entry's K, then a rank over its mode.
+  const size_t meshBytes = 12 * m.mesh.vertexCount() + 12 * m.mesh.triangleCount();
+  const size_t entry = 128 + meshBytes + 64 * 6;
+  const size_t ranks = at<uint64_t>(good, 64) + at<uint64_t>(good, entry + 24);
+  const uint32_t r0 = at<uint32_t>(good, ranks);
+  CHECK(r0 == at<uint32_t>(good, entry + 4));
+  CHECK(decodeModel(withValidCrc(good, ranks, r0 + 1), "m").error().field == "tensor 6");
+  CHECK(decodeModel(withValidCrc(good, ranks + 4, 1000), "m").error().message == "tucker ranks out of range");
+  CHECK(decodeModel(withValidCrc(good, ranks + 12, 1), "m").error().field == "tensor 6");
+}
+
+TEST_CASE("a lum/chroma model keeps its flag, decodes back to RGB within the summed rule, and needs 3 channels") {
+  const SyntheticBtfOptions data = test::smallBtf();
+  const PolygonTextures rgb = syntheticPolygon(data, 0);
+  PolygonTextures ycc = rgb;
+  rgbToLumChroma(ycc.values, ycc.grid.textures() * ycc.grid.texels);
+  Model m;
+  m.grid = data.grid;
+  m.channels = 3;
+  m.colourSpace = ColourSpace::LumChroma;
+  m.mesh = test::fanMesh(1);
+  m.tensors = compressPolygon(ycc, paperChannelOptions(Method::Tpe3), "p");
+  const std::vector<std::byte> bytes = encodeModel(m);
+  CHECK((at<uint32_t>(bytes, 12) & 2u) == 2u);
+  const Model back = decodeModel(bytes).take();
+  CHECK(back.colourSpace == ColourSpace::LumChroma);
+  const std::vector<std::vector<double>> decoded = decodeModelColour(back, 0);
+  const size_t n = m.grid.textures() * m.grid.texels;
+  double residual = 0, data2 = 0;
+  for (size_t c = 0; c < 3; ++c)
+    for (size_t k = 0; k < n; ++k) {
+      const double e = decoded[c][k] - double(rgb.values[c * n + k]);
+      residual += e * e;
+      data2 += double(rgb.values[c * n + k]) * double(rgb.values[c * n + k]);
+    }
+  // The turn is orthonormal: the RGB error is the three channels' errors, each within 15^2 per texture.
+  const double bound = 3 * 15.0 * 15.0 * double(m.grid.textures());
+  MESSAGE("lum/chroma RGB residual " << residual << " of bound " << bound << ", |R|/|A| " << std::sqrt(residual / data2));
+  CHECK(residual <= bound);
+  CHECK(residual > 0.1 * bound); // a real expansion, not a lossless one
+  // RGB models read back as RGB; the flag on a model of another channel count is refused.
+  CHECK(decodeModel(encodeModel(smallModel())).take().colourSpace == ColourSpace::Rgb);
+  CHECK(decodeModel(withValidCrc(bytes, 24, 1), "m").error().field == "flags");
+  Model grey = m;
+  grey.channels = 1;
+  grey.tensors.resize(1);
+  CHECK_THROWS_AS(encodeModel(grey), Failure);
+}

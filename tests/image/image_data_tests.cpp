@@ -1,0 +1,73 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+#include "image/image_data.h"
+
+using namespace btfx;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path outDir() {
+  fs::path d = fs::path(BTFX_TEST_OUTPUT_DIR) / "image_data";
+  fs::create_directories(d);
+  return d;
+}
+
+image::ImageData pattern() {
+  image::ImageData img(17, 9);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      float* p = img.pixel(x, y);
+      p[0] = float(x) / 16.0f, p[1] = float(y) / 8.0f, p[2] = float((x + y) % 3) / 2.0f, p[3] = 1.0f;
+    }
+  return img;
+}
+
+} // namespace
+
+TEST_CASE("images round-trip through PNG (8-bit sRGB) and EXR (linear half)") {
+  const image::ImageData img = pattern();
+  for (const char* name : {"pattern.png", "pattern.exr"}) {
+    CAPTURE(name);
+    const fs::path path = outDir() / name;
+    image::writeImage(path, img);
+    const image::ImageData back = image::readImage(path);
+    REQUIRE(back.width == img.width);
+    REQUIRE(back.height == img.height);
+    double worst = 0;
+    for (size_t i = 0; i < img.rgba.size(); ++i) worst = std::max(worst, double(std::abs(back.rgba[i] - img.rgba[i])));
+    CHECK(worst < 0.01); // half floats: 1e-3; 8-bit sRGB: under half a code
+  }
+}
+
+TEST_CASE("bad image files are input errors that name the file") {
+  const fs::path dir = outDir();
+  SUBCASE("missing") {
+    CHECK_THROWS_WITH_AS(image::readImage(dir / "absent.png"), doctest::Contains("absent.png"), Failure);
+  }
+  SUBCASE("truncated PNG and EXR") {
+    image::writeImage(dir / "whole.png", pattern());
+    image::writeImage(dir / "whole.exr", pattern());
+    for (const char* ext : {".png", ".exr"}) {
+      std::ifstream in(dir / (std::string("whole") + ext), std::ios::binary);
+      std::string bytes((std::istreambuf_iterator<char>(in)), {});
+      const fs::path cut = dir / (std::string("cut") + ext);
+      std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+      try {
+        image::readImage(cut);
+        FAIL("a truncated file was read");
+      } catch (const Failure& f) {
+        CHECK(f.error().kind == ErrorKind::Input);
+        CHECK(f.error().file == cut.string());
+      }
+    }
+  }
+  SUBCASE("an unknown extension") {
+    CHECK_THROWS_WITH_AS(image::writeImage(dir / "x.bmp", pattern()), doctest::Contains("expected .png or .exr"), Failure);
+  }
+}
