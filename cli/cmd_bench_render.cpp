@@ -13,7 +13,7 @@
 
 #include "base/atomic_file.h"
 #include "format/model_format.h"
-#include "engine/render/btf_model_pass.h"
+#include "engine/render/btf_view.h"
 #include "cli/command.h"
 #include "engine/vk/device.h"
 #include "engine/vk/render_target.h"
@@ -120,6 +120,7 @@ Command addBenchRenderCommand(CLI::App& root) {
                   if (std::find(o->paths.begin(), o->paths.end(), engine::renderPathName(path)) == o->paths.end()) continue;
                   engine::BtfModelPass pass(*device, source, path, engine::cacheSlotsFor(source, false));
                   engine::RenderTarget target(*device, uint32_t(width), uint32_t(height));
+                  engine::FrameContext frames(*device, 1); // one frame at a time: planning and GPU timed apart
                   std::vector<double> ms, planMs, gpuMs, used, decoded;
                   for (int f = 0; f < o->warmup + o->frames; ++f) {
                     const double azimuth = o->azimuth + (moving ? o->degreesPerFrame * f : 0);
@@ -133,13 +134,14 @@ Command addBenchRenderCommand(CLI::App& root) {
                     const engine::ViewFrame frame(source, view);
                     engine::FrameStats stats;
                     auto recorded = t0;
-                    device->submitAndWait([&](VkCommandBuffer cmd) {
-                      stats = pass.prepare(cmd, frame.conditions);
-                      target.begin(cmd, view.background);
-                      pass.draw(cmd, frame.objectToClip);
-                      target.end(cmd);
-                      recorded = std::chrono::steady_clock::now();
-                    });
+                    engine::Frame& fr = frames.begin();
+                    stats = pass.prepare(fr, frame.conditions);
+                    target.begin(fr.cmd(), view.background);
+                    pass.draw(fr, frame.objectToClip);
+                    target.end(fr.cmd());
+                    recorded = std::chrono::steady_clock::now();
+                    frames.submit();
+                    frames.wait();
                     const auto t1 = std::chrono::steady_clock::now();
                     if (f < o->warmup) continue;
                     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());

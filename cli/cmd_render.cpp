@@ -81,7 +81,7 @@ Command addRenderCommand(CLI::App& root) {
             if (model)
               source = std::make_unique<engine::ModelTextureSource>(*device, *model);
             else
-              source = std::make_unique<engine::DatabaseTextureSource>(*device, drawn);
+              source = std::make_unique<engine::DatabaseTextureSource>(drawn);
             const format::Mesh& mesh = source->mesh();
             if (scene.twistDegreesPerUnit != 0)
               scene.view.deformedPositions = engine::twistPositions(mesh.positions, scene.twistDegreesPerUnit);

@@ -32,6 +32,7 @@ Command addViewCommand(CLI::App& root) {
               engine::LitMeshScene scene = engine::defaultLitMeshScene(o->size[0], o->size[1]);
               engine::LitMeshPass pass(*device, scene.mesh);
               engine::RenderTarget target(*device, uint32_t(o->size[0]), uint32_t(o->size[1]));
+              engine::FrameContext frames(*device); // two frames in flight
               const auto start = std::chrono::steady_clock::now();
               int frame = 0;
               for (; !window.shouldClose() && (o->frames == 0 || frame < o->frames); ++frame) {
@@ -42,14 +43,14 @@ Command addViewCommand(CLI::App& root) {
                 constants.viewProjection = scene.camera.viewProjection() * turn;
                 constants.lightDirection = glm::vec4(glm::normalize(scene.lightDirection), 0.0f);
                 constants.albedo = glm::vec4(scene.albedo, scene.ambient);
-                window.frame(target, [&](VkCommandBuffer cmd) {
-                  target.begin(cmd, scene.background);
-                  pass.draw(cmd, constants);
-                  target.end(cmd);
+                window.frame(frames, target, [&](engine::Frame& f) {
+                  target.begin(f.cmd(), scene.background);
+                  pass.draw(f.cmd(), constants);
+                  target.end(f.cmd());
                 });
               }
-              // The last frame may still be in flight; the pass and target it uses are destroyed next.
-              vkDeviceWaitIdle(device->handle());
+              // The last frames may still be in flight; the pass and target they use are destroyed next.
+              frames.wait();
               const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
               std::printf("%d frames in %.2f s (%.1f frames/s) on %s\n", frame, seconds, frame / seconds, device->name().c_str());
             }

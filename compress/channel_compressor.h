@@ -15,7 +15,7 @@
 
 namespace btfx::compress {
 
-// How missing textures (occluded lamps, invisible views) enter the fit (issue 5 item 6b).
+// How missing textures (occluded lamps, invisible views) enter the fit.
 enum class MissingMode : uint32_t {
   Dc,       // the paper: their samples are 0 and count like captured ones
   Weighted, // missing entries: weight 0 in the fit, filled by EM imputation (missing.h)
@@ -44,7 +44,7 @@ struct ChannelOptions {
   bool doubleSearch = false;
 };
 
-// Phases of compressPacked, timed on the thread's CPU clock (the speed profile of issue 5 item 12).
+// Phases of compressPacked, timed on the thread's CPU clock (the speed profile of `btfx bench compress`).
 enum Phase : size_t { PhasePrepare, PhaseProject, PhaseExpand, PhaseQuantize, PhaseVerify, kPhaseCount };
 constexpr const char* kPhaseNames[kPhaseCount] = {"prepare", "project", "expand", "lift+quantise", "verify"};
 

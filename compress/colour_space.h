@@ -1,5 +1,5 @@
 #pragma once
-// Colour spaces a model's three colour channels may be stored in (issue 5 item 1). Lum/chroma is the
+// Colour spaces a model's three colour channels may be stored in. Lum/chroma is the
 // orthonormal turn of RGB into Y = (R+G+B)/sqrt3, C1 = (R-G)/sqrt2, C2 = (R+G-2B)/sqrt6: luminance
 // carries most of a texture's structure and the chroma channels need fewer terms, and because the turn is
 // orthonormal the RGB error is exactly the sum of the three channels' errors, so the per-channel rule

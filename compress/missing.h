@@ -1,5 +1,5 @@
 #pragma once
-// Beyond the paper (issue 5 item 6b): missing textures as missing entries. The paper enters them as 0,
+// Beyond the paper: missing textures as missing entries. The paper enters them as 0,
 // so the expansion spends terms reproducing blank textures (about 2x the terms on the Table 2 data).
 // Here they get weight 0: the rule counts only captured textures, and the fit is the weighted
 // low-rank fit, solved by EM imputation: fill the missing textures, fit, refill them with the fit's

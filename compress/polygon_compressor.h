@@ -45,7 +45,7 @@ std::vector<float> alphaSamples(const PolygonTextures& p);
 std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const ChannelOptions& options, bool best,
                                           const std::string& where);
 
-// Beyond the paper (issue 5 item 6d): each channel tensor compressed by svd, tpe3 and tpe4, keeping
+// Beyond the paper: each channel tensor compressed by svd, tpe3 and tpe4, keeping
 // whichever meets the rule in the fewest stored bytes. The model records the method per tensor.
 std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,
                                               const std::string& where);

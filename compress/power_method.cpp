@@ -151,7 +151,7 @@ constexpr size_t kMatrixMaxIterations = 4 * kInnerMaxIterations;
 // by the same alternating power updates (y from z, then z from y) as Hopm on M with the earlier terms
 // deflated implicitly, but with M' formed once (one small matrix product) so that each inner iteration
 // is two plain matrix-vector products instead of two contractions plus two deflation corrections
-// (issue 5 item 12: the inner iterations were most of the expansion's time). Returns the last norm, 0
+// (the inner iterations were most of the expansion's time). Returns the last norm, 0
 // when a contraction is round-off.
 class DeflatedMatrixPower {
 public:

@@ -1,5 +1,5 @@
 #pragma once
-// 16-bit storage of an expansion (issue 5 item 7; the paper assumes 2-byte numbers): every factor
+// 16-bit storage of an expansion (the paper assumes 2-byte numbers): every factor
 // vector becomes int16 values q with a float scale s, x ~ s * q / 32767, s = max |x|; coefficients and
 // scales are float32. The stopping rule is checked on the dequantised expansion, never assumed.
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Beyond the paper (issue 5 item 6a): after the greedy pass, all K terms refined jointly by alternating
+// Beyond the paper: after the greedy pass, all K terms refined jointly by alternating
 // least squares (CP-ALS): each mode's K vectors in turn solve the linear least-squares problem with the
 // other modes fixed. Greedy deflation needs more terms than a tensor's rank when factors are not
 // orthogonal; refinement reaches the same error with fewer.

@@ -1,6 +1,6 @@
 #pragma once
 // Projection of a tensor onto leading subspaces of its modes (sequentially truncated higher-order SVD),
-// the speed-up of issue 5 item 12: the power method then runs on the small core, and its vectors map
+// the speed-up of the expansion: the power method then runs on the small core, and its vectors map
 // back through the bases. Because the core's expansion lies inside the subspace and A - P(A) is
 // orthogonal to it, the error splits exactly:
 //   ||A - X||^2 = ||A - P(A)||^2 + ||core - X_core||^2,

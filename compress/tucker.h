@@ -1,5 +1,5 @@
 #pragma once
-// Beyond the paper (issue 5 item 6c): Tucker decomposition by the N-mode SVD, as TensorTextures
+// Beyond the paper: Tucker decomposition by the N-mode SVD, as TensorTextures
 // (Vasilescu and Terzopoulos) do, as a stronger reference than the greedy expansion. The 3D tensor
 // (texel, view, light) of paper eq. 3 becomes
 //   A ~ G x_0 U0 x_1 U1 x_2 U2,  U_m orthonormal (dims[m] x ranks[m]), core G ranks[0] x ranks[1] x ranks[2],

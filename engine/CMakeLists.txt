@@ -11,12 +11,16 @@ add_library(btfx_engine STATIC
   vk/shader.cpp
   vk/pipeline.cpp
   vk/render_target.cpp
+  vk/frame_context.cpp
   vk/window.cpp
   render/mesh.cpp
   render/sampling.cpp
   render/rotation_fit.cpp
+  render/texture_cache.cpp
+  render/visibility.cpp
   render/frame_plan.cpp
   render/btf_model_pass.cpp
+  render/btf_view.cpp
   render/deformation.cpp
   render/scene.cpp
   render/camera.cpp

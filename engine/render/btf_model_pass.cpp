@@ -43,7 +43,7 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
       factorShader_(device, "factor_coefficients.comp"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_, graphicsState(source), sizeof(gpu::BtfModelConstants))),
       factorPipeline_(Pipeline::compute(device, factorShader_, sizeof(gpu::FactorConstants))),
-      positions_(makeStorageBuffer<float>(device, source.mesh().positions)),
+      positions_(std::make_shared<Buffer>(makeStorageBuffer<float>(device, source.mesh().positions))),
       indexBuffer_(makeStorageBuffer<uint32_t>(device, source.mesh().indices)),
       textureCache_(path == RenderPath::Decode ? cacheSlots : 1) {
   cache_ = TexelBuffer(device, path == RenderPath::Decode ? uint64_t(cacheSlots) * source.grid().texels : 1,
@@ -52,10 +52,18 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
   coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
 }
 
-void BtfModelPass::upload(Buffer& buffer, const void* data, size_t bytes) {
-  if (buffer.size() < bytes || buffer.mapped() == nullptr)
-    buffer = Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
-  buffer.write(data, bytes);
+void BtfModelPass::upload(const void* data, size_t bytes) {
+  samples_.reset();
+  for (std::shared_ptr<Buffer>& b : samplesPool_)
+    if (b.use_count() == 1) { // no frame in flight draws with it
+      if (b->size() < bytes) *b = Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
+      samples_ = b;
+      break;
+    }
+  if (!samples_)
+    samples_ = samplesPool_.emplace_back(
+        std::make_shared<Buffer>(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload));
+  samples_->write(data, bytes);
 }
 
 FrameConditions BtfModelPass::withPresence(const FrameConditions& conditions) {
@@ -83,7 +91,11 @@ bool BtfModelPass::samePlan(const FrameConditions& c) const {
          std::equal(lastPlan_->visible.begin(), lastPlan_->visible.end(), c.visible.begin(), c.visible.end());
 }
 
-FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& conditions) {
+FrameStats BtfModelPass::prepare(Frame& frame, const FrameConditions& conditions) {
+  const VkCommandBuffer cmd = frame.cmd();
+  // Frames still in flight may read the cache slots and the coefficients this frame writes.
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, 0);
   const bool reuse = path_ == RenderPath::Decode && samePlan(conditions);
   FrameStats stats;
   if (reuse) {
@@ -91,7 +103,7 @@ FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& con
   } else {
     lastPlan_.reset(); // until this frame's plan is made: a failed plan is never reused
     const FrameConditions c = withPresence(conditions);
-    stats = path_ == RenderPath::Decode ? prepareDecode(cmd, c) : prepareFactored(cmd, c);
+    stats = path_ == RenderPath::Decode ? prepareDecode(frame, c) : prepareFactored(frame, c);
     if (path_ == RenderPath::Decode && comparable(conditions))
       lastPlan_ = PlanKey{conditions.toCamera, conditions.toLight, conditions.views, conditions.lights,
                           {conditions.visible.begin(), conditions.visible.end()}, stats.texturesUsed};
@@ -103,7 +115,7 @@ FrameStats BtfModelPass::prepare(VkCommandBuffer cmd, const FrameConditions& con
   return stats;
 }
 
-FrameStats BtfModelPass::prepareDecode(VkCommandBuffer cmd, const FrameConditions& conditions) {
+FrameStats BtfModelPass::prepareDecode(Frame& frame, const FrameConditions& conditions) {
   const FramePlan plan = planFrame(indices_, conditions, textureCache_);
   std::vector<gpu::TriangleSamples> triangles(plan.samples.size() / 3);
   for (size_t t = 0; t < triangles.size(); ++t) {
@@ -121,12 +133,13 @@ FrameStats BtfModelPass::prepareDecode(VkCommandBuffer cmd, const FrameCondition
     }
     out.slot[6].w = count;
   }
-  upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
-  source_->record(cmd, plan.requests, cache_);
+  upload(triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
+  source_->record(frame, plan.requests, cache_);
   return {plan.texturesUsed, plan.requests.size()};
 }
 
-FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditions& conditions) {
+FrameStats BtfModelPass::prepareFactored(Frame& frame, const FrameConditions& conditions) {
+  const VkCommandBuffer cmd = frame.cmd();
   const std::vector<VertexSamples> samples = sampleCorners(indices_, conditions);
   const uint32_t lights = uint32_t(source_->grid().lights());
   std::vector<gpu::TriangleConditions> triangles(samples.size() / 3);
@@ -142,14 +155,14 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
       }
   std::sort(used.begin(), used.end());
   const size_t distinct = size_t(std::unique(used.begin(), used.end()) - used.begin());
-  upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleConditions));
+  upload(triangles.data(), triangles.size() * sizeof(gpu::TriangleConditions));
 
   const format::Grid& g = gpuModel_->grid();
   const gpu::FactorConstants constants{uint32_t(g.texels), gpuModel_->stride(), uint32_t(g.views()),
                                        uint32_t(g.lightTheta), uint32_t(g.lightPhi), gpuModel_->polygons(),
                                        gpuModel_->factorsLo(), gpuModel_->factorsHi()};
   factorPipeline_.bind(cmd);
-  factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->floats().descriptor(), samples_.descriptor(),
+  factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->floats().descriptor(), samples_->descriptor(),
                                     coefficients_.descriptor()});
   factorPipeline_.pushConstants(cmd, constants);
   const uint32_t tensors = gpuModel_->polygons() * gpuModel_->stride();
@@ -157,7 +170,11 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
   return {distinct, 0};
 }
 
-void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool alpha) const {
+void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, bool alpha) const {
+  if (!samples_) throw Failure(runtimeError("BtfModelPass::draw: no frame was prepared"));
+  const VkCommandBuffer cmd = frame.cmd();
+  frame.keep(positions_);
+  frame.keep(samples_);
   const bool blend = alpha && source_->hasAlpha() && path_ == RenderPath::Decode;
   const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(),
                                          source_->stride(), blend ? source_->channels() : BTFX_NO_ALPHA,
@@ -165,64 +182,18 @@ void BtfModelPass::draw(VkCommandBuffer cmd, const glm::mat4& objectToClip, bool
                                          gpuModel_ ? gpuModel_->colourSpace() : BTFX_COLOUR_RGB};
   pipeline_.bind(cmd);
   if (path_ == RenderPath::Decode)
-    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), samples_.descriptor(), cache_.view()});
+    pipeline_.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), samples_->descriptor(), cache_.view()});
   else
-    pipeline_.pushBuffers(cmd, {positions_.descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
+    pipeline_.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
                                 coefficients_.descriptor()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }
 
 void BtfModelPass::setPositions(std::span<const float> positions) {
-  if (positions.size() * sizeof(float) != positions_.size())
+  if (positions.size() * sizeof(float) != positions_->size())
     throw Failure(runtimeError("setPositions: the deformed mesh has a different vertex count"));
-  positions_ = makeStorageBuffer<float>(*device_, positions);
-}
-
-ViewFrame::ViewFrame(const TextureSource& source, const BtfView& view) {
-  const format::Grid& g = source.grid();
-  const std::array<double, 4> step = source.stepDegrees();
-  const double radians = view.turntableDegrees * std::numbers::pi / 180.0;
-  const glm::dmat4 objectToWorld = glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0));
-  const glm::dmat3 worldToObject = glm::transpose(glm::dmat3(objectToWorld));
-  const std::array<double, 2> start = source.elevationStarts();
-  conditions.views = {int(g.viewTheta), step[0], int(g.viewPhi), view.viewElevationStart.value_or(start[0]), step[1]};
-  conditions.lights = {int(g.lightTheta), step[2], int(g.lightPhi), view.lightElevationStart.value_or(start[1]), step[3]};
-  conditions.toCamera = worldToObject * view.camera.position();
-  conditions.toLight = worldToObject * view.lightDirection;
-  if (!view.deformedPositions.empty()) {
-    rotations = vertexRotations(source.mesh(), view.deformedPositions);
-    conditions.vertexRotations = rotations;
-  }
-  objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
-  const std::vector<float>& positions = view.deformedPositions.empty() ? source.mesh().positions : view.deformedPositions;
-  visible = visibleTriangles(source.mesh().indices, positions, glm::dvec3(worldToObject * view.camera.position()), objectToClip);
-  conditions.visible = visible;
-}
-
-uint32_t cacheSlotsFor(const TextureSource& source, bool deformed) {
-  // A polygon references at most nine textures when its corners share conditions (no deformation) and
-  // 27 when each corner has its own.
-  return uint32_t(std::max<size_t>(64, source.mesh().triangleCount() * (deformed ? 27 : 9)));
-}
-
-image::ImageData renderBtfModel(const Device& device, const format::Model& model, const BtfView& view) {
-  ModelTextureSource source(device, model);
-  return renderView(device, source, view);
-}
-
-image::ImageData renderView(const Device& device, TextureSource& source, const BtfView& view) {
-  const ViewFrame frame(source, view);
-  BtfModelPass pass(device, source, view.path, cacheSlotsFor(source, !view.deformedPositions.empty()));
-  if (!view.deformedPositions.empty()) pass.setPositions(view.deformedPositions);
-  RenderTarget target(device, uint32_t(view.camera.width), uint32_t(view.camera.height));
-  device.submitAndWait([&](VkCommandBuffer cmd) {
-    pass.prepare(cmd, frame.conditions);
-    target.begin(cmd, view.background);
-    pass.draw(cmd, frame.objectToClip, view.alpha);
-    target.end(cmd);
-  });
-  return target.readback();
+  positions_ = std::make_shared<Buffer>(makeStorageBuffer<float>(*device_, positions)); // frames in flight keep theirs
 }
 
 } // namespace btfx::engine

@@ -7,8 +7,8 @@
 
 namespace btfx::engine {
 
-DatabaseTextureSource::DatabaseTextureSource(const Device& device, const std::filesystem::path& path)
-    : device_(&device), reader_(std::make_unique<format::DatabaseReader>(format::DatabaseReader::open(path).take())) {}
+DatabaseTextureSource::DatabaseTextureSource(const std::filesystem::path& path)
+    : reader_(std::make_unique<format::DatabaseReader>(format::DatabaseReader::open(path).take())) {}
 
 std::array<double, 4> DatabaseTextureSource::stepDegrees() const {
   const float* s = reader_->info().stepDegrees;
@@ -31,15 +31,14 @@ bool DatabaseTextureSource::present(uint32_t polygon, uint32_t texture) {
   return it->second[texture] != 0;
 }
 
-void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) {
+void DatabaseTextureSource::record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) {
   if (requests.empty()) return;
   const format::Grid& g = grid();
   const size_t channels = this->channels(), texels = g.texels, textures = g.textures();
   const size_t colours = std::min<size_t>(channels, BTFX_CACHE_COLOURS), floats = TexelBuffer::kFloatsPerTexel;
   const size_t bytesPerTexture = floats * texels * sizeof(float);
-  if (staging_.size() < requests.size() * bytesPerTexture)
-    staging_ = Buffer(*device_, requests.size() * bytesPerTexture, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
-  auto* out = static_cast<float*>(staging_.mapped());
+  const BufferRange staging = frame.allocate(requests.size() * bytesPerTexture);
+  auto* out = static_cast<float*>(staging.mapped);
 
   // One read per polygon: requests sorted by polygon, each polygon's record read once.
   std::vector<size_t> order(requests.size());
@@ -60,9 +59,9 @@ void DatabaseTextureSource::record(VkCommandBuffer cmd, std::span<const gpu::Dec
       for (size_t c = 0; c < 3; ++c) texel[c] = c < colours ? record.values[(c * textures + texture) * texels + t] : 0.0f;
       texel[3] = record.alpha.empty() ? 1.0f : record.alpha[texture * texels + t];
     }
-    copies.push_back({VkDeviceSize(i * bytesPerTexture), VkDeviceSize(r.slot) * bytesPerTexture, bytesPerTexture});
+    copies.push_back({staging.offset + VkDeviceSize(i * bytesPerTexture), VkDeviceSize(r.slot) * bytesPerTexture, bytesPerTexture});
   }
-  vkCmdCopyBuffer(cmd, staging_.handle(), cache.buffer().handle(), uint32_t(copies.size()), copies.data());
+  vkCmdCopyBuffer(frame.cmd(), staging.buffer, cache.buffer().handle(), uint32_t(copies.size()), copies.data());
 }
 
 } // namespace btfx::engine

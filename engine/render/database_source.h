@@ -16,7 +16,7 @@ namespace btfx::engine {
 class DatabaseTextureSource final : public TextureSource {
 public:
   // Failure(Input) naming the file if the database cannot be opened or a record is corrupt (when read).
-  DatabaseTextureSource(const Device& device, const std::filesystem::path& path);
+  explicit DatabaseTextureSource(const std::filesystem::path& path);
   const format::Mesh& mesh() const override { return reader_->info().mesh; }
   const format::Grid& grid() const override { return reader_->info().grid; }
   uint32_t channels() const override { return reader_->info().channels; }
@@ -27,17 +27,15 @@ public:
   }
   bool hasMissing() const override { return true; }
   bool present(uint32_t polygon, uint32_t texture) override;
-  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
+  void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   // Polygon records read so far (a measure of what the frames needed).
   size_t recordsRead() const { return recordsRead_; }
 
 private:
   format::PolygonTextures readRecord(uint32_t polygon);
 
-  const Device* device_;
   std::unique_ptr<format::DatabaseReader> reader_;
   std::unordered_map<uint32_t, std::vector<uint8_t>> presence_; // polygon -> present[texture]
-  Buffer staging_;
   size_t recordsRead_ = 0;
 };
 

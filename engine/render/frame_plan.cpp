@@ -47,71 +47,6 @@ NearestSample nearestPresent(const FrameConditions& c, uint32_t polygon, const g
 
 } // namespace
 
-constexpr uint32_t kNone = ~0u;
-
-TextureCache::TextureCache(uint32_t slots)
-    : owner_(slots, ~0ull), lastUsed_(slots, 0), prev_(slots), next_(slots), head_(0), tail_(slots ? slots - 1 : 0) {
-  if (slots == 0) throw Failure(runtimeError("TextureCache: zero slots"));
-  map_.reserve(slots);
-  for (uint32_t s = 0; s < slots; ++s) {
-    prev_[s] = s == 0 ? kNone : s - 1;
-    next_[s] = s + 1 == slots ? kNone : s + 1;
-  }
-}
-
-void TextureCache::unlink(uint32_t slot) {
-  if (prev_[slot] != kNone) next_[prev_[slot]] = next_[slot];
-  else head_ = next_[slot];
-  if (next_[slot] != kNone) prev_[next_[slot]] = prev_[slot];
-  else tail_ = prev_[slot];
-}
-
-void TextureCache::touch(uint32_t slot) {
-  if (slot == head_) return;
-  unlink(slot); // not the head, so the list keeps one
-  prev_[slot] = kNone;
-  next_[slot] = head_;
-  prev_[head_] = slot;
-  head_ = slot;
-}
-
-void TextureCache::discard(uint32_t slot) {
-  if (owner_[slot] == ~0ull) return;
-  map_.erase(owner_[slot]);
-  owner_[slot] = ~0ull;
-  lastUsed_[slot] = 0;
-  // To the tail: an empty slot is the next one taken.
-  if (slot == tail_) return;
-  unlink(slot); // not the tail, so the list keeps one
-  prev_[slot] = tail_;
-  next_[slot] = kNone;
-  next_[tail_] = slot;
-  tail_ = slot;
-}
-
-uint32_t TextureCache::slotFor(uint32_t polygon, uint32_t view, uint32_t light, bool& fresh) {
-  const uint64_t k = key(polygon, view, light);
-  if (auto it = map_.find(k); it != map_.end()) {
-    lastUsed_[it->second] = frame_;
-    touch(it->second);
-    fresh = false;
-    return it->second;
-  }
-  // The tail is the least recently used slot (empty slots have never been used); when it was used in
-  // this frame, so was every slot.
-  const uint32_t best = tail_;
-  if (owner_[best] != ~0ull && lastUsed_[best] == frame_)
-    throw Failure(runtimeError("the frame needs more than the texture cache's " + std::to_string(slots()) +
-                               " slots; make the cache larger"));
-  if (owner_[best] != ~0ull) map_.erase(owner_[best]);
-  owner_[best] = k;
-  lastUsed_[best] = frame_;
-  map_[k] = best;
-  touch(best);
-  fresh = true;
-  return best;
-}
-
 std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, const FrameConditions& c) {
   const size_t triangles = indices.size() / 3;
   std::vector<VertexSamples> samples(triangles * 3);
@@ -166,35 +101,6 @@ std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, cons
     }
   }
   return samples;
-}
-
-std::vector<uint8_t> visibleTriangles(std::span<const uint32_t> indices, std::span<const float> positions,
-                                      const glm::dvec3& eye, const glm::mat4& objectToClip) {
-  std::vector<uint8_t> visible(indices.size() / 3, 0);
-  const glm::dmat4 toClip(objectToClip);
-  for (size_t t = 0; t < visible.size(); ++t) {
-    glm::dvec3 p[3];
-    glm::dvec4 clip[3];
-    for (size_t k = 0; k < 3; ++k) {
-      const size_t v = indices[t * 3 + k];
-      p[k] = {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
-      clip[k] = toClip * glm::dvec4(p[k], 1.0);
-    }
-    // Counter-clockwise from outside: front-facing where the eye is on the normal's side.
-    if (glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), eye - p[0]) <= 0) continue;
-    // Outside when all three corners are beyond the same plane: -w <= x, y <= w, 0 <= z <= w.
-    bool outside = false;
-    for (int plane = 0; plane < 6 && !outside; ++plane) {
-      outside = true;
-      for (const glm::dvec4& q : clip) {
-        const int axis = plane / 2;
-        const double d = plane % 2 == 0 ? (axis == 2 ? q.z : q[axis] + q.w) : q.w - q[axis];
-        if (d >= 0) outside = false;
-      }
-    }
-    visible[t] = outside ? 0 : 1;
-  }
-  return visible;
 }
 
 // A cache slot for every used sample of the plan, and a decode request for each texture new to the cache.

@@ -5,7 +5,7 @@
 // bulk of a model, is reached by buffer device address, not a descriptor, so it may exceed lavapipe's
 // 128 MiB maxStorageBufferRange (up to its 2 GiB allocation limit); the table and the floats are bound.
 // Today the arrays are gathered from a decoded format::Model; mapping the file's payload directly
-// needs compress to expose its array offsets (noted on issue 6).
+// needs format/model_format to expose its array offsets.
 #include <cstdint>
 
 #include "format/model_format.h"

@@ -32,12 +32,15 @@ image::ImageData renderLitMesh(const Device& device, const LitMeshScene& scene) 
   constants.viewProjection = scene.camera.viewProjection();
   constants.lightDirection = glm::vec4(glm::normalize(scene.lightDirection), 0.0f);
   constants.albedo = glm::vec4(scene.albedo, scene.ambient);
-  device.submitAndWait([&](VkCommandBuffer cmd) {
-    target.begin(cmd, scene.background);
-    pass.draw(cmd, constants);
-    target.end(cmd);
-  });
-  return target.readback();
+  FrameContext frames(device, 1);
+  Frame& f = frames.begin();
+  target.begin(f.cmd(), scene.background);
+  pass.draw(f.cmd(), constants);
+  target.end(f.cmd());
+  const Readback image = target.recordReadback(f);
+  frames.submit();
+  frames.wait();
+  return image.image();
 }
 
 LitMeshScene defaultLitMeshScene(int width, int height) {

@@ -11,7 +11,7 @@ ModelDecodePass::ModelDecodePass(const Device& device)
     : device_(&device), shader_(device, "decode_model.comp"),
       pipeline_(Pipeline::compute(device, shader_, sizeof(gpu::ModelDecodeConstants))) {}
 
-void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const Buffer& requests, uint32_t requestCount,
+void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const VkDescriptorBufferInfo& requests, uint32_t requestCount,
                              const TexelBuffer& cache) const {
   const format::Grid& g = model.grid();
   const gpu::ModelDecodeConstants constants{uint32_t(g.texels), model.stride(), uint32_t(g.views()),
@@ -19,7 +19,7 @@ void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const B
                                             model.factorsHi(), model.channels(), model.colourSpace()};
   pipeline_.bind(cmd);
   pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.floats().descriptor(),
-                              requests.descriptor(), cache.view()});
+                              requests, cache.view()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdDispatch(cmd, (constants.texels + pipeline_.localSizeX() - 1) / pipeline_.localSizeX(), requestCount, 1);
 }
@@ -36,7 +36,7 @@ std::vector<float> ModelDecodePass::decode(const GpuModel& model, std::span<cons
   Buffer requestBuffer = makeStorageBuffer(*device_, requests);
   const TexelBuffer cache(*device_, uint64_t(slots) * g.texels, MemoryUse::Readback, "decode");
   device_->submitAndWait([&](VkCommandBuffer cmd) {
-    record(cmd, model, requestBuffer, uint32_t(requests.size()), cache);
+    record(cmd, model, requestBuffer.descriptor(), uint32_t(requests.size()), cache);
     recordComputeToHostBarrier(cmd);
   });
   const uint32_t colours = std::min(model.channels(), BTFX_CACHE_COLOURS), channels = colours + (model.hasAlpha() ? 1 : 0);

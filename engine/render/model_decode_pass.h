@@ -22,7 +22,7 @@ public:
   explicit ModelDecodePass(const Device& device);
   // Records the dispatch into cmd; `requests` and `cache` must stay alive until it has run. Requests
   // out of the model's range are a Runtime error (checked here, on the CPU).
-  void record(VkCommandBuffer cmd, const GpuModel& model, const Buffer& requests, uint32_t requestCount,
+  void record(VkCommandBuffer cmd, const GpuModel& model, const VkDescriptorBufferInfo& requests, uint32_t requestCount,
               const TexelBuffer& cache) const;
   // Uploads the requests, decodes, waits and reads the cache back as [slot][channel][texel] floats over
   // the cached channels (up to three colour channels, then alpha when the model has it): for tests and tools.

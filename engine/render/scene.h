@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/render/btf_model_pass.h"
+#include "engine/render/btf_view.h"
 
 namespace btfx::engine {
 

@@ -10,6 +10,7 @@
 #include "format/model_format.h"
 #include "format/grid.h"
 #include "engine/vk/buffer.h"
+#include "engine/vk/frame_context.h"
 #include "engine/render/gpu_model.h"
 #include "engine/render/model_decode_pass.h"
 #include "shaders/layout.h"
@@ -34,9 +35,10 @@ public:
   // Whether texture (view * lights + light) of the polygon was captured; hasMissing() false: all were.
   virtual bool hasMissing() const = 0;
   virtual bool present(uint32_t polygon, uint32_t texture) = 0;
-  // Records what fills the requested slots of `cache`, with its writes finished at the compute or
-  // transfer stage. The requests' storage must stay valid until the command buffer has run.
-  virtual void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) = 0;
+  // Records into frame.cmd() what fills the requested slots of `cache`, with its writes finished at the
+  // compute or transfer stage; what the GPU reads for it (the requests, staged texels) lives in the
+  // frame's upload ring, so frames in flight never share it.
+  virtual void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) = 0;
   // The factors on the GPU, for the factored path; null for a source that has none.
   virtual const GpuModel* gpuModel() const { return nullptr; }
 };
@@ -55,15 +57,13 @@ public:
   }
   bool hasMissing() const override { return !model_->presence.empty(); }
   bool present(uint32_t polygon, uint32_t texture) override { return model_->present(polygon, texture); }
-  void record(VkCommandBuffer cmd, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
+  void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   const GpuModel* gpuModel() const override { return &gpuModel_; }
 
 private:
-  const Device* device_;
   const format::Model* model_;
   GpuModel gpuModel_;
   ModelDecodePass decode_;
-  Buffer requests_;
 };
 
 } // namespace btfx::engine

@@ -10,6 +10,15 @@ namespace btfx::engine {
 
 Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use)
     : device_(device.handle()), size_(size ? size : 4) {
+  try {
+    create(device, usage, use);
+  } catch (...) {
+    release(); // a failure after vkCreateBuffer must not leak the handle or the memory
+    throw;
+  }
+}
+
+void Buffer::create(const Device& device, VkBufferUsageFlags usage, MemoryUse use) {
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size_;
   info.usage = usage;

@@ -36,6 +36,7 @@ public:
   VkDeviceAddress address() const;
 
 private:
+  void create(const Device& device, VkBufferUsageFlags usage, MemoryUse use);
   void release();
   VkDevice device_ = VK_NULL_HANDLE;
   VkBuffer buffer_ = VK_NULL_HANDLE;

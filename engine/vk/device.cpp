@@ -223,21 +223,33 @@ VkCommandBuffer Device::beginOneShot() const {
   VK_CHECK(vkAllocateCommandBuffers(device_, &info, &cmd));
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  if (const VkResult r = vkBeginCommandBuffer(cmd, &begin); r != VK_SUCCESS) {
+    vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);
+    throwVkFailure(r, "vkBeginCommandBuffer", __FILE__, __LINE__);
+  }
   return cmd;
 }
 
+void Device::abandonOneShot(VkCommandBuffer cmd) const {
+  vkEndCommandBuffer(cmd);
+  vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);
+}
+
 void Device::endOneShot(VkCommandBuffer cmd) const {
-  VK_CHECK(vkEndCommandBuffer(cmd));
+  VkResult r = vkEndCommandBuffer(cmd);
+  VkFence fence = VK_NULL_HANDLE;
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence;
-  VK_CHECK(vkCreateFence(device_, &fenceInfo, nullptr, &fence));
+  if (r == VK_SUCCESS) r = vkCreateFence(device_, &fenceInfo, nullptr, &fence);
+  if (r != VK_SUCCESS) {
+    vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);
+    throwVkFailure(r, "vkEndCommandBuffer/vkCreateFence", __FILE__, __LINE__);
+  }
   VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   cmdInfo.commandBuffer = cmd;
   VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &cmdInfo;
-  VkResult r = vkQueueSubmit2(queue_, 1, &submit, fence);
+  r = vkQueueSubmit2(queue_, 1, &submit, fence);
   if (r == VK_SUCCESS) r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
   vkDestroyFence(device_, fence, nullptr);
   vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);

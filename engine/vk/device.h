@@ -75,7 +75,10 @@ public:
 private:
   Device() = default;
   VkCommandBuffer beginOneShot() const;
+  // Submits, waits and frees the command buffer (also when submitting fails).
   void endOneShot(VkCommandBuffer cmd) const;
+  // Frees a command buffer whose recording threw, without submitting it.
+  void abandonOneShot(VkCommandBuffer cmd) const;
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
@@ -94,7 +97,12 @@ private:
 template <typename Record>
 void Device::submitAndWait(Record&& record) const {
   VkCommandBuffer cmd = beginOneShot();
-  record(cmd);
+  try {
+    record(cmd);
+  } catch (...) {
+    abandonOneShot(cmd);
+    throw;
+  }
   endOneShot(cmd);
 }
 

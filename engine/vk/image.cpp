@@ -7,10 +7,19 @@ namespace btfx::engine {
 
 Image::Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage)
     : device_(device.handle()), format_(format), width_(width), height_(height) {
+  try {
+    create(device, usage);
+  } catch (...) {
+    release(); // a failure after vkCreateImage must not leak the handle, the memory or the view
+    throw;
+  }
+}
+
+void Image::create(const Device& device, VkImageUsageFlags usage) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = format;
-  info.extent = {width, height, 1};
+  info.format = format_;
+  info.extent = {width_, height_, 1};
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
@@ -29,7 +38,7 @@ Image::Image(const Device& device, uint32_t width, uint32_t height, VkFormat for
   VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = image_;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  viewInfo.format = format;
+  viewInfo.format = format_;
   viewInfo.subresourceRange = {aspect(), 0, 1, 0, 1};
   VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
 }

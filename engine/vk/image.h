@@ -26,6 +26,7 @@ public:
   VkImageAspectFlags aspect() const;
 
 private:
+  void create(const Device& device, VkImageUsageFlags usage);
   void release();
   VkDevice device_ = VK_NULL_HANDLE;
   VkImage image_ = VK_NULL_HANDLE;

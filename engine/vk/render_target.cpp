@@ -46,19 +46,32 @@ void RenderTarget::begin(VkCommandBuffer cmd, std::array<float, 4> clear) {
 
 void RenderTarget::end(VkCommandBuffer cmd) { vkCmdEndRendering(cmd); }
 
-image::ImageData RenderTarget::readback() {
+Readback RenderTarget::recordReadback(Frame& frame) {
   const VkDeviceSize bytes = VkDeviceSize(width()) * height() * 16;
-  Buffer staging(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
-  device_->submitAndWait([&](VkCommandBuffer cmd) {
-    transitionImage(cmd, color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width(), height(), 1};
-    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
-  });
+  Readback out{std::make_shared<Buffer>(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback), width(), height()};
+  frame.keep(out.buffer);
+  transitionImage(frame.cmd(), color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {width(), height(), 1};
+  vkCmdCopyImageToBuffer(frame.cmd(), color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.buffer->handle(), 1, &region);
+  recordMemoryBarrier(frame.cmd(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
   colorLayout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  image::ImageData out{int(width()), int(height())};
-  std::memcpy(out.rgba.data(), staging.mapped(), size_t(bytes));
+  return out;
+}
+
+image::ImageData RenderTarget::readback() {
+  FrameContext frames(*device_, 1);
+  const Readback r = recordReadback(frames.begin());
+  frames.submit();
+  frames.wait();
+  return r.image();
+}
+
+image::ImageData Readback::image() const {
+  image::ImageData out{int(width), int(height)};
+  std::memcpy(out.rgba.data(), buffer->mapped(), out.rgba.size() * sizeof(float));
   return out;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // An offscreen frame: a linear RGBA32F colour image and a D32 depth image, drawn into with dynamic
 // rendering. Any pass (btfx models, conventional CG meshes) records between begin() and end() and
-// shares the depth buffer. readback() copies the colour image to the CPU.
+// shares the depth buffer. recordReadback() copies the colour image to host memory in a frame;
+// readback() does so in a frame of its own and waits.
 #include <array>
+#include <memory>
 
+#include "engine/vk/buffer.h"
+#include "engine/vk/frame_context.h"
 #include "engine/vk/image.h"
 #include "image/image_data.h"
 #include "engine/vk/pipeline.h"
@@ -11,6 +15,13 @@
 namespace btfx::engine {
 
 class Device;
+
+// A colour image copied to host memory by a frame: image() is valid once that frame has retired.
+struct Readback {
+  std::shared_ptr<Buffer> buffer;
+  uint32_t width = 0, height = 0;
+  image::ImageData image() const;
+};
 
 class RenderTarget {
 public:
@@ -29,7 +40,9 @@ public:
   // Clears colour to `clear` (linear RGBA) and depth to 1, sets viewport and scissor to the whole frame.
   void begin(VkCommandBuffer cmd, std::array<float, 4> clear);
   void end(VkCommandBuffer cmd);
-  // Waits for the device, copies the colour image out. Call outside begin()/end().
+  // Records the copy of the colour image into host memory the frame keeps. Call after end().
+  Readback recordReadback(Frame& frame);
+  // The same in a frame of its own, waited for: the colour image on the CPU. Call outside begin()/end().
   image::ImageData readback();
   // Records a blit of the finished frame onto `dst` (in TRANSFER_DST_OPTIMAL layout), scaled to its size:
   // how a window presents a frame. Call after end().

@@ -36,16 +36,6 @@ Window::Window(const Device& device, int width, int height, const char* title) :
   VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device.physical(), device.queueFamily(), surface_, &supported));
   if (!supported) throw Failure(runtimeError(device.name() + " cannot present to this window"));
 
-  VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VK_CHECK(vkCreateSemaphore(device.handle(), &semaphoreInfo, nullptr, &acquired_));
-  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  VK_CHECK(vkCreateFence(device.handle(), &fenceInfo, nullptr, &inFlight_));
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = device.commandPool();
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device.handle(), &alloc, &cmd_));
   createSwapchain();
 }
 
@@ -107,9 +97,7 @@ void Window::destroySwapchain() {
 Window::~Window() {
   vkDeviceWaitIdle(device_.handle());
   destroySwapchain();
-  if (cmd_) vkFreeCommandBuffers(device_.handle(), device_.commandPool(), 1, &cmd_);
-  if (inFlight_) vkDestroyFence(device_.handle(), inFlight_, nullptr);
-  if (acquired_) vkDestroySemaphore(device_.handle(), acquired_, nullptr);
+  for (VkSemaphore s : acquired_) vkDestroySemaphore(device_.handle(), s, nullptr);
   if (surface_) vkDestroySurfaceKHR(device_.instance(), surface_, nullptr);
   if (window_) glfwDestroyWindow(window_);
   glfwTerminate();
@@ -117,46 +105,38 @@ Window::~Window() {
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 
-void Window::frame(RenderTarget& target, const std::function<void(VkCommandBuffer)>& record) {
+void Window::frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record) {
   glfwPollEvents();
-  VK_CHECK(vkWaitForFences(device_.handle(), 1, &inFlight_, VK_TRUE, UINT64_MAX));
+  while (acquired_.size() < frames.framesInFlight()) {
+    VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VK_CHECK(vkCreateSemaphore(device_.handle(), &semaphoreInfo, nullptr, &acquired_.emplace_back()));
+  }
+  Frame& f = frames.begin();
+  const VkSemaphore acquired = acquired_[frames.slot()];
   uint32_t index = 0;
-  VkResult r = vkAcquireNextImageKHR(device_.handle(), swapchain_, UINT64_MAX, acquired_, VK_NULL_HANDLE, &index);
+  VkResult r = vkAcquireNextImageKHR(device_.handle(), swapchain_, UINT64_MAX, acquired, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
+    frames.submit(); // an empty frame: the semaphore was not signalled; try again next frame
     createSwapchain();
-    return; // the semaphore was not signalled; try again next frame
+    return;
   }
   if (r != VK_SUBOPTIMAL_KHR) VK_CHECK(r);
-  VK_CHECK(vkResetFences(device_.handle(), 1, &inFlight_));
 
-  VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-  record(cmd_);
-  transitionImage(cmd_, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  const VkCommandBuffer cmd = f.cmd();
+  record(f);
+  transitionImage(cmd, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-  target.recordBlit(cmd_, images_[index], extent_);
-  transitionImage(cmd_, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  target.recordBlit(cmd, images_[index], extent_);
+  transitionImage(cmd, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                   VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-  VK_CHECK(vkEndCommandBuffer(cmd_));
 
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-  wait.semaphore = acquired_;
+  wait.semaphore = acquired;
   wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   signal.semaphore = renderDone_[index];
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  cmdInfo.commandBuffer = cmd_;
-  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-  submit.waitSemaphoreInfoCount = 1;
-  submit.pWaitSemaphoreInfos = &wait;
-  submit.commandBufferInfoCount = 1;
-  submit.pCommandBufferInfos = &cmdInfo;
-  submit.signalSemaphoreInfoCount = 1;
-  submit.pSignalSemaphoreInfos = &signal;
-  VK_CHECK(vkQueueSubmit2(device_.queue(), 1, &submit, inFlight_));
+  frames.submit({&wait, 1}, {&signal, 1});
 
   VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   present.waitSemaphoreCount = 1;

@@ -7,6 +7,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/vk/frame_context.h"
+
 struct GLFWwindow;
 
 namespace btfx::engine {
@@ -27,9 +29,9 @@ public:
   Window& operator=(const Window&) = delete;
 
   bool shouldClose() const;
-  // One frame: polls events, lets `record` draw into `target`, blits the frame to the swapchain and
-  // presents it. Waits for the previous frame first (one frame in flight).
-  void frame(RenderTarget& target, const std::function<void(VkCommandBuffer)>& record);
+  // One frame: polls events, begins a frame of `frames` (which waits only for the frame that last used
+  // its slot), lets `record` draw into `target`, blits the result to the swapchain and presents it.
+  void frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record);
 
 private:
   void createSwapchain();
@@ -42,9 +44,7 @@ private:
   VkExtent2D extent_{};
   std::vector<VkImage> images_;
   std::vector<VkSemaphore> renderDone_; // one per swapchain image: presentation may still hold the others
-  VkSemaphore acquired_ = VK_NULL_HANDLE;
-  VkFence inFlight_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  std::vector<VkSemaphore> acquired_;   // one per frame slot: a slot's last wait on it has retired
 };
 
 } // namespace btfx::engine

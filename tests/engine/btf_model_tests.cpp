@@ -6,7 +6,7 @@
 #include "compress/colour_space.h"
 #include "compress/polygon_compressor.h"
 #include "format/btf_database.h"
-#include "engine/render/btf_model_pass.h"
+#include "engine/render/btf_view.h"
 #include "engine/render/database_source.h"
 #include "engine/render/deformation.h"
 #include "image/image_diff.h"
@@ -131,12 +131,14 @@ TEST_CASE("a still frame reuses the last plan and cache; a moved light is planne
   auto frame = [&](engine::FrameStats& stats) {
     const engine::ViewFrame f(source, v);
     engine::RenderTarget target(gpu.device(), uint32_t(v.camera.width), uint32_t(v.camera.height));
-    gpu.device().submitAndWait([&](VkCommandBuffer cmd) {
-      stats = pass.prepare(cmd, f.conditions);
-      target.begin(cmd, v.background);
-      pass.draw(cmd, f.objectToClip);
-      target.end(cmd);
-    });
+    engine::FrameContext frames(gpu.device(), 1);
+    engine::Frame& fr = frames.begin();
+    stats = pass.prepare(fr, f.conditions);
+    target.begin(fr.cmd(), v.background);
+    pass.draw(fr, f.objectToClip);
+    target.end(fr.cmd());
+    frames.submit();
+    frames.wait();
     return target.readback();
   };
   engine::FrameStats first, still, moved;
@@ -236,7 +238,7 @@ TEST_CASE("a raw database renders through the same pass as its compressed model,
   const format::Model model = knownModel();
 
   const engine::BtfView between = viewFrom(45, 0, 90); // halfway between views 0 and 2, light 4
-  engine::DatabaseTextureSource database(gpu.device(), dir / "known.btfdb");
+  engine::DatabaseTextureSource database(dir / "known.btfdb");
   const image::ImageData raw = engine::renderView(gpu.device(), database, between);
   const image::ImageData compressed = engine::renderBtfModel(gpu.device(), model, between);
   const image::DiffReport r = image::compareImages(compressed, raw, {1, 0.0});
@@ -252,7 +254,7 @@ TEST_CASE("a raw database renders through the same pass as its compressed model,
   for (size_t c = 0; c < 3; ++c)
     for (size_t t = 0; t < p.grid.texels; ++t) p.values[(c * p.grid.textures() + missing) * p.grid.texels + t] = 0;
   writeDatabase(dir / "known_missing.btfdb", p);
-  engine::DatabaseTextureSource holes(gpu.device(), dir / "known_missing.btfdb");
+  engine::DatabaseTextureSource holes(dir / "known_missing.btfdb");
   const image::ImageData renormalised = engine::renderView(gpu.device(), holes, between);
   CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
   CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) == doctest::Approx(128).epsilon(0.02));

@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "engine/render/frame_plan.h"
+#include "engine/render/visibility.h"
 
 using namespace btfx;
 
