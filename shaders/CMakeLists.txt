@@ -7,11 +7,11 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   lit_mesh.frag.glsl
   decode_terms.comp.glsl
   decode_model.comp.glsl
-  btf_model.vert.glsl
-  btf_samples.vert.glsl
-  btf_model.frag.glsl
-  factor_coefficients.comp.glsl
-  btf_factored.frag.glsl
+  decode.vert.glsl
+  decode.frag.glsl
+  factored_coefficients.comp.glsl
+  factored.vert.glsl
+  factored.frag.glsl
 )
 
 # The layout header shared by GLSL and C++ (shaders/layout.h).

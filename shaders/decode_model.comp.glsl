@@ -1,27 +1,24 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-#extension GL_EXT_shader_16bit_storage : require
-#extension GL_EXT_shader_explicit_arithmetic_types_int16 : require
 #include "layout.h"
+#include "model_terms.h"
 #include "texel_lattice.h"
 
 // Decodes requested textures of a compressed model straight from its stored numbers: int16 factors
-// with per-vector float scales, alpha per term, int16 DC (compress/FORMATS.md). One invocation decodes
+// with per-vector float scales, alpha per term, int16 DC (format/FORMATS.md). One invocation decodes
 // one texel of one request, every cached channel, into one RGBA texel of the cache (layout.h).
 layout(local_size_x = BTFX_DECODE_GROUP) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
-layout(std430, set = 0, binding = 1) readonly buffer Floats { float f[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Requests { DecodeRequest requests[]; };
 layout(set = 0, binding = 3, rgba32f) writeonly uniform imageBuffer cache; // texel slot * texels + t
 layout(push_constant) uniform Constants { ModelDecodeConstants pc; };
-
-#include "model_terms.h"
 
 void main() {
   uint t = gl_GlobalInvocationID.x;
   uint r = gl_GlobalInvocationID.y;
   if (t >= pc.texels || r >= pc.requests) return;
+  Int16Array q = modelNumbers(pc.factorsLo, pc.factorsHi);
   DecodeRequest req = requests[r];
   uint texture = req.view * pc.lightTheta * pc.lightPhi + req.light;
   vec4 value = vec4(0.0, 0.0, 0.0, 1.0);
@@ -30,8 +27,8 @@ void main() {
     if (!alpha && c >= BTFX_CACHE_COLOURS) continue;
     ModelTensor e = tensors[req.polygon * pc.channels + c];
     TermModes m = termModes(e, pc.texels, pc.views, pc.lightTheta, pc.lightPhi, req.view, req.light);
-    float sum = textureDc(e, texture);
-    for (uint k = 0; k < m.terms; ++k) sum += texelFactor(e, pc.texels, k, t) * conditionFactor(m, k);
+    float sum = textureDc(q, e, texture);
+    for (uint k = 0; k < m.terms; ++k) sum += texelFactor(q, e, pc.texels, k, t) * conditionFactor(q, m, k);
     value[alpha ? 3u : c] = sum;
   }
   if (pc.colourSpace == BTFX_COLOUR_LUM_CHROMA) value.rgb = lumChromaToRgb(value.rgb);

@@ -1,7 +1,7 @@
 // Storage-buffer and push-constant layouts shared by GLSL and C++. Included by shaders (GLSL 4.50 with
-// GL_EXT_scalar_block_layout not required: every member is a 4-byte scalar, vec4, uvec4 or mat4) and by
-// engine/ C++, where the static_asserts below pin sizes and offsets to what std430 gives.
-// Rules: never vec3 (std430 aligns it to 16, glm::vec3 is 12); pad structs to 16 bytes.
+// GL_EXT_scalar_block_layout not required: every member is a 4-byte scalar, an array of them, a vec4, a
+// uvec4 or a mat4) and by engine/ C++, where the static_asserts below pin sizes and offsets to what std430
+// gives. Rules: never vec3 (std430 aligns it to 16, glm::vec3 is 12); pad structs held in arrays to 16 bytes.
 #ifndef BTFX_SHADERS_LAYOUT_H
 #define BTFX_SHADERS_LAYOUT_H
 
@@ -12,51 +12,59 @@
 namespace btfx::gpu {
 using uint = uint32_t;
 using vec4 = glm::vec4;
-using uvec4 = glm::uvec4;
 using mat4 = glm::mat4;
-#define BTFX_STRUCT(name) struct name
-#else
-#define BTFX_STRUCT(name) struct name
 #endif
 
-// Workgroup size of decode_terms.comp.glsl; lavapipe's subgroup is 8 lanes, so a multiple of 8.
+// Workgroup size of the compute shaders (decode_terms, decode_model, factored_coefficients); lavapipe's
+// subgroup is 8 lanes, so a multiple of 8.
 #define BTFX_DECODE_GROUP 64
 
 // One vertex of a mesh drawn by vertex pulling: position.w = 1, normal.w = 0.
-BTFX_STRUCT(MeshVertex) {
+struct MeshVertex {
   vec4 position;
   vec4 normal;
 };
 
 // Push constants of lit_mesh.*.glsl (128 bytes is lavapipe's and the spec's minimum limit).
-BTFX_STRUCT(LitMeshConstants) {
+struct LitMeshConstants {
   mat4 viewProjection; // world to clip, Vulkan clip space (y down, depth 0..1)
   vec4 lightDirection; // unit vector toward the light, world frame; w unused
   vec4 albedo;         // linear RGB; a = ambient fraction
 };
 
 // Push constants of decode_terms.comp.glsl: out[c][t] = dc[c] + sum_k coefficients[c][k] * basis[k][t].
-BTFX_STRUCT(DecodeConstants) {
+struct DecodeConstants {
   uint texelCount;
   uint termCount;
   uint conditionCount;
   uint pad0;
 };
 
-// One channel tensor of a compressed model, as decode_model.comp.glsl finds its arrays (engine/gpu_model.h).
-// A polygon has `stride` tensors: its colour channels, then its alpha when the model has alpha.
-// Offsets count elements of the model's int16 array (factors, DC) or float array (alpha, scales).
-BTFX_STRUCT(ModelTensor) {
-  uvec4 header; // method (0 svd, 1 tpe3, 2 tpe4), terms K, factor offset (int16), scale offset (float)
-  uvec4 dc;     // DC offset (int16; BTFX_NO_DC when absent), DC scale as float bits,
-                // offset of the tensor's 3 (K + 1) floats in the factored path's coefficient buffer,
-                // a constant added to every value as float bits (1.0 for the alpha of an opaque polygon, else 0)
+// How a channel tensor factors its texel x condition data (format/grid.h Method, whose values these are;
+// a Tucker tensor reaches the GPU in its SVD form).
+#define BTFX_METHOD_SVD 0u  // texel x texture
+#define BTFX_METHOD_TPE3 1u // texel x view x light
+#define BTFX_METHOD_TPE4 2u // texel x view x light theta x light phi
+
+// One channel tensor of a compressed model, as decode_model.comp.glsl and the factored path find its
+// arrays (engine/render/gpu_model.h). A polygon has `stride` tensors: its colour channels, then its alpha
+// when the model has alpha. Offsets count elements of the model's int16 array (factors, DC) or float
+// array (alphas, scales).
+struct ModelTensor {
+  uint method;            // BTFX_METHOD_SVD, BTFX_METHOD_TPE3 or BTFX_METHOD_TPE4
+  uint terms;             // K
+  uint factorOffset;      // int16: the texel mode's K Nt values, then each further mode's K values per index
+  uint scaleOffset;       // float: the K alphas, then K scales per mode, the texel mode's first
+  uint dcOffset;          // int16: one DC value per texture; BTFX_NO_DC when the tensor has none
+  float dcScale;          // DC = dcScale * q / 32767 (0 without DC)
+  uint coefficientOffset; // the tensor's 3 (K + 1) floats in the factored path's coefficient buffer
+  float constantValue;    // added to every value: 1 for the alpha of an opaque polygon, else 0
 };
 #define BTFX_NO_DC 0xffffffffu
 
 // A texture to decode: polygon, view sample v = i_vtheta * N_vphi + i_vphi, light sample
 // l = i_ltheta * N_lphi + i_lphi, and the cache slot it goes to.
-BTFX_STRUCT(DecodeRequest) {
+struct DecodeRequest {
   uint polygon;
   uint view;
   uint light;
@@ -64,14 +72,14 @@ BTFX_STRUCT(DecodeRequest) {
 };
 
 // Push constants of decode_model.comp.glsl.
-BTFX_STRUCT(ModelDecodeConstants) {
+struct ModelDecodeConstants {
   uint texels;
-  uint channels; // tensors per polygon (the stride), all decoded into each slot
+  uint channels;   // tensors per polygon (the stride), all decoded into each slot
   uint views;      // N_vtheta * N_vphi
   uint lightTheta; // N_ltheta
   uint lightPhi;   // N_lphi
   uint requests;
-  uint factorsLo; // device address of the model's int16 array (engine/gpu_model.h), low and high words
+  uint factorsLo; // device address of the model's int16 array (engine/render/gpu_model.h), low and high words
   uint factorsHi;
   uint colourChannels; // colour tensors per polygon; an alpha tensor follows them when channels exceeds this
   uint colourSpace;    // BTFX_COLOUR_RGB, or BTFX_COLOUR_LUM_CHROMA: turned back to RGB as decoded
@@ -80,32 +88,33 @@ BTFX_STRUCT(ModelDecodeConstants) {
 #define BTFX_COLOUR_RGB 0u
 #define BTFX_COLOUR_LUM_CHROMA 1u
 
-// The decode path's texture cache (engine/texel_buffer.h): slot s, texel t is RGBA32F texel s * texels + t,
-// the first three colour channels in xyz (a grey model's in x) and alpha in w (1 where a texture has none),
-// in camera codes; a fourth colour channel is not drawn and not cached.
+// The decode path's texture cache (engine/vk/texel_buffer.h): slot s, texel t is RGBA32F texel
+// s * texels + t, the first three colour channels in xyz (a grey model's in x) and alpha in w (1 where a
+// texture has none), in camera codes; a fourth colour channel is not drawn and not cached.
 #define BTFX_CACHE_COLOURS 3u
 
-// The distinct textures one triangle's corners blend, for btf_model.frag.glsl: entry e holds a cache slot
-// and that texture's weight at each of the three corners (0 where the corner does not use it; the
+// The distinct textures one triangle's corners blend, for decode.vert.glsl: entry e < count holds a cache
+// slot and that texture's weight at each of the three corners (0 where the corner does not use it; the
 // fragment weights them with its barycentrics). Corners that share conditions (no deformation) share
 // their nine textures, so a fragment reads 9 textures instead of 27.
 #define BTFX_TRIANGLE_SAMPLES 27
-BTFX_STRUCT(TriangleSamples) {
-  uvec4 slot[7];    // slot[e / 4][e % 4] for e < count; slot[6].w = count (<= 27)
-  vec4 weight[27];  // xyz: weight at corners 0, 1, 2; w unused
+struct TriangleSamples {
+  uint slot[BTFX_TRIANGLE_SAMPLES];
+  uint count;                         // entries in use (<= 27)
+  vec4 weight[BTFX_TRIANGLE_SAMPLES]; // xyz: weight at corners 0, 1, 2; w unused
 };
 
-// The factored path's input for one triangle (factor_coefficients.comp.glsl): entry corner * 9 + n holds
-// the texture (view sample * lights + light sample) and weight of sample n at the corner.
-BTFX_STRUCT(TriangleConditions) {
-  uvec4 texture[7]; // 28 entries, the last unused
-  vec4 weight[7];
+// The factored path's input for one triangle (factored_coefficients.comp.glsl): entry corner * 9 + n holds
+// the texture (view sample * lights + light sample) and weight of sample n at the corner; entry 27 is unused.
+struct TriangleConditions {
+  uint texture[28];
+  float weight[28];
 };
 
-// Push constants of factor_coefficients.comp.glsl. It writes, per channel tensor, the coefficient of
+// Push constants of factored_coefficients.comp.glsl. It writes, per channel tensor, the coefficient of
 // term k at corner m, coefficients[offset + 3 k + m], with every factor but the texel mode's int16
 // values folded in, and the blended DC at [offset + 3 K + m]: a fragment then sums K terms.
-BTFX_STRUCT(FactorConstants) {
+struct FactorConstants {
   uint texels;
   uint channels;   // tensors per polygon (the stride)
   uint views;      // N_vtheta * N_vphi
@@ -116,9 +125,9 @@ BTFX_STRUCT(FactorConstants) {
   uint factorsHi;
 };
 
-// Push constants of btf_model.*.glsl and btf_factored.frag.glsl.
+// Push constants of both render paths' draws (decode.*.glsl, factored.*.glsl; draw_constants.h).
 #define BTFX_NO_ALPHA 0xffffffffu
-BTFX_STRUCT(BtfModelConstants) {
+struct BtfModelConstants {
   mat4 objectToClip; // object (turntable) frame to Vulkan clip space
   uint texels;       // Nt = n (n + 1) / 2
   uint side;         // n, texels along an edge of the triangle lattice
@@ -131,18 +140,56 @@ BTFX_STRUCT(BtfModelConstants) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(TriangleSamples) == 544);
-static_assert(sizeof(TriangleConditions) == 224);
-static_assert(sizeof(FactorConstants) == 32);
-static_assert(sizeof(BtfModelConstants) == 96 && offsetof(BtfModelConstants, alphaChannel) == 80);
-static_assert(sizeof(ModelTensor) == 32 && offsetof(ModelTensor, dc) == 16);
-static_assert(sizeof(DecodeRequest) == 16);
-static_assert(sizeof(ModelDecodeConstants) == 40);
-static_assert(sizeof(MeshVertex) == 32 && offsetof(MeshVertex, normal) == 16);
-static_assert(sizeof(LitMeshConstants) == 96 && offsetof(LitMeshConstants, lightDirection) == 64 &&
+static_assert(sizeof(MeshVertex) == 32);
+static_assert(offsetof(MeshVertex, position) == 0 && offsetof(MeshVertex, normal) == 16);
+
+static_assert(sizeof(LitMeshConstants) == 96);
+static_assert(offsetof(LitMeshConstants, viewProjection) == 0 && offsetof(LitMeshConstants, lightDirection) == 64 &&
               offsetof(LitMeshConstants, albedo) == 80);
 static_assert(sizeof(LitMeshConstants) <= 128, "push constants beyond the guaranteed 128 bytes");
+
 static_assert(sizeof(DecodeConstants) == 16);
+static_assert(offsetof(DecodeConstants, texelCount) == 0 && offsetof(DecodeConstants, termCount) == 4 &&
+              offsetof(DecodeConstants, conditionCount) == 8 && offsetof(DecodeConstants, pad0) == 12);
+
+static_assert(sizeof(ModelTensor) == 32);
+static_assert(offsetof(ModelTensor, method) == 0 && offsetof(ModelTensor, terms) == 4 &&
+              offsetof(ModelTensor, factorOffset) == 8 && offsetof(ModelTensor, scaleOffset) == 12 &&
+              offsetof(ModelTensor, dcOffset) == 16 && offsetof(ModelTensor, dcScale) == 20 &&
+              offsetof(ModelTensor, coefficientOffset) == 24 && offsetof(ModelTensor, constantValue) == 28);
+
+static_assert(sizeof(DecodeRequest) == 16);
+static_assert(offsetof(DecodeRequest, polygon) == 0 && offsetof(DecodeRequest, view) == 4 &&
+              offsetof(DecodeRequest, light) == 8 && offsetof(DecodeRequest, slot) == 12);
+
+static_assert(sizeof(ModelDecodeConstants) == 40);
+static_assert(offsetof(ModelDecodeConstants, texels) == 0 && offsetof(ModelDecodeConstants, channels) == 4 &&
+              offsetof(ModelDecodeConstants, views) == 8 && offsetof(ModelDecodeConstants, lightTheta) == 12 &&
+              offsetof(ModelDecodeConstants, lightPhi) == 16 && offsetof(ModelDecodeConstants, requests) == 20 &&
+              offsetof(ModelDecodeConstants, factorsLo) == 24 && offsetof(ModelDecodeConstants, factorsHi) == 28 &&
+              offsetof(ModelDecodeConstants, colourChannels) == 32 && offsetof(ModelDecodeConstants, colourSpace) == 36);
+
+// std430: the uint array has stride 4, so count follows slot[26] and weight starts at the next 16 bytes.
+static_assert(sizeof(TriangleSamples) == 544);
+static_assert(offsetof(TriangleSamples, slot) == 0 && offsetof(TriangleSamples, count) == 108 &&
+              offsetof(TriangleSamples, weight) == 112);
+
+static_assert(sizeof(TriangleConditions) == 224);
+static_assert(offsetof(TriangleConditions, texture) == 0 && offsetof(TriangleConditions, weight) == 112);
+
+static_assert(sizeof(FactorConstants) == 32);
+static_assert(offsetof(FactorConstants, texels) == 0 && offsetof(FactorConstants, channels) == 4 &&
+              offsetof(FactorConstants, views) == 8 && offsetof(FactorConstants, lightTheta) == 12 &&
+              offsetof(FactorConstants, lightPhi) == 16 && offsetof(FactorConstants, polygons) == 20 &&
+              offsetof(FactorConstants, factorsLo) == 24 && offsetof(FactorConstants, factorsHi) == 28);
+
+static_assert(sizeof(BtfModelConstants) == 96);
+static_assert(offsetof(BtfModelConstants, objectToClip) == 0 && offsetof(BtfModelConstants, texels) == 64 &&
+              offsetof(BtfModelConstants, side) == 68 && offsetof(BtfModelConstants, channels) == 72 &&
+              offsetof(BtfModelConstants, stride) == 76 && offsetof(BtfModelConstants, alphaChannel) == 80 &&
+              offsetof(BtfModelConstants, factorsLo) == 84 && offsetof(BtfModelConstants, factorsHi) == 88 &&
+              offsetof(BtfModelConstants, colourSpace) == 92);
+static_assert(sizeof(BtfModelConstants) <= 128, "push constants beyond the guaranteed 128 bytes");
 } // namespace btfx::gpu
 #endif
 

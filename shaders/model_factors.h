@@ -1,14 +1,18 @@
-// GLSL: a compressed model's int16 numbers (factors and DC, engine/gpu_model.h), reached by buffer device
-// address so that a model may exceed the 128 MiB one storage-buffer binding spans on lavapipe. Include
-// after declaring a push-constant block `pc` with factorsLo / factorsHi (shaders/layout.h).
+// GLSL: a compressed model's int16 numbers (factors and DC, engine/render/gpu_model.h), reached by buffer
+// device address so that a model may exceed the 128 MiB one storage-buffer binding spans on lavapipe.
+// Every pass that reads them has the address in its push constants, as the words factorsLo, factorsHi
+// (layout.h); modelNumbers turns them into the array.
 #ifndef BTFX_SHADERS_MODEL_FACTORS_H
 #define BTFX_SHADERS_MODEL_FACTORS_H
 
+#extension GL_EXT_shader_16bit_storage : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int16 : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 
 layout(buffer_reference, std430, buffer_reference_align = 2) readonly buffer Int16Array { int16_t v[]; };
-// The model's int16 number i.
-#define Q(i) (Int16Array(uvec2(pc.factorsLo, pc.factorsHi)).v[i])
+
+// The model's int16 array at the device address whose low and high words are lo, hi.
+Int16Array modelNumbers(uint lo, uint hi) { return Int16Array(uvec2(lo, hi)); }
 
 #endif

@@ -1,8 +1,10 @@
-// GLSL: where the vertex passes of a compressed model (btf_model.vert.glsl, btf_samples.vert.glsl) find a
-// corner: the mesh is drawn without an index buffer, vertex 3t + m being corner m of triangle t. Include
-// after the push-constant block `pc` (BtfModelConstants).
+// GLSL: where the vertex passes of a compressed model (decode.vert.glsl, factored.vert.glsl) find a
+// corner: the mesh is drawn without an index buffer, vertex 3t + m being corner m of triangle t. Declares
+// the mesh's bindings 0 and 1 of set 0 and, through draw_constants.h, the push constants.
 #ifndef BTFX_SHADERS_MODEL_VERTEX_H
 #define BTFX_SHADERS_MODEL_VERTEX_H
+
+#include "draw_constants.h"
 
 layout(std430, set = 0, binding = 0) readonly buffer Positions { float positions[]; }; // x, y, z per vertex
 layout(std430, set = 0, binding = 1) readonly buffer Indices { uint indices[]; };     // 3 per triangle

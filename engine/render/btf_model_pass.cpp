@@ -38,9 +38,9 @@ static const GpuModel* factorsFor(TextureSource& source, RenderPath path) {
 
 BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots)
     : device_(&device), source_(&source), path_(path), gpuModel_(factorsFor(source, path)), indices_(source.mesh().indices),
-      side_(sideOf(source.grid().texels)), vertex_(device, path == RenderPath::Decode ? "btf_samples.vert" : "btf_model.vert"),
-      fragment_(device, path == RenderPath::Decode ? "btf_model.frag" : "btf_factored.frag"),
-      factorShader_(device, "factor_coefficients.comp"),
+      side_(sideOf(source.grid().texels)), vertex_(device, path == RenderPath::Decode ? "decode.vert" : "factored.vert"),
+      fragment_(device, path == RenderPath::Decode ? "decode.frag" : "factored.frag"),
+      factorShader_(device, "factored_coefficients.comp"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_, graphicsState(source), sizeof(gpu::BtfModelConstants))),
       factorPipeline_(Pipeline::compute(device, factorShader_, sizeof(gpu::FactorConstants))),
       positions_(makeStorageBuffer<float>(device, source.mesh().positions)),
@@ -114,12 +114,12 @@ FrameStats BtfModelPass::prepareDecode(VkCommandBuffer cmd, const FrameCondition
       for (size_t n = 0; n < 9; ++n) {
         if (s.weight[n] == 0) continue;
         uint32_t e = 0;
-        while (e < count && out.slot[e / 4][int(e % 4)] != s.slot[n]) ++e;
-        if (e == count) out.slot[e / 4][int(e % 4)] = s.slot[n], out.weight[e] = glm::vec4(0), ++count;
+        while (e < count && out.slot[e] != s.slot[n]) ++e;
+        if (e == count) out.slot[e] = s.slot[n], out.weight[e] = glm::vec4(0), ++count;
         out.weight[e][int(corner)] += s.weight[n];
       }
     }
-    out.slot[6].w = count;
+    out.count = count;
   }
   upload(samples_, triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
   source_->record(cmd, plan.requests, cache_);
@@ -136,8 +136,8 @@ FrameStats BtfModelPass::prepareFactored(VkCommandBuffer cmd, const FrameConditi
       for (size_t n = 0; n < 9; ++n) {
         const size_t e = corner * 9 + n;
         const VertexSamples& s = samples[t * 3 + corner];
-        triangles[t].texture[e / 4][int(e % 4)] = s.view[n] * lights + s.light[n];
-        triangles[t].weight[e / 4][int(e % 4)] = s.weight[n];
+        triangles[t].texture[e] = s.view[n] * lights + s.light[n];
+        triangles[t].weight[e] = s.weight[n];
         if (s.weight[n] > 0) used.push_back((uint64_t(t) << 32) | (s.view[n] * lights + s.light[n]));
       }
   std::sort(used.begin(), used.end());

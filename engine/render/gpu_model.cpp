@@ -1,6 +1,5 @@
 #include "engine/render/gpu_model.h"
 
-#include <bit>
 #include <vector>
 
 #include "format/tucker_terms.h"
@@ -16,6 +15,10 @@ void checkRange(const Device& device, size_t bytes, const char* what) {
                                std::to_string(bytes) + " bytes, the device binds at most " +
                                std::to_string(device.properties().limits.maxStorageBufferRange)));
 }
+
+static_assert(uint32_t(format::Method::Svd) == BTFX_METHOD_SVD && uint32_t(format::Method::Tpe3) == BTFX_METHOD_TPE3 &&
+                  uint32_t(format::Method::Tpe4) == BTFX_METHOD_TPE4,
+              "shaders/layout.h's method constants are format::Method's values");
 
 } // namespace
 
@@ -39,19 +42,26 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
     const format::ModelChannel& t = stored.method == format::Method::Tucker ? converted : stored;
     const float constant = channel == channels_ && alpha == nullptr ? 1.0f : 0.0f;
     const auto method = uint32_t(t.method);
-    if (method > 2) throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
+    if (method > BTFX_METHOD_TPE4)
+      throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
     const uint32_t terms = uint32_t(t.terms.terms());
     gpu::ModelTensor e{};
-    e.header = {method, terms, uint32_t(q.size()), uint32_t(f.size())};
+    e.method = method;
+    e.terms = terms;
+    e.factorOffset = uint32_t(q.size());
+    e.scaleOffset = uint32_t(f.size());
     for (const auto& mode : t.terms.q) q.insert(q.end(), mode.begin(), mode.end());
     f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
     for (const auto& s : t.terms.scales) f.insert(f.end(), s.begin(), s.end());
-    const auto coefficients = uint32_t(coefficientCount_);
+    e.coefficientOffset = uint32_t(coefficientCount_);
     coefficientCount_ += 3 * (size_t(terms) + 1);
+    e.constantValue = constant;
     if (t.dc.q.empty()) {
-      e.dc = {BTFX_NO_DC, 0, coefficients, std::bit_cast<uint32_t>(constant)};
+      e.dcOffset = BTFX_NO_DC;
+      e.dcScale = 0.0f;
     } else {
-      e.dc = {uint32_t(q.size()), std::bit_cast<uint32_t>(t.dc.scale), coefficients, std::bit_cast<uint32_t>(constant)};
+      e.dcOffset = uint32_t(q.size());
+      e.dcScale = t.dc.scale;
       q.insert(q.end(), t.dc.q.begin(), t.dc.q.end());
     }
     table.push_back(e);

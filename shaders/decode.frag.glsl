@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
+#include "draw_constants.h"
 #include "texel_lattice.h"
 
 // The decode path's fragment pass, the paper's texture synthesis (5.1): at each of the triangle's
@@ -11,10 +12,9 @@
 // modulated weights, so background captured at the contour never bleeds in; the fragment's alpha is the
 // modulated weights' share, blended over what the frame holds.
 layout(set = 0, binding = 3) uniform samplerBuffer cache; // RGBA texel slot * texels + t (layout.h)
-layout(push_constant) uniform Constants { BtfModelConstants pc; };
 
 layout(location = 0) in vec3 inBary;
-layout(location = 1) flat in uvec4 inSlot[7];  // the triangle's distinct cache slots (btf_samples.vert.glsl)
+layout(location = 1) flat in uvec4 inSlot[7];  // the triangle's distinct cache slots (decode.vert.glsl)
 layout(location = 8) in vec4 inWeight[7];      // their weights, blended across the triangle
 layout(location = 0) out vec4 outColor;
 
