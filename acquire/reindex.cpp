@@ -20,7 +20,7 @@ format::Grid databaseGrid(const capture::CaptureSet& set, size_t texelsPerEdge) 
 void samplingSteps(const capture::CaptureSet& set, float out[4]) {
   const capture::Lattice& l = set.lattice;
   const std::string rig = (set.dir / "rig.json").string();
-  // The database's sampling intervals are positive (compress/FORMATS.md): phi index i is start + i x step.
+  // The database's sampling intervals are positive (format/FORMATS.md): phi index i is start + i x step.
   if (l.viewElevationStepDeg < 0)
     throw Failure(inputError(rig, "cameras", "camera elevations decrease with the camera index; the raw database "
                                              "needs them increasing (reorder the cameras)"));

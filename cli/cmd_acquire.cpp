@@ -1,5 +1,5 @@
 // btfx acquire CAPTURE -o DB: paper sections 3 and 5.2, from a capture set (capture/FORMAT.md) to a raw
-// BTF database (compress/FORMATS.md) and its mesh as DB.ply (acquire/acquire.h).
+// BTF database (format/FORMATS.md) and its mesh as DB.ply (acquire/acquire.h).
 #include <cstdio>
 #include <memory>
 
@@ -22,7 +22,7 @@ Command addAcquireCommand(CLI::App& root) {
   auto noAlpha = std::make_shared<bool>(false);
   auto noScan = std::make_shared<bool>(false);
   app->add_option("capture", *capture, "capture set folder (capture/FORMAT.md)")->required();
-  app->add_option("-o,--output", *output, "raw BTF database to write (compress/FORMATS.md); the mesh goes to DB.ply")
+  app->add_option("-o,--output", *output, "raw BTF database to write (format/FORMATS.md); the mesh goes to DB.ply")
       ->required();
   app->add_option("--truth", *truth, "ground-truth folder of a synthetic capture (DIR-truth): print the accuracy");
   app->add_option("--polygons", o->geometry.targetPolygons, "polygons of the final mesh (the paper's 5000)")

@@ -22,7 +22,7 @@ Command addCompressCommand(CLI::App& root) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
-  app->add_option("database", o->database, "raw BTF database (compress/FORMATS.md)")->required();
+  app->add_option("database", o->database, "raw BTF database (format/FORMATS.md)")->required();
   app->add_option("-o,--output", o->output, "compressed model to write")->required();
   app->add_option("--method", o->method, "svd | tpe3 | tpe4 | tucker | best (per channel tensor, fewest bytes of svd, tpe3, tpe4)")
       ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "tucker", "best"}));

@@ -1,7 +1,7 @@
 #pragma once
 // The raw BTF database: what acquisition (capture/) writes and `btfx compress` reads. Polygon-major,
 // so compression streams one polygon at a time; missing textures are marked missing (not zero);
-// optional per-texel alpha. Byte layout, version and checksums: compress/FORMATS.md.
+// optional per-texel alpha. Byte layout, version and checksums: format/FORMATS.md.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>

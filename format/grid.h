@@ -1,6 +1,6 @@
 #pragma once
 // The sampling grid of a polygon's texture set and the packings a compressed model stores it in: what
-// the raw database, the compressed model and the engine agree on (compress/FORMATS.md).
+// the raw database, the compressed model and the engine agree on (format/FORMATS.md).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

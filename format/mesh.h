@@ -1,5 +1,7 @@
 #pragma once
-// The triangle mesh carried by the raw database and the compressed model: polygon i is triangle i.
+// The triangle mesh of btfx's files and of everything the engine draws: flat arrays, as the raw database
+// and the compressed model carry it (polygon i is triangle i) and as the GPU pulls it. capture::Mesh
+// (capture/geometry/mesh.h) is the one other mesh type, for geometry processing.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +11,9 @@ namespace btfx::format {
 struct Mesh {
   std::vector<float> positions;  // x, y, z per vertex
   std::vector<uint32_t> indices; // three vertex indices per triangle
+  // Shading normals, x y z per vertex, or empty: conventional meshes the lit pass draws have them; the
+  // files do not store them (a BTF object's shading is in its textures).
+  std::vector<float> normals;
   size_t vertexCount() const { return positions.size() / 3; }
   size_t triangleCount() const { return indices.size() / 3; }
 };

@@ -2,7 +2,7 @@
 // The compressed model file (`btfx compress` writes it, the engine and `btfx inspect` read it):
 // versioned, checksummed, mesh included, every factor array 16-byte aligned inside one payload that the
 // engine can map as storage buffers without repacking (no array straddles a 128 MiB boundary, lavapipe's
-// maxStorageBufferRange). Byte layout: compress/FORMATS.md.
+// maxStorageBufferRange). Byte layout: format/FORMATS.md.
 #include <cstdint>
 #include <filesystem>
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
 // The fixed triangular texel lattice every polygon gets (paper section 3, "fixed triangles"), shared by
-// acquisition, the engine's fragment shaders (shaders/texel_lattice.h) and compress/FORMATS.md: n texels
+// acquisition, the engine's fragment shaders (shaders/texel_lattice.h) and format/FORMATS.md: n texels
 // per edge, Nt = n(n+1)/2; row r in [0, n), column c in [0, n - r); texel index r n - r (r - 1) / 2 + c at
 // texture coordinates (s0, s1) = (c, r) / (n - 1), i.e. the point (1 - s0 - s1) v0 + s0 v1 + s1 v2.
 #include <cstddef>

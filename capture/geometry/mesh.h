@@ -1,6 +1,9 @@
 #pragma once
 // An indexed triangle mesh (counter-clockwise seen from outside), its smooth shading normals, and a
-// binary PLY writer that MeshLab and Blender open.
+// binary PLY writer that MeshLab and Blender open. This is the mesh of geometry processing (the
+// built-in objects, polygonising, decimation, carving, ICP, the ray tracer), in Vec3 arithmetic; the
+// files and the engine carry format::Mesh (format/mesh.h), flat arrays, and acquisition converts once
+// when it writes the database.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // A compressed model's numbers on the GPU: a table of channel tensors, one int16 array (factors, DC) and
 // one float array (alpha, scales), each array element for element as the model file stores it
-// (compress/FORMATS.md), so decode_model.comp.glsl unpacks 16-bit values itself. The int16 array, the
+// (format/FORMATS.md), so decode_model.comp.glsl unpacks 16-bit values itself. The int16 array, the
 // bulk of a model, is reached by buffer device address, not a descriptor, so it may exceed lavapipe's
 // 128 MiB maxStorageBufferRange (up to its 2 GiB allocation limit); the table and the floats are bound.
 // Today the arrays are gathered from a decoded format::Model; mapping the file's payload directly

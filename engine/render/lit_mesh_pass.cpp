@@ -7,7 +7,7 @@ namespace btfx::engine {
 LitMeshPass::LitMeshPass(const Device& device, const Mesh& mesh)
     : vertex_(device, "lit_mesh.vert"), fragment_(device, "lit_mesh.frag"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::LitMeshConstants))),
-      vertices_(makeStorageBuffer<gpu::MeshVertex>(device, mesh.vertices)),
+      vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
       indexCount_(uint32_t(mesh.indices.size())) {
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));

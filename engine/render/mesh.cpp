@@ -23,6 +23,16 @@ void gridIndices(Mesh& m, uint32_t columns, uint32_t rows, bool poles) {
 
 } // namespace
 
+std::vector<gpu::MeshVertex> meshVertices(const Mesh& mesh) {
+  std::vector<gpu::MeshVertex> out(mesh.vertexCount());
+  for (size_t v = 0; v < out.size(); ++v) {
+    const float* p = &mesh.positions[3 * v];
+    out[v].position = glm::vec4(p[0], p[1], p[2], 1.0f);
+    if (!mesh.normals.empty()) out[v].normal = glm::vec4(mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2], 0.0f);
+  }
+  return out;
+}
+
 Mesh makeTorus(float major, float minor, uint32_t majorSegments, uint32_t minorSegments) {
   Mesh m;
   const float tau = 2.0f * std::numbers::pi_v<float>;
@@ -32,7 +42,9 @@ Mesh makeTorus(float major, float minor, uint32_t majorSegments, uint32_t minorS
       const float theta = tau * float(i) / float(majorSegments);
       const glm::vec3 n(std::cos(phi) * std::sin(theta), std::sin(phi), std::cos(phi) * std::cos(theta));
       const glm::vec3 centre(major * std::sin(theta), 0.0f, major * std::cos(theta));
-      m.vertices.push_back({glm::vec4(centre + minor * n, 1.0f), glm::vec4(n, 0.0f)});
+      const glm::vec3 p = centre + minor * n;
+      m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
+      m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
     }
   }
   gridIndices(m, majorSegments, minorSegments, false);
@@ -47,7 +59,9 @@ Mesh makeSphere(float radius, uint32_t slices, uint32_t stacks) {
     for (uint32_t i = 0; i < slices; ++i) {
       const float azimuth = 2.0f * pi * float(i) / float(slices);
       const glm::vec3 n(std::cos(elevation) * std::sin(azimuth), std::sin(elevation), std::cos(elevation) * std::cos(azimuth));
-      m.vertices.push_back({glm::vec4(radius * n, 1.0f), glm::vec4(n, 0.0f)});
+      const glm::vec3 p = radius * n;
+      m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
+      m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
     }
   }
   gridIndices(m, slices, stacks + 1, true);

@@ -1,7 +1,7 @@
 #pragma once
 // The compute pass that decodes exactly the requested (polygon, view sample, light sample) textures of
 // a GpuModel into slots of a texture cache: RGBA texels, the first three colour channels and alpha
-// (shaders/layout.h, engine/texel_buffer.h). Decoding only what a frame
+// (shaders/layout.h, engine/vk/texel_buffer.h). Decoding only what a frame
 // references is how btfx models only what a scene needs.
 #include <span>
 #include <vector>

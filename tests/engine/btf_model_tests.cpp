@@ -342,3 +342,68 @@ TEST_CASE("a lum/chroma model draws the RGB model's picture, on the decode and t
     CHECK(codeAt(b, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02));
   }
 }
+
+TEST_CASE("frames in flight draw what frames drawn one at a time draw, on both paths") {
+  test::GpuFixture gpu;
+  const format::Model model = knownModel();
+  engine::ModelTextureSource source(gpu.device(), model);
+  const std::vector<engine::BtfView> views = {viewFrom(0, 0, 90), viewFrom(45, 0, 90), viewFrom(45, 0, 90),
+                                              viewFrom(20, 30, 10), viewFrom(-30, 0, 135), viewFrom(0, 0, 90)};
+  for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
+    CAPTURE(engine::renderPathName(path));
+    std::vector<image::ImageData> alone;
+    for (engine::BtfView v : views) {
+      v.path = path;
+      alone.push_back(engine::renderView(gpu.device(), source, v));
+    }
+    // One pass and one target, two frames in flight, nothing waited for until the end; a cache small
+    // enough that later frames evict what earlier ones decoded.
+    engine::BtfModelPass pass(gpu.device(), source, path, 9); // nine: each frame evicts the last one's textures
+    engine::RenderTarget target(gpu.device(), uint32_t(views[0].camera.width), uint32_t(views[0].camera.height));
+    engine::FrameContext frames(gpu.device(), 2);
+    std::vector<engine::Readback> inFlight;
+    for (const engine::BtfView& v : views) {
+      const engine::ViewFrame vf(source, v);
+      engine::Frame& f = frames.begin();
+      pass.prepare(f, vf.conditions);
+      target.begin(f.cmd(), v.background);
+      pass.draw(f, vf.objectToClip, v.alpha);
+      target.end(f.cmd());
+      inFlight.push_back(target.recordReadback(f));
+      frames.submit();
+    }
+    frames.wait();
+    for (size_t i = 0; i < views.size(); ++i) {
+      CAPTURE(i);
+      CHECK(inFlight[i].image().rgba == alone[i].rgba); // the same bytes
+    }
+  }
+}
+
+TEST_CASE("a frame keeps what it uses and its upload ring until the GPU has finished it") {
+  test::GpuFixture gpu;
+  engine::FrameContext frames(gpu.device(), 2);
+  auto kept = std::make_shared<int>(7);
+  const std::weak_ptr<int> watch = kept;
+  engine::Frame& first = frames.begin();
+  first.keep(std::move(kept));
+  const uint32_t data[4] = {1, 2, 3, 4};
+  const engine::BufferRange a = first.upload(data, sizeof(data));
+  const engine::BufferRange b = first.upload(data, sizeof(data));
+  CHECK(a.offset % 16 == 0);
+  CHECK(b.offset % 16 == 0);
+  CHECK((a.buffer != b.buffer || b.offset >= a.offset + a.size)); // ranges of one frame never overlap
+  frames.submit();
+  CHECK_FALSE(watch.expired()); // submitted, not waited for
+  frames.begin(); // the other slot: frame 0 may still run
+  CHECK_FALSE(watch.expired());
+  frames.submit();
+  engine::Frame& third = frames.begin(); // frame 0's slot again: it is waited for and retired
+  CHECK(watch.expired());
+  CHECK(third.index() == 2);
+  const engine::BufferRange again = third.upload(data, sizeof(data));
+  CHECK(again.buffer == a.buffer); // the retired frame's ring is reused from its start
+  CHECK(again.offset == a.offset);
+  frames.submit();
+  frames.wait();
+}

@@ -14,10 +14,8 @@ using namespace btfx;
 namespace {
 
 format::Mesh sphereMesh() {
-  const engine::Mesh s = engine::makeSphere(1.0f, 12, 6);
-  format::Mesh m;
-  for (const auto& v : s.vertices) m.positions.insert(m.positions.end(), {v.position.x, v.position.y, v.position.z});
-  m.indices = s.indices;
+  format::Mesh m = engine::makeSphere(1.0f, 12, 6);
+  m.normals.clear(); // the shape of a model's mesh: positions and indices
   return m;
 }
 

@@ -10,10 +10,11 @@ namespace {
 void checkOutward(const engine::Mesh& m) {
   REQUIRE(m.indices.size() % 3 == 0);
   size_t inward = 0;
+  const std::vector<gpu::MeshVertex> vertices = engine::meshVertices(m);
   for (size_t i = 0; i < m.indices.size(); i += 3) {
-    const auto& a = m.vertices[m.indices[i]];
-    const auto& b = m.vertices[m.indices[i + 1]];
-    const auto& c = m.vertices[m.indices[i + 2]];
+    const auto& a = vertices[m.indices[i]];
+    const auto& b = vertices[m.indices[i + 1]];
+    const auto& c = vertices[m.indices[i + 2]];
     const glm::vec3 n = glm::cross(glm::vec3(b.position - a.position), glm::vec3(c.position - a.position));
     REQUIRE(glm::length(n) > 1e-6f); // no degenerate triangles, not even at the poles
     if (glm::dot(n, glm::vec3(a.normal + b.normal + c.normal)) <= 0) ++inward;

@@ -25,7 +25,8 @@ TEST_CASE("a mesh lands where the camera model projects it, front faces out") {
   engine::LitMeshScene scene;
   const glm::dvec3 centre(0.3, -0.2, 0.1);
   scene.mesh = engine::makeSphere(0.08f, 48, 24);
-  for (auto& v : scene.mesh.vertices) v.position += glm::vec4(glm::vec3(centre), 0.0f);
+  const glm::vec3 offset(centre);
+  for (size_t i = 0; i < scene.mesh.positions.size(); ++i) scene.mesh.positions[i] += offset[int(i % 3)];
   scene.camera = engine::lookAtCamera({0.5, 1.0, 3.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 30.0, 320, 240);
   scene.lightDirection = {1.0f, 0.0f, 0.0f}; // from +x only
   scene.ambient = 0.0f;
