@@ -28,6 +28,16 @@ std::vector<const char*> openWindowSystem() {
 
 Window::Window(const Device& device, int width, int height, const char* title) : device_(device) {
   if (!device.presentable()) throw Failure(runtimeError("Window: the device was created headless"));
+  try {
+    create(width, height, title);
+  } catch (...) {
+    release(); // a failure after the window or the surface exists must not leak them
+    throw;
+  }
+}
+
+void Window::create(int width, int height, const char* title) {
+  const Device& device = device_;
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
   if (!window_) throw Failure(runtimeError("cannot create a window"));
@@ -94,12 +104,16 @@ void Window::destroySwapchain() {
   swapchain_ = VK_NULL_HANDLE;
 }
 
-Window::~Window() {
+Window::~Window() { release(); }
+
+void Window::release() {
   vkDeviceWaitIdle(device_.handle());
   destroySwapchain();
   for (VkSemaphore s : acquired_) vkDestroySemaphore(device_.handle(), s, nullptr);
+  acquired_.clear();
   if (surface_) vkDestroySurfaceKHR(device_.instance(), surface_, nullptr);
   if (window_) glfwDestroyWindow(window_);
+  surface_ = VK_NULL_HANDLE, window_ = nullptr;
   glfwTerminate();
 }
 

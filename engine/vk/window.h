@@ -34,6 +34,8 @@ public:
   void frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record);
 
 private:
+  void create(int width, int height, const char* title);
+  void release();
   void createSwapchain();
   void destroySwapchain();
 
