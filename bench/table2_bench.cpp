@@ -1,10 +1,13 @@
 #include "bench/table2_bench.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
+#include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 
@@ -28,7 +31,7 @@ struct Variant {
   bool subset; // only the first plainPolygons polygons
   bool refine = false;
   bool doubleSearch = false; // the power method in double (ChannelOptions::doubleSearch)
-  bool weighted = false; // missing textures as missing entries (item 6b) instead of the paper's zeros
+  bool weighted = false; // missing textures as missing entries instead of the paper's zeros
 };
 
 constexpr Variant kVariants[] = {
@@ -44,6 +47,14 @@ constexpr Variant kVariants[] = {
     {"tpe4+weighted", Method::Tpe4, true, true, false, false, false, true},
 };
 
+// The rows best-of chooses among, per channel tensor, the smallest that meets the stopping rule.
+constexpr const char* kBestOfInputs[] = {"svd", "tpe3", "tpe4"};
+
+// Whether others are made from the row's per-tensor results (best-of from these three, tpeN@M from tpeN).
+bool isInput(const std::string& name) {
+  return std::find(std::begin(kBestOfInputs), std::end(kBestOfInputs), name) != std::end(kBestOfInputs);
+}
+
 bool wanted(const BenchOptions& options, const std::string& name) {
   return options.methods.empty() || std::find(options.methods.begin(), options.methods.end(), name) != options.methods.end();
 }
@@ -52,14 +63,215 @@ size_t variantCount(const BenchOptions& options, const Variant& v) {
   return v.subset ? std::min(options.plainPolygons, options.polygons) : options.polygons;
 }
 
+double bytesPerTermOf(Method method, const Grid& g) {
+  double bytes = 0;
+  for (size_t d : packedDims(method, g)) bytes += 2.0 * double(d);
+  return bytes;
+}
+
+// The error ratios of one compressed tensor's stopping rule (zero where a norm is).
+double residualToTargetOf(const ChannelStats& s) { return s.targetSquared > 0 ? s.residualSquared / s.targetSquared : 0.0; }
+double approximationRateOf(const ChannelStats& s) { return s.dataSquared > 0 ? std::sqrt(s.residualSquared / s.dataSquared) : 0.0; }
+
+// One channel tensor of a polygon compressed as `v` and measured. The captured-texture error needs a
+// decode, so it is measured only when `measurePresent`.
+TensorResult measureChannel(const PolygonTextures& p, size_t c, const Variant& v, const ChannelOptions& co, double bytesPerTerm,
+                            bool measurePresent) {
+  const Grid& g = p.grid;
+  const double t0 = threadCpuSeconds();
+  const ChannelResult r = compressChannel(g, p.channel(c), co, "bench", p.present);
+  TensorResult u;
+  u.seconds = threadCpuSeconds() - t0;
+  const bool tucker = v.method == Method::Tucker;
+  // Tucker's "terms" are its texel basis size r0, the engine's K; its bytes are core and bases.
+  u.terms = tucker ? double(r.tucker.ranks[0]) : double(r.terms.terms());
+  const double dcBytes = r.dc.q.empty() ? 0.0 : 2.0 * double(g.textures());
+  const double factorBytes = tucker ? double(2 * r.tucker.core.size() + 2 * (r.tucker.q[0].size() + r.tucker.q[1].size() + r.tucker.q[2].size()))
+                                    : u.terms * bytesPerTerm;
+  const double scaleBytes = tucker ? double(tuckerBytes(r.tucker)) - factorBytes + 16 : u.terms * 4.0 * double(r.dims.size() + 1);
+  u.bytes = factorBytes + dcBytes;
+  u.fileBytes = factorBytes + scaleBytes + dcBytes + (dcBytes > 0 ? 4 : 0);
+  for (size_t ph = 0; ph < kPhaseCount; ++ph) u.phaseSeconds[ph] = r.stats.phaseSeconds[ph];
+  u.iterations = double(r.stats.powerIterations);
+  u.nonConverged = r.stats.nonConverged;
+  u.unmet = r.stats.metTarget ? 0 : 1;
+  u.residualToTarget = residualToTargetOf(r.stats);
+  u.approximationRate = approximationRateOf(r.stats);
+  // Error on the captured textures only, the measure both missing-texture treatments share.
+  if (measurePresent) {
+    u.presentSquared = presentResidualSquared(g, p.channel(c), decodeChannel(g, r), p.present);
+    u.presentSamples = double(std::count(p.present.begin(), p.present.end(), uint8_t(1))) * double(g.texels);
+  }
+  if (tucker)
+    for (size_t m = 0; m < 3; ++m) u.tuckerRanks[m] = double(r.tucker.ranks[m]);
+  return u;
+}
+
+// Colour as one more mode: one (texel, view, light, colour) tensor per polygon, DC per texture and
+// colour, the rule summed over the three channels' textures. Reported per channel.
+TensorResult measureColourTensor(const PolygonTextures& p, double bytesPerTerm) {
+  const Grid& g = p.grid;
+  const size_t channels = p.channels;
+  const double t0 = threadCpuSeconds();
+  Tensor a({g.texels, g.views(), g.lights(), channels});
+  for (size_t c = 0; c < channels; ++c)
+    for (size_t t = 0; t < g.textures(); ++t)
+      for (size_t x = 0; x < g.texels; ++x)
+        a.data[(x * g.textures() + t) * channels + c] = double(p.values[(c * g.textures() + t) * g.texels + x]);
+  const ChannelResult r = compressPacked(std::move(a), g.textures() * channels, paperChannelOptions(Method::Tpe3));
+  TensorResult u;
+  u.seconds = threadCpuSeconds() - t0;
+  u.channels = channels;
+  u.terms = double(r.terms.terms());
+  u.iterations = double(r.stats.powerIterations);
+  u.nonConverged = r.stats.nonConverged;
+  u.unmet = r.stats.metTarget ? 0 : 1;
+  u.residualToTarget = residualToTargetOf(r.stats);
+  u.approximationRate = approximationRateOf(r.stats);
+  const double dcBytes = 2.0 * double(g.textures() * channels);
+  u.bytes = u.terms * bytesPerTerm + dcBytes;
+  u.fileBytes = u.terms * (bytesPerTerm + 4.0 * 5) + dcBytes + 4;
+  return u;
+}
+
+// Luminance/chroma: RGB turned by an orthonormal transform into Y = (R+G+B)/sqrt3, C1 = (R-G)/sqrt2,
+// C2 = (R+G-2B)/sqrt6, each compressed by tpe3 under the same per-channel rule. Orthonormal, so the RGB
+// error is exactly the sum of the three channels' errors and the total bound equals the per-channel RGB
+// rows'; it is re-measured in RGB from the decode. `channelTerms` gets the terms of Y, C1 and C2.
+TensorResult measureLumChroma(const PolygonTextures& p, double bytesPerTerm, double channelTerms[3]) {
+  const Grid& g = p.grid;
+  const ChannelOptions co = paperChannelOptions(Method::Tpe3);
+  const size_t n = g.textures() * g.texels;
+  const double t0 = threadCpuSeconds();
+  std::vector<float> ycc(p.values.begin(), p.values.begin() + std::ptrdiff_t(3 * n));
+  rgbToLumChroma(ycc, n);
+  std::vector<ChannelResult> results;
+  for (size_t c = 0; c < 3; ++c) results.push_back(compressChannel(g, std::span<const float>(ycc).subspan(c * n, n), co, "bench"));
+  TensorResult u;
+  u.seconds = threadCpuSeconds() - t0;
+  u.channels = 3;
+  // The RGB residual of the inverse transform of the decoded channels (not the transform's identity).
+  std::vector<double> decoded(3 * n);
+  for (size_t c = 0; c < 3; ++c) {
+    const std::vector<double> channel = decodeChannel(g, results[c]);
+    std::copy(channel.begin(), channel.end(), decoded.begin() + std::ptrdiff_t(c * n));
+  }
+  lumChromaToRgb(decoded, n);
+  double residual = 0, target = 0, data = 0;
+  for (size_t c = 0; c < 3; ++c) {
+    for (size_t k = 0; k < n; ++k) {
+      const double e = decoded[c * n + k] - double(p.values[c * n + k]);
+      residual += e * e;
+      data += double(p.values[c * n + k]) * double(p.values[c * n + k]);
+    }
+    target += results[c].stats.targetSquared;
+  }
+  const double dcBytes = 2.0 * double(g.textures());
+  for (size_t c = 0; c < 3; ++c) {
+    const ChannelResult& r = results[c];
+    const double terms = double(r.terms.terms());
+    channelTerms[c] = terms;
+    u.terms += terms;
+    u.iterations += double(r.stats.powerIterations);
+    u.nonConverged += r.stats.nonConverged;
+    u.unmet += r.stats.metTarget ? 0 : 1;
+    u.bytes += terms * bytesPerTerm + dcBytes;
+    u.fileBytes += terms * (bytesPerTerm + 16) + dcBytes + 4;
+  }
+  u.residualToTarget = target > 0 ? residual / target : 0.0; // RGB residual over the summed bound
+  u.approximationRate = data > 0 ? std::sqrt(residual / data) : 0.0;
+  return u;
+}
+
+// A unit's size and speed alone, what the rows made from other rows' results report.
+TensorResult sizeAndSpeed(const TensorResult& u) {
+  TensorResult s;
+  s.channels = u.channels;
+  s.terms = u.terms;
+  s.seconds = u.seconds;
+  s.bytes = u.bytes;
+  return s;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 } // namespace
+
+BenchRow summariseRow(const std::string& method, double bytesPerTerm, std::span<const TensorResult> units, TermsPer termsPer) {
+  BenchRow row;
+  row.method = method;
+  row.bytesPerTerm = bytesPerTerm;
+  double terms = 0, seconds = 0, iterations = 0, ratio = 0, rate = 0, bytes = 0, fileBytes = 0;
+  double phases[kPhaseCount] = {}, presentSquared = 0, presentSamples = 0;
+  for (const TensorResult& u : units) {
+    row.tensors += u.channels;
+    terms += u.terms;
+    seconds += u.seconds;
+    for (size_t ph = 0; ph < kPhaseCount; ++ph) phases[ph] += u.phaseSeconds[ph];
+    iterations += u.iterations;
+    row.nonConverged += u.nonConverged;
+    row.unmet += u.unmet;
+    ratio += u.residualToTarget;
+    rate += u.approximationRate;
+    bytes += u.bytes;
+    fileBytes += u.fileBytes;
+    presentSquared += u.presentSquared;
+    presentSamples += u.presentSamples;
+  }
+  if (units.empty() || row.tensors == 0) return row;
+  const double n = double(row.tensors), perUnit = double(units.size());
+  row.averageTerms = terms / (termsPer == TermsPer::Unit ? perUnit : n);
+  row.averageBytes = bytes / n;
+  row.averageFileBytes = fileBytes / n;
+  row.msPerTensor = 1000.0 * seconds / n;
+  row.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0.0;
+  row.iterationsPerTerm = terms > 0 ? iterations / terms : 0.0;
+  row.residualToTarget = ratio / perUnit;
+  row.approximationRate = rate / perUnit;
+  for (size_t ph = 0; ph < kPhaseCount; ++ph) row.phaseMs[ph] = 1000.0 * phases[ph] / n;
+  row.presentRmse = presentSamples > 0 ? std::sqrt(presentSquared / presentSamples) : 0.0;
+  return row;
+}
+
+BenchRow medianRun(std::vector<BenchRow> runs) {
+  if (runs.empty()) return {};
+  const double presentRmse = runs.front().presentRmse;
+  std::sort(runs.begin(), runs.end(),
+            [](const BenchRow& x, const BenchRow& y) { return x.termsPerSecondPerCore < y.termsPerSecondPerCore; });
+  BenchRow row = runs[runs.size() / 2];
+  row.presentRmse = presentRmse;
+  row.rateMin = runs.front().termsPerSecondPerCore;
+  row.rateMax = runs.back().termsPerSecondPerCore;
+  return row;
+}
 
 size_t table2Steps(const BenchOptions& options) {
   size_t total = 0;
   for (const Variant& v : kVariants)
-    if (wanted(options, v.name)) total += v.subset ? std::min(options.plainPolygons, options.polygons) : options.polygons;
+    if (wanted(options, v.name)) total += variantCount(options, v);
   return total + (wanted(options, "tpe3+colour") ? options.polygons : 0) +
          (wanted(options, "tpe3+lumchroma") && options.data.channels == 3 ? options.polygons : 0);
+}
+
+std::vector<std::string> table2SkippedRows(const BenchOptions& options) {
+  std::vector<std::string> lines;
+  std::string lacking;
+  size_t have = 0;
+  for (const char* input : kBestOfInputs) {
+    if (wanted(options, input)) ++have;
+    else lacking += std::string(lacking.empty() ? "" : ", ") + input;
+  }
+  if (have > 0 && !lacking.empty())
+    lines.push_back("best-of: left out: it needs svd, tpe3 and tpe4; the method list lacks " + lacking);
+  if (std::min(options.plainPolygons, options.polygons) > 0)
+    for (const char* projected : {"tpe3", "tpe4"}) {
+      const std::string name = projected;
+      if (!wanted(options, name) && (wanted(options, name + "-plain") || wanted(options, name + "+refine")))
+        lines.push_back(name + "@N: left out: it needs " + name + ", which the method list lacks");
+    }
+  return lines;
 }
 
 // The benchmark's polygons: synthetic, or read from a raw database (one reader, shared under a lock).
@@ -92,12 +304,17 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
   options.data = source.data();
   options.polygons = std::min(options.polygons, source.available());
   const Grid& g = options.data.grid;
+  const size_t channels = options.data.channels;
   const size_t total = table2Steps(options);
   size_t done = 0;
   std::mutex mutex;
+  const auto step = [&] {
+    std::lock_guard lock(mutex);
+    if (progress) progress(++done, total);
+  };
   const size_t repeats = std::max<size_t>(options.repeats, 1);
-  // Per-tensor bytes and seconds of svd, tpe3 and tpe4, for the per-tensor best choice (item 6d).
-  std::vector<std::vector<double>> choiceBytes(3), choiceSeconds(3), choiceTerms(3);
+  // The first run's per-tensor results of the rows others are made from (best-of, tpe3@N, tpe4@N).
+  std::map<std::string, std::vector<TensorResult>> inputs;
   for (const Variant& v : kVariants) {
     const size_t count = variantCount(options, v);
     if (count == 0 || !wanted(options, v.name)) continue;
@@ -107,253 +324,100 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     co.refine = v.refine;
     co.doubleSearch = v.doubleSearch;
     co.missing = v.weighted ? MissingMode::Weighted : MissingMode::Dc;
-    const int choice = v.method == Method::Tucker || v.weighted || v.doubleSearch || v.subset || v.separateDc != (v.method != Method::Svd) ? -1 : int(v.method);
-    if (choice >= 0) {
-      choiceBytes[size_t(choice)].assign(count * options.data.channels, 0.0);
-      choiceSeconds[size_t(choice)].assign(count * options.data.channels, 0.0);
-      choiceTerms[size_t(choice)].assign(count * options.data.channels, 0.0);
-    }
-    double bytesPerTerm = 0;
-    for (size_t d : packedDims(v.method, g)) bytesPerTerm += 2.0 * double(d);
+    const double bytesPerTerm = bytesPerTermOf(v.method, g);
     std::vector<BenchRow> runs;
+    std::vector<TensorResult> first;
     for (size_t rep = 0; rep < repeats; ++rep) {
-      BenchRow row;
-      row.method = v.name;
-      row.bytesPerTerm = bytesPerTerm;
-      double terms = 0, seconds = 0, iterations = 0, ratio = 0, rate = 0, fileBytes = 0, bytes = 0;
-      double phases[kPhaseCount] = {}, presentSquared = 0, presentSamples = 0, coreSum[3] = {};
+      std::vector<TensorResult> units(count * channels);
       const auto start = std::chrono::steady_clock::now();
       parallelFor(count, options.threads, [&](size_t i) {
         const PolygonTextures p = source(i);
-        for (size_t c = 0; c < p.channels; ++c) {
-          const double t0 = threadCpuSeconds();
-          const ChannelResult r = compressChannel(p.grid, p.channel(c), co, "bench", p.present);
-          const double s = threadCpuSeconds() - t0;
-          const bool tucker = v.method == Method::Tucker;
-          // Tucker's "terms" are its texel basis size r0, the engine's K; its bytes are core and bases.
-          const double k = tucker ? double(r.tucker.ranks[0]) : double(r.terms.terms());
-          const double dcBytes = r.dc.q.empty() ? 0.0 : 2.0 * double(g.textures());
-          const double factorBytes = tucker ? double(2 * r.tucker.core.size() + 2 * (r.tucker.q[0].size() + r.tucker.q[1].size() + r.tucker.q[2].size()))
-                                            : k * bytesPerTerm;
-          const double scaleBytes = tucker ? double(tuckerBytes(r.tucker)) - factorBytes + 16 : k * 4.0 * double(r.dims.size() + 1);
-          // Error on the captured textures only, the measure both missing-texture treatments share.
-          const double present = rep == 0 ? presentResidualSquared(g, p.channel(c), decodeChannel(g, r), p.present) : 0.0;
-          const double captured = double(std::count(p.present.begin(), p.present.end(), uint8_t(1)));
-          std::lock_guard lock(mutex);
-          presentSquared += present;
-          presentSamples += captured * double(g.texels);
-          ++row.tensors;
-          terms += k;
-          seconds += s;
-          for (size_t ph = 0; ph < kPhaseCount; ++ph) phases[ph] += r.stats.phaseSeconds[ph];
-          iterations += double(r.stats.powerIterations);
-          row.nonConverged += r.stats.nonConverged;
-          row.unmet += r.stats.metTarget ? 0 : 1;
-          ratio += r.stats.targetSquared > 0 ? r.stats.residualSquared / r.stats.targetSquared : 0.0;
-          rate += r.stats.dataSquared > 0 ? std::sqrt(r.stats.residualSquared / r.stats.dataSquared) : 0.0;
-          bytes += factorBytes + dcBytes;
-          if (tucker) {
-            coreSum[0] += double(r.tucker.ranks[0]);
-            coreSum[1] += double(r.tucker.ranks[1]);
-            coreSum[2] += double(r.tucker.ranks[2]);
-          }
-          if (choice >= 0 && rep == 0) {
-            choiceBytes[size_t(choice)][i * p.channels + c] = r.stats.metTarget ? k * bytesPerTerm + dcBytes : 1e300;
-            choiceSeconds[size_t(choice)][i * p.channels + c] = s;
-            choiceTerms[size_t(choice)][i * p.channels + c] = k;
-          }
-          fileBytes += factorBytes + scaleBytes + dcBytes + (dcBytes > 0 ? 4 : 0);
-        }
-        std::lock_guard lock(mutex);
-        if (progress && rep == 0) progress(++done, total);
+        for (size_t c = 0; c < channels; ++c) units[i * channels + c] = measureChannel(p, c, v, co, bytesPerTerm, rep == 0);
+        if (rep == 0) step();
       });
-      row.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double n = double(row.tensors);
-      row.averageTerms = terms / n;
-      row.averageBytes = bytes / n;
-      row.averageFileBytes = fileBytes / n;
-      row.msPerTensor = 1000.0 * seconds / n;
-      row.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0.0;
-      row.iterationsPerTerm = terms > 0 ? iterations / terms : 0.0;
-      row.residualToTarget = ratio / n;
-      row.approximationRate = rate / n;
-      for (size_t ph = 0; ph < kPhaseCount; ++ph) row.phaseMs[ph] = 1000.0 * phases[ph] / n;
-      row.presentRmse = presentSamples > 0 ? std::sqrt(presentSquared / presentSamples) : 0.0;
+      BenchRow row = summariseRow(v.name, bytesPerTerm, units);
+      row.wallSeconds = secondsSince(start);
       if (v.method == Method::Tucker) {
+        double ranks[3] = {};
+        for (const TensorResult& u : units)
+          for (size_t m = 0; m < 3; ++m) ranks[m] += u.tuckerRanks[m];
+        const double n = double(row.tensors);
         char note[160];
         std::snprintf(note, sizeof note, "mean ranks %.1f x %.1f x %.1f (avg terms = r0, the engine's texel basis)",
-                      coreSum[0] / n, coreSum[1] / n, coreSum[2] / n);
+                      ranks[0] / n, ranks[1] / n, ranks[2] / n);
         row.note = note;
       }
       runs.push_back(row);
+      if (rep == 0) first = std::move(units);
     }
-    // The median run by speed (results are identical between runs; only the timing differs).
-    std::sort(runs.begin(), runs.end(),
-              [](const BenchRow& x, const BenchRow& y) { return x.termsPerSecondPerCore < y.termsPerSecondPerCore; });
-    BenchRow row = runs[runs.size() / 2];
-    row.presentRmse = runs.front().presentRmse; // measured on the first run only (all runs decode the same)
-    for (const BenchRow& run : runs)
-      if (run.presentRmse > 0) row.presentRmse = run.presentRmse;
-    row.rateMin = runs.front().termsPerSecondPerCore;
-    row.rateMax = runs.back().termsPerSecondPerCore;
-    rows.push_back(row);
+    rows.push_back(medianRun(std::move(runs)));
+    if (isInput(v.name)) inputs[v.name] = std::move(first);
   }
-  // Colour as one more mode (issue 5 item 1 option): one (texel, view, light, colour) tensor per polygon,
-  // DC per texture and colour, the rule summed over the three channels' textures. Reported per channel.
+
   if (wanted(options, "tpe3+colour")) {
-    BenchRow row;
-    row.method = "tpe3+colour";
-    const double bytesPerTerm = 2.0 * double(g.texels + g.views() + g.lights() + options.data.channels);
-    row.bytesPerTerm = bytesPerTerm / double(options.data.channels);
-    double terms = 0, seconds = 0, iterations = 0, bytes = 0, fileBytes = 0, ratio = 0, rate = 0;
+    const double bytesPerTerm = 2.0 * double(g.texels + g.views() + g.lights() + channels);
+    std::vector<TensorResult> units(options.polygons);
     const auto start = std::chrono::steady_clock::now();
-    const size_t channels = options.data.channels;
     parallelFor(options.polygons, options.threads, [&](size_t i) {
-      const PolygonTextures p = source(i);
-      const double t0 = threadCpuSeconds();
-      Tensor a({g.texels, g.views(), g.lights(), channels});
-      for (size_t c = 0; c < channels; ++c)
-        for (size_t t = 0; t < g.textures(); ++t)
-          for (size_t x = 0; x < g.texels; ++x)
-            a.data[(x * g.textures() + t) * channels + c] = double(p.values[(c * g.textures() + t) * g.texels + x]);
-      const ChannelResult r = compressPacked(std::move(a), g.textures() * channels, paperChannelOptions(Method::Tpe3));
-      const double s = threadCpuSeconds() - t0;
-      std::lock_guard lock(mutex);
-      row.tensors += channels;
-      terms += double(r.terms.terms());
-      seconds += s;
-      iterations += double(r.stats.powerIterations);
-      row.nonConverged += r.stats.nonConverged;
-      row.unmet += r.stats.metTarget ? 0 : 1;
-      ratio += r.stats.residualSquared / r.stats.targetSquared;
-      rate += std::sqrt(r.stats.residualSquared / r.stats.dataSquared);
-      const double dcBytes = 2.0 * double(g.textures() * channels);
-      bytes += double(r.terms.terms()) * bytesPerTerm + dcBytes;
-      fileBytes += double(r.terms.terms()) * (bytesPerTerm + 4.0 * 5) + dcBytes + 4;
-      if (progress) progress(++done, total);
+      units[i] = measureColourTensor(source(i), bytesPerTerm);
+      step();
     });
-    const double polygons = double(options.polygons), n = double(row.tensors);
-    row.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    row.averageTerms = terms / polygons; // per polygon: one tensor holds all channels
-    row.averageBytes = bytes / n;
-    row.averageFileBytes = fileBytes / n;
-    row.msPerTensor = 1000.0 * seconds / n;
-    row.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0.0;
-    row.iterationsPerTerm = terms > 0 ? iterations / terms : 0.0;
-    row.residualToTarget = ratio / polygons;
-    row.approximationRate = rate / polygons;
+    // Per polygon: one tensor holds all channels.
+    BenchRow row = summariseRow("tpe3+colour", bytesPerTerm / double(channels), units, TermsPer::Unit);
+    row.wallSeconds = secondsSince(start);
     rows.push_back(row);
   }
 
-  // Luminance/chroma (issue 5 item 1 option): RGB turned by an orthonormal transform into
-  // Y = (R+G+B)/sqrt3, C1 = (R-G)/sqrt2, C2 = (R+G-2B)/sqrt6, each compressed by tpe3 under the same
-  // per-channel rule. Orthonormal, so the RGB error is exactly the sum of the three channels' errors and
-  // the total bound equals the per-channel RGB rows'; it is re-measured in RGB from the decode.
-  if (wanted(options, "tpe3+lumchroma") && options.data.channels == 3) {
-    BenchRow row;
-    row.method = "tpe3+lumchroma";
-    double bytesPerTerm = 0;
-    for (size_t d : packedDims(Method::Tpe3, g)) bytesPerTerm += 2.0 * double(d);
-    row.bytesPerTerm = bytesPerTerm;
-    double terms = 0, seconds = 0, iterations = 0, bytes = 0, fileBytes = 0, ratio = 0, rate = 0;
-    double channelTerms[3] = {};
+  if (wanted(options, "tpe3+lumchroma") && channels == 3) {
+    const double bytesPerTerm = bytesPerTermOf(Method::Tpe3, g);
+    std::vector<TensorResult> units(options.polygons);
+    std::vector<std::array<double, 3>> channelTerms(options.polygons);
     const auto start = std::chrono::steady_clock::now();
-    const ChannelOptions co = paperChannelOptions(Method::Tpe3);
     parallelFor(options.polygons, options.threads, [&](size_t i) {
-      const PolygonTextures p = source(i);
-      const size_t n = g.textures() * g.texels;
-      const double t0 = threadCpuSeconds();
-      std::vector<float> ycc(p.values.begin(), p.values.begin() + std::ptrdiff_t(3 * n));
-      rgbToLumChroma(ycc, n);
-      std::vector<ChannelResult> results;
-      for (size_t c = 0; c < 3; ++c)
-        results.push_back(compressChannel(g, std::span<const float>(ycc).subspan(c * n, n), co, "bench"));
-      const double s = threadCpuSeconds() - t0;
-      // The RGB residual of the inverse transform of the decoded channels (not the transform's identity).
-      std::vector<double> decoded(3 * n);
-      for (size_t c = 0; c < 3; ++c) {
-        const std::vector<double> channel = decodeChannel(g, results[c]);
-        std::copy(channel.begin(), channel.end(), decoded.begin() + std::ptrdiff_t(c * n));
-      }
-      lumChromaToRgb(decoded, n);
-      double residual = 0, target = 0, data = 0;
-      for (size_t c = 0; c < 3; ++c) {
-        for (size_t k = 0; k < n; ++k) {
-          const double e = decoded[c * n + k] - double(p.values[c * n + k]);
-          residual += e * e;
-          data += double(p.values[c * n + k]) * double(p.values[c * n + k]);
-        }
-        target += results[c].stats.targetSquared;
-      }
-      std::lock_guard lock(mutex);
-      row.tensors += 3;
-      seconds += s;
-      for (size_t c = 0; c < 3; ++c) {
-        const ChannelResult& r = results[c];
-        terms += double(r.terms.terms());
-        channelTerms[c] += double(r.terms.terms());
-        iterations += double(r.stats.powerIterations);
-        row.nonConverged += r.stats.nonConverged;
-        row.unmet += r.stats.metTarget ? 0 : 1;
-        const double dcBytes = 2.0 * double(g.textures());
-        bytes += double(r.terms.terms()) * bytesPerTerm + dcBytes;
-        fileBytes += double(r.terms.terms()) * (bytesPerTerm + 16) + dcBytes + 4;
-      }
-      ratio += residual / target;
-      rate += std::sqrt(residual / data);
-      if (progress) progress(++done, total);
+      units[i] = measureLumChroma(source(i), bytesPerTerm, channelTerms[i].data());
+      step();
     });
-    const double n = double(row.tensors), polygons = double(options.polygons);
-    row.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    row.averageTerms = terms / n;
-    row.averageBytes = bytes / n;
-    row.averageFileBytes = fileBytes / n;
-    row.msPerTensor = 1000.0 * seconds / n;
-    row.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0.0;
-    row.iterationsPerTerm = terms > 0 ? iterations / terms : 0.0;
-    row.residualToTarget = ratio / polygons; // RGB residual over the summed bound
-    row.approximationRate = rate / polygons;
-    row.note = "terms Y " + std::to_string(channelTerms[0] / polygons).substr(0, 5) + ", C1 " +
-               std::to_string(channelTerms[1] / polygons).substr(0, 5) + ", C2 " +
-               std::to_string(channelTerms[2] / polygons).substr(0, 5);
+    BenchRow row = summariseRow("tpe3+lumchroma", bytesPerTerm, units);
+    row.wallSeconds = secondsSince(start);
+    double terms[3] = {};
+    for (const std::array<double, 3>& t : channelTerms)
+      for (size_t c = 0; c < 3; ++c) terms[c] += t[c];
+    const double polygons = double(options.polygons);
+    row.note = "terms Y " + std::to_string(terms[0] / polygons).substr(0, 5) + ", C1 " +
+               std::to_string(terms[1] / polygons).substr(0, 5) + ", C2 " + std::to_string(terms[2] / polygons).substr(0, 5);
     rows.push_back(row);
   }
 
   // The projected rows again over the polygons the plain and refine rows used, for a like comparison.
-  const size_t subset = std::min(options.plainPolygons, options.polygons) * options.data.channels;
-  for (size_t m : {1u, 2u}) {
-    if (subset == 0 || choiceTerms[m].size() < subset) continue;
-    BenchRow r;
-    r.method = std::string(m == 1 ? "tpe3" : "tpe4") + "@" + std::to_string(subset / options.data.channels);
-    r.tensors = subset;
-    for (size_t d : packedDims(m == 1 ? Method::Tpe3 : Method::Tpe4, g)) r.bytesPerTerm += 2.0 * double(d);
-    double terms = 0, seconds = 0, bytes = 0;
-    for (size_t t = 0; t < subset; ++t) {
-      terms += choiceTerms[m][t];
-      seconds += choiceSeconds[m][t];
-      bytes += choiceBytes[m][t];
+  const size_t subset = std::min(options.plainPolygons, options.polygons) * channels;
+  for (const Method m : {Method::Tpe3, Method::Tpe4}) {
+    const std::string name = m == Method::Tpe3 ? "tpe3" : "tpe4";
+    const auto projected = inputs.find(name);
+    if (subset == 0 || projected == inputs.end() || projected->second.size() < subset) continue;
+    std::vector<TensorResult> units;
+    for (size_t t = 0; t < subset; ++t) units.push_back(sizeAndSpeed(projected->second[t]));
+    rows.push_back(summariseRow(name + "@" + std::to_string(subset / channels), bytesPerTermOf(m, g), units));
+  }
+
+  // Per channel tensor the smallest of svd, tpe3 and tpe4 that meets the stopping rule, at the cost of
+  // running all three; only when all three ran over the same tensors.
+  std::vector<const std::vector<TensorResult>*> choices;
+  for (const char* name : kBestOfInputs) {
+    const auto found = inputs.find(name);
+    if (found == inputs.end() || found->second.empty() || (!choices.empty() && found->second.size() != choices[0]->size())) break;
+    choices.push_back(&found->second);
+  }
+  if (choices.size() == std::size(kBestOfInputs)) {
+    std::vector<TensorResult> units(choices[0]->size());
+    for (size_t t = 0; t < units.size(); ++t) {
+      units[t].bytes = std::numeric_limits<double>::infinity();
+      for (const std::vector<TensorResult>* choice : choices) {
+        const TensorResult& u = (*choice)[t];
+        if (u.unmet == 0) units[t].bytes = std::min(units[t].bytes, u.bytes);
+        units[t].seconds += u.seconds;
+      }
     }
-    r.averageTerms = terms / double(subset);
-    r.averageBytes = bytes / double(subset);
-    r.msPerTensor = 1000 * seconds / double(subset);
-    r.termsPerSecondPerCore = seconds > 0 ? terms / seconds : 0;
-    rows.push_back(r);
-  }
-  BenchRow best;
-  best.method = "best-of";
-  const size_t n = choiceBytes[0].size();
-  double bytes = 0, seconds = 0;
-  for (size_t t = 0; t < n; ++t) {
-    double b = choiceBytes[0][t];
-    for (size_t m = 1; m < 3; ++m) b = std::min(b, choiceBytes[m][t]);
-    bytes += b;
-    seconds += choiceSeconds[0][t] + choiceSeconds[1][t] + choiceSeconds[2][t];
-  }
-  if (n > 0 && choiceBytes[1].size() == n && choiceBytes[2].size() == n) {
-    best.tensors = n;
-    best.averageBytes = bytes / double(n);
-    best.msPerTensor = 1000 * seconds / double(n);
-    rows.push_back(best);
+    rows.push_back(summariseRow("best-of", 0, units));
   }
   return rows;
 }

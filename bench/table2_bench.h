@@ -4,10 +4,12 @@
 // sizes are), compression time, power iterations and the non-converged count. Not a test: it times.
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "bench/synthetic_btf.h"
+#include "compress/channel_compressor.h"
 
 namespace btfx::bench {
 
@@ -16,7 +18,8 @@ struct BenchOptions {
   size_t plainPolygons = 10; // unprojected TPE runs (slow) on the first this many, to compare
   size_t threads = 0;        // polygons in parallel; 0 = all cores
   SyntheticBtfOptions data;
-  // Row names to run (formatTable2 lists them); empty = all. The best-of and @N rows need svd, tpe3, tpe4.
+  // Row names to run (formatTable2 lists them); empty = all. Two kinds of row are made from other rows'
+  // results rather than run: best-of needs svd, tpe3 and tpe4; tpe3@N needs tpe3, tpe4@N tpe4.
   std::vector<std::string> methods;
   // Runs of each row; terms/s/core is the median run's (a shared machine is noisy), with min and max.
   size_t repeats = 1;
@@ -46,12 +49,52 @@ struct BenchRow {
   std::string note;                // a row's own detail (e.g. lum/chroma terms per channel)
 };
 
-// Runs every method over the same polygons. `progress(done, total)` may be empty.
+// Runs every method over the same polygons. `progress(done, total)` may be empty. A row made from other
+// rows' results is left out when the method list lacks one of its inputs (table2SkippedRows says which).
 std::vector<BenchRow> runTable2(const BenchOptions& options,
                                 const std::function<void(size_t, size_t)>& progress = {});
 
 // The number of progress steps runTable2 reports (polygon runs over all methods).
 size_t table2Steps(const BenchOptions& options);
+
+// One line for each row made from others that runTable2 leaves out though the method list has rows it
+// goes with: best-of when the list has some of svd, tpe3 and tpe4 but not all ("best-of: left out: it
+// needs svd, tpe3 and tpe4; the method list lacks tpe3, tpe4"), tpeN@M when it has tpeN-plain or
+// tpeN+refine but not tpeN.
+std::vector<std::string> table2SkippedRows(const BenchOptions& options);
+
+// Table 2's row statistics. Every row is summed from units of work measured one by one: a channel tensor
+// (most rows), a polygon's one tensor of all channels (tpe3+colour) or a polygon's three lum/chroma
+// channels (tpe3+lumchroma); the rows made from others' results keep their inputs' size and speed only.
+struct TensorResult {
+  size_t channels = 1;    // channel tensors the unit covers
+  double terms = 0;       // Tucker: its texel basis size r0, the engine's K
+  double seconds = 0;     // CPU seconds to compress the unit
+  double phaseSeconds[compress::kPhaseCount] = {};
+  double iterations = 0;  // power iterations
+  size_t nonConverged = 0;
+  size_t unmet = 0;       // channel tensors that hit maxTerms before the stopping rule
+  double residualToTarget = 0;  // ||R||^2 / target, once per unit
+  double approximationRate = 0; // ||R|| / ||A||, once per unit
+  double bytes = 0;       // paper's accounting (2 bytes per factor element, plus DC)
+  double fileBytes = 0;   // as stored
+  double presentSquared = 0, presentSamples = 0; // squared error and samples over the captured textures
+  double tuckerRanks[3] = {};                    // Tucker's core ranks (zero for the expansions)
+};
+
+// What averageTerms is counted per: each channel tensor, or each unit (tpe3+colour's polygon tensor).
+enum class TermsPer { ChannelTensor, Unit };
+
+// The one place a row's statistics are computed: sizes, times and phases per channel tensor, the error
+// ratios per unit, terms/s/core and iterations/term over the sums, the captured-texture RMSE over all
+// samples. Timings of the whole row (wallSeconds), repeats and notes are the caller's.
+BenchRow summariseRow(const std::string& method, double bytesPerTerm, std::span<const TensorResult> units,
+                      TermsPer termsPer = TermsPer::ChannelTensor);
+
+// Repeated runs of one row as one: the median run by speed with the range of speeds (results are the same
+// in every run; only the timing differs). runs[0] is the first run, the only one whose captured-texture
+// error was measured.
+BenchRow medianRun(std::vector<BenchRow> runs);
 
 std::string formatTable2(const std::vector<BenchRow>& rows);
 std::string formatTable2Csv(const std::vector<BenchRow>& rows);

@@ -1,5 +1,5 @@
-// btfx bench compress: the paper's Table 2 on a synthetic BTF (compress/table2_bench.h), printed and as
-// CSV; --write-db also writes the synthetic polygons as a raw database for `btfx compress`.
+// btfx bench compress: the paper's Table 2 on a synthetic BTF (bench/table2_bench.h), printed and as
+// CSV; --write-db instead writes the synthetic polygons as a raw database for `btfx compress`.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -94,6 +94,7 @@ Command addBenchCommand(CLI::App& root) {
               rows = bench::runTable2(options, [&](size_t, size_t) { progress.advance(); });
             }
             std::fputs(bench::formatTable2(rows).c_str(), stdout);
+            for (const std::string& line : bench::table2SkippedRows(options)) std::printf("%s\n", line.c_str());
             if (!o->csv.empty()) {
               const std::string csv = bench::formatTable2Csv(rows);
               writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));

@@ -26,6 +26,7 @@ add_subdirectory(compress)
 add_subdirectory(capture)
 add_subdirectory(acquire)
 add_subdirectory(engine)
+add_subdirectory(bench)
 add_subdirectory(cli)
 
 # The layering of the README's diagram: a library includes only the libraries below it.

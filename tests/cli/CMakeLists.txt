@@ -137,9 +137,9 @@ btfx_cli_test(bench_render RC 0 STDOUT "factored moving" LABELS gpu
               ARGS bench render ${scratch}/strip.btfm --size 64 48 --frames 2 --warmup 0 --terms 2 --validate)
 set_tests_properties(cli.bench_render PROPERTIES FIXTURES_REQUIRED strip_model)
 
-# btfx compress and btfx inspect (issue 5 item 9): a small synthetic database with alpha on some
-# polygons, compressed and inspected; missing, truncated and bad input exit 2 naming the file, and a
-# failed compression leaves no model behind.
+# btfx compress and btfx inspect: a small synthetic database with alpha on some polygons, compressed
+# and inspected; missing, truncated and bad input exit 2 naming the file, and a failed compression
+# leaves no model behind.
 btfx_cli_test(compress_help RC 0 STDOUT "--rss-per-texture" ARGS compress --help)
 btfx_cli_test(inspect_help RC 0 STDOUT "Usage:" ARGS inspect --help)
 btfx_cli_test(compress_make_db RC 0 STDOUT "3 synthetic polygons"
@@ -167,7 +167,9 @@ btfx_cli_test(inspect_not_a_model RC 2 STDERR "cz\\.btfdb: magic: not a btfx com
 btfx_cli_test(compress_bad_method RC 2 STDERR "--method" ARGS compress ${scratch}/cz.btfdb -o ${scratch}/x.btfm --method nope)
 btfx_cli_test(compress_bad_max_terms RC 2 STDERR "--max-terms" ARGS compress ${scratch}/cz.btfdb -o ${scratch}/x.btfm --max-terms 0)
 btfx_cli_test(bench_missing_db RC 2 STDERR "no-such\\.btfdb: cannot open" ARGS bench compress --db ${scratch}/no-such.btfdb)
-# Lum/chroma colour (issue 5 item 1): the model says so, and a render of it matches the RGB model's.
+# A method list without all of best-of's inputs (svd, tpe3, tpe4) runs its rows and says best-of is left out.
+btfx_cli_test(bench_svd_only RC 0 STDOUT "svd .*best-of: left out" ARGS bench compress --polygons 2 --methods svd)
+# Lum/chroma colour: the model says so, and a render of it matches the RGB model's.
 btfx_cli_test(compress_lumchroma RC 0 STDOUT "3 polygons x 3 channels, tpe3"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-ycc.btfm --method tpe3 --colour lumchroma)
 btfx_cli_test(inspect_lumchroma RC 0 STDOUT "colour: lum/chroma" ARGS inspect ${scratch}/cz-ycc.btfm)
@@ -226,8 +228,8 @@ set_tests_properties(cli.acquire_make_corrupt_capture PROPERTIES FIXTURES_REQUIR
 set_tests_properties(cli.acquire_corrupt_image PROPERTIES FIXTURES_REQUIRED acq_corrupt FIXTURES_SETUP acq_corrupt_run)
 set_tests_properties(cli.acquire_corrupt_left_nothing PROPERTIES FIXTURES_REQUIRED acq_corrupt_run)
 
-# The engine against the virtual platform's ground truth (issue 6 item 10), on the small-rig post box
-# acquired and compressed above (600 polygons of 10 texels, 96x96 images, a lattice 90 degrees apart):
+# The engine against the virtual platform's ground truth, on the small-rig post box acquired and
+# compressed above (600 polygons of 10 texels, 96x96 images, a lattice 90 degrees apart):
 # re-rendering a captured condition (lattice_0) and a novel one (novel_0) over a transparent background,
 # compared where the model covers the frame with the noise-free image (measured 27.3 dB and 15.3 dB: the
 # novel condition lies between lattice samples 90 degrees apart, so a rim highlight is lost; the bounds

@@ -1,0 +1,170 @@
+#include "bench/render_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "engine/render/btf_model_pass.h"
+#include "engine/vk/device.h"
+#include "engine/vk/render_target.h"
+
+namespace btfx::bench {
+namespace {
+
+glm::dvec3 direction(double azimuthDeg, double elevationDeg) {
+  const double a = azimuthDeg * std::numbers::pi / 180, e = elevationDeg * std::numbers::pi / 180;
+  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+}
+
+double meanTerms(const format::Model& model) {
+  double sum = 0;
+  for (const format::ModelChannel& t : model.tensors) sum += double(t.terms.terms());
+  return model.tensors.empty() ? 0 : sum / double(model.tensors.size());
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5))];
+}
+
+// A camera orbiting the model's bounding sphere, filling the frame.
+struct Orbit {
+  glm::dvec3 centre;
+  double radius = 0, fov = 35, distance = 0;
+
+  explicit Orbit(const format::Mesh& mesh) {
+    glm::dvec3 lo(1e30), hi(-1e30);
+    for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
+      const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    centre = 0.5 * (lo + hi);
+    radius = std::max(1e-6, 0.5 * glm::length(hi - lo));
+    distance = 1.05 * radius / std::sin(0.5 * fov * std::numbers::pi / 180);
+  }
+
+  engine::BtfView view(double azimuth, double elevation, int width, int height) const {
+    engine::BtfView v;
+    v.camera = engine::lookAtCamera(centre + distance * direction(azimuth, elevation), centre, {0, 1, 0}, fov, width, height);
+    v.camera.nearPlane = std::max(1e-3 * distance, distance - 1.5 * radius);
+    v.camera.farPlane = distance + 1.5 * radius;
+    v.lightDirection = direction(60, 40);
+    return v;
+  }
+};
+
+// One row: warm-up frames, then timed frames of `path`, the camera still or orbiting.
+RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& source, const format::Model& model,
+                       engine::RenderPath path, bool moving, const Orbit& orbit, const RenderBenchOptions& o) {
+  engine::BtfModelPass pass(device, source, path, engine::cacheSlotsFor(source, false));
+  engine::RenderTarget target(device, uint32_t(o.width), uint32_t(o.height));
+  std::vector<double> ms, planMs, gpuMs, used, decoded;
+  for (int f = 0; f < o.warmup + o.frames; ++f) {
+    const engine::BtfView view = orbit.view(o.azimuth + (moving ? o.degreesPerFrame * f : 0), o.elevation, o.width, o.height);
+    const auto t0 = std::chrono::steady_clock::now();
+    const engine::ViewFrame frame(source, view);
+    engine::FrameStats stats;
+    auto recorded = t0;
+    device.submitAndWait([&](VkCommandBuffer cmd) {
+      stats = pass.prepare(cmd, frame.conditions);
+      target.begin(cmd, view.background);
+      pass.draw(cmd, frame.objectToClip);
+      target.end(cmd);
+      recorded = std::chrono::steady_clock::now();
+    });
+    const auto t1 = std::chrono::steady_clock::now();
+    if (f < o.warmup) continue;
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    planMs.push_back(std::chrono::duration<double, std::milli>(recorded - t0).count());
+    gpuMs.push_back(std::chrono::duration<double, std::milli>(t1 - recorded).count());
+    used.push_back(double(stats.texturesUsed));
+    decoded.push_back(double(stats.texturesDecoded));
+  }
+  RenderBenchRow r;
+  r.path = engine::renderPathName(path);
+  r.camera = moving ? "moving" : "still";
+  r.terms = meanTerms(model);
+  r.medianMs = percentile(ms, 0.5);
+  r.p90Ms = percentile(ms, 0.9);
+  r.planMs = percentile(planMs, 0.5);
+  r.gpuMs = percentile(gpuMs, 0.5);
+  r.texturesUsed = percentile(used, 0.5);
+  for (double d : decoded) r.texturesDecoded += d / double(decoded.size());
+  r.workingMiB = double(pass.workingBytes()) / (1 << 20);
+  return r;
+}
+
+} // namespace
+
+format::Model truncatedModel(const format::Model& model, size_t terms) {
+  format::Model m = model;
+  for (format::ModelChannel& t : m.tensors) {
+    format::QuantizedExpansion& e = t.terms;
+    const size_t keep = std::min(terms, e.terms());
+    e.alpha.resize(keep);
+    for (size_t mode = 0; mode < e.q.size(); ++mode) {
+      e.q[mode].resize(keep * e.dims[mode]);
+      e.scales[mode].resize(keep);
+    }
+  }
+  return m;
+}
+
+RenderBenchResult runRenderBench(const engine::Device& device, const format::Model& full, const RenderBenchOptions& options,
+                                 const std::function<void(const RenderBenchRow&)>& onRow) {
+  RenderBenchResult result;
+  result.deviceName = device.name();
+  result.allTexturesMiB = double(full.polygonCount() * full.grid.textures() * full.channels * full.grid.texels) * 4.0 / (1 << 20);
+  const Orbit orbit(full.mesh);
+  std::vector<size_t> termCounts{0}; // 0: the model as stored
+  termCounts.insert(termCounts.end(), options.terms.begin(), options.terms.end());
+  for (const size_t k : termCounts) {
+    const format::Model model = k == 0 ? full : truncatedModel(full, k);
+    engine::ModelTextureSource source(device, model);
+    for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored})
+      for (const bool moving : {false, true}) {
+        if (std::find(options.paths.begin(), options.paths.end(), engine::renderPathName(path)) == options.paths.end()) continue;
+        result.rows.push_back(timeRow(device, source, model, path, moving, orbit, options));
+        if (onRow) onRow(result.rows.back());
+      }
+  }
+  return result;
+}
+
+std::string formatRenderBenchRow(const RenderBenchRow& r) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f; plan %.1f, gpu %.1f)  %6.1f fps  textures used %.0f "
+                "decoded %.1f/frame  working %.1f MiB\n",
+                r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs,
+                r.texturesUsed, r.texturesDecoded, r.workingMiB);
+  return line;
+}
+
+std::string formatRenderBenchSummary(const std::string& modelName, const format::Model& model, const RenderBenchOptions& options,
+                                     const RenderBenchResult& result) {
+  // The model's name is a path of any length.
+  char tail[512];
+  std::snprintf(tail, sizeof tail,
+                ": %zu polygons, %zu channels, %zu texels x %zu textures; %dx%d frames on %s; decoding every texture "
+                "would take %.1f MiB\n",
+                model.polygonCount(), size_t(model.channels), size_t(model.grid.texels), size_t(model.grid.textures()),
+                options.width, options.height, result.deviceName.c_str(), result.allTexturesMiB);
+  return "model " + modelName + tail;
+}
+
+std::string formatRenderBenchCsv(const std::vector<RenderBenchRow>& rows) {
+  std::string csv = "path,camera,mean_terms,median_ms,p90_ms,plan_ms,gpu_ms,fps,textures_used,textures_decoded,working_mib\n";
+  char line[256];
+  for (const RenderBenchRow& r : rows) {
+    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.3f\n", r.path.c_str(), r.camera.c_str(),
+                  r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded,
+                  r.workingMiB);
+    csv += line;
+  }
+  return csv;
+}
+
+} // namespace btfx::bench
