@@ -32,7 +32,7 @@ find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 
 # Dependency arrows point one way (the README's diagram; tests/layering checks every include):
 # base <- image, format; format <- compress; image <- capture <- acquire (+ format); format, image <- engine;
-# bench links compress and engine; the btfx command (cli/) links everything.
+# bench links the stages it measures (compress, acquire, capture, engine); the btfx command (cli/) links everything.
 add_subdirectory(shaders)
 add_subdirectory(base)
 add_subdirectory(image)
