@@ -7,7 +7,6 @@
 add_library(btfx_capture STATIC
   format/rig.cpp
   format/rig_json.cpp
-  format/image_header.cpp
   format/staging_folder.cpp
   format/capture_writer.cpp
   format/capture_set.cpp

@@ -33,7 +33,7 @@ Command addBenchRenderCommand(CLI::App& root) {
   app->add_option("--azimuth", b.azimuth, "Camera azimuth (degrees, object frame) of the first frame")->capture_default_str();
   app->add_option("--elevation", b.elevation, "Camera elevation (degrees)")->capture_default_str()->check(CLI::Range(-89.0, 89.0));
   app->add_option("--terms", b.terms, "Also time the model cut to each of these term counts")->check(CLI::Range(1, 4096));
-  app->add_option("--paths", b.paths, "Render paths to time")->capture_default_str()
+  app->add_option("--paths", b.paths, "Render paths to time (comma-separated or repeated)")->capture_default_str()->delimiter(',')
       ->check(CLI::IsMember({"decode", "factored"}));
   app->add_option("--csv", o->csv, "Also write the table as CSV here");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer (slower)");

@@ -1,7 +1,8 @@
-# btfx_image: images on the CPU (OpenCV, OpenEXR): the one sRGB transfer function (srgb.h), the one
-# decoder of PNG/EXR files to linear pixels (linear_image.h), RGBA float images with PNG/EXR writing
+# btfx_image: images on the CPU (OpenCV, OpenEXR): the one sRGB transfer function (srgb.h), image sizes
+# from headers alone (image_header.h), the one decoder of PNG/EXR files to linear pixels (linear_image.h), RGBA float images with PNG/EXR writing
 # (image_data.h) and the comparison CI render diffs use (image_diff.h).
 add_library(btfx_image STATIC
+  image_header.cpp
   linear_image.cpp
   image_data.cpp
   image_diff.cpp

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Imath/ImathBox.h>
-#include <OpenEXR/ImfArray.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -58,29 +56,7 @@ void writeImage(const std::filesystem::path& path, const ImageData& image) {
 ImageData readImage(const std::filesystem::path& path) {
   const std::string ext = lowerExtension(path);
   if (!std::filesystem::is_regular_file(path)) throw Failure(inputError(path.string(), {}, "no such image file"));
-  if (ext == ".exr") {
-    try {
-      Imf::RgbaInputFile file(path.c_str());
-      const Imath::Box2i dw = file.dataWindow();
-      const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
-      if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
-        throw Failure(inputError(path.string(), "dataWindow", "image size out of range"));
-      std::vector<Imf::Rgba> pixels(size_t(w) * size_t(h));
-      file.setFrameBuffer(pixels.data() - dw.min.x - ptrdiff_t(dw.min.y) * w, 1, size_t(w));
-      file.readPixels(dw.min.y, dw.max.y);
-      ImageData out(w, h);
-      for (size_t i = 0; i < pixels.size(); ++i) {
-        out.rgba[i * 4] = pixels[i].r, out.rgba[i * 4 + 1] = pixels[i].g;
-        out.rgba[i * 4 + 2] = pixels[i].b, out.rgba[i * 4 + 3] = pixels[i].a;
-      }
-      return out;
-    } catch (const Failure&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw Failure(inputError(path.string(), {}, std::string("not a readable EXR file: ") + e.what()));
-    }
-  }
-  if (ext != ".png") throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
+  if (ext != ".png" && ext != ".exr") throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
   const cv::Mat bgra = readLinear(path, Channels::Bgra).take();
   ImageData out(bgra.cols, bgra.rows);
   for (int y = 0; y < bgra.rows; ++y)

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "image/image_header.h"
 #include "image/srgb.h"
 
 namespace btfx::image {
@@ -43,6 +44,11 @@ std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_st
 Result<cv::Mat> read(const std::filesystem::path& path, Channels channels, int width, int height) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) return inputError(file, {}, "no such image file");
+  // The header's size first, so that a hostile header never asks the decoder for a huge allocation.
+  const Result<ImageHeader> header = readImageHeader(path);
+  if (!header) return header.error();
+  if (header.value().width > kMaxImageSide || header.value().height > kMaxImageSide)
+    return inputError(file, "size", "image size out of range");
   cv::Mat raw;
   try {
     raw = cv::imread(file, channels == Channels::Bgra ? cv::IMREAD_UNCHANGED : cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);

@@ -7,7 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "capture/format/image_header.h"
+#include "image/image_header.h"
 #include "capture/format/rig_json.h"
 #include "base/json.h"
 #include "image/linear_image.h"
@@ -19,7 +19,7 @@ namespace {
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 Result<Ok> checkSize(const fs::path& path, const Rig& rig) {
-  Result<ImageHeader> h = readImageHeader(path);
+  Result<image::ImageHeader> h = image::readImageHeader(path);
   if (!h) return h.error();
   if (h.value().width != rig.width || h.value().height != rig.height)
     return inputError(path.string(), {}, "image is " + sizeText(h.value().width, h.value().height) +

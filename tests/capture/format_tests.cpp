@@ -10,7 +10,7 @@
 
 #include "capture/format/capture_set.h"
 #include "capture/format/capture_writer.h"
-#include "capture/format/image_header.h"
+#include "image/image_header.h"
 #include "capture/format/rig_json.h"
 #include "base/json.h"
 
@@ -238,12 +238,12 @@ TEST_CASE("image headers: every truncated prefix of a valid header is an error, 
   std::vector<uchar> png;
   cv::imencode(".png", cv::Mat(5, 7, CV_16UC3, cv::Scalar(1000)), png);
   const auto bytes = std::as_bytes(std::span(png.data(), png.size()));
-  Result<ImageHeader> full = parseImageHeader(bytes, "x.png");
+  Result<image::ImageHeader> full = image::parseImageHeader(bytes, "x.png");
   REQUIRE(full.ok());
   CHECK(full.value().width == 7);
   CHECK(full.value().height == 5);
   CHECK(full.value().bitDepth == 16);
-  for (size_t n = 0; n < 29; ++n) CHECK_FALSE(parseImageHeader(bytes.first(n), "x.png").ok());
+  for (size_t n = 0; n < 29; ++n) CHECK_FALSE(image::parseImageHeader(bytes.first(n), "x.png").ok());
 
   // A hand-made EXR header: magic, version 2, one attribute "dataWindow" box2i (0,0)-(10,3), end.
   std::vector<std::byte> exr;
@@ -259,11 +259,11 @@ TEST_CASE("image headers: every truncated prefix of a valid header is an error, 
   put(&size, 4);
   put(box, 16);
   put("", 1);
-  Result<ImageHeader> e = parseImageHeader(exr, "x.exr");
+  Result<image::ImageHeader> e = image::parseImageHeader(exr, "x.exr");
   REQUIRE(e.ok());
   CHECK(e.value().width == 11);
   CHECK(e.value().height == 4);
-  for (size_t n = 0; n + 1 < exr.size(); ++n) CHECK_FALSE(parseImageHeader(std::span(exr).first(n), "x.exr").ok());
+  for (size_t n = 0; n + 1 < exr.size(); ++n) CHECK_FALSE(image::parseImageHeader(std::span(exr).first(n), "x.exr").ok());
 }
 
 TEST_CASE("the writer refuses to overwrite a folder that is not btfx output and leaves nothing on failure") {

@@ -136,6 +136,10 @@ set_tests_properties(cli.render_factored_matches PROPERTIES FIXTURES_REQUIRED st
 btfx_cli_test(bench_render RC 0 STDOUT "factored moving" LABELS gpu
               ARGS bench render ${scratch}/strip.btfm --size 64 48 --frames 2 --warmup 0 --terms 2 --validate)
 set_tests_properties(cli.bench_render PROPERTIES FIXTURES_REQUIRED strip_model)
+# --paths as the README writes it: a comma-separated list.
+btfx_cli_test(bench_render_paths_list RC 0 STDOUT "factored still" LABELS gpu
+              ARGS bench render ${scratch}/strip.btfm --size 32 24 --frames 1 --warmup 0 --paths decode,factored)
+set_tests_properties(cli.bench_render_paths_list PROPERTIES FIXTURES_REQUIRED strip_model)
 
 # btfx compress and btfx inspect: a small synthetic database with alpha on some polygons, compressed
 # and inspected; missing, truncated and bad input exit 2 naming the file, and a failed compression

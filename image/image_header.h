@@ -1,5 +1,5 @@
 #pragma once
-// The size of a capture image from its header alone (PNG IHDR, OpenEXR dataWindow), so that a reader can
+// The size of an image from its header alone (PNG IHDR, OpenEXR dataWindow), so that a reader can
 // check thousands of images without decoding them. Safe on any bytes: every length is checked first.
 #include <cstddef>
 #include <cstdint>
@@ -8,7 +8,7 @@
 
 #include "base/error.h"
 
-namespace btfx::capture {
+namespace btfx::image {
 
 struct ImageHeader {
   int width = 0, height = 0;
@@ -22,4 +22,4 @@ Result<ImageHeader> parseImageHeader(std::span<const std::byte> bytes, const std
 // Reads the first bytes of path and parses them; a missing file is an input Error.
 Result<ImageHeader> readImageHeader(const std::filesystem::path& path);
 
-} // namespace btfx::capture
+} // namespace btfx::image

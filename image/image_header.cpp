@@ -1,11 +1,11 @@
-#include "capture/format/image_header.h"
+#include "image/image_header.h"
 
 #include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
 
-namespace btfx::capture {
+namespace btfx::image {
 namespace {
 
 // An EXR header with its channel list rarely passes a few kilobytes; 64 KiB bounds the read.
@@ -93,4 +93,4 @@ Result<ImageHeader> readImageHeader(const std::filesystem::path& path) {
   return parseImageHeader(bytes, path.string());
 }
 
-} // namespace btfx::capture
+} // namespace btfx::image
