@@ -61,9 +61,10 @@ Command addCompressCommand(CLI::App& root) {
             options.threads = o->threads;
             format::DatabaseReader db = format::DatabaseReader::open(o->database).take();
             format::Model model;
+            compress::CompressTimings timings;
             {
               Progress progress("compress", db.info().polygonCount());
-              model = compress::compressDatabase(db, options, [&] { progress.advance(); });
+              model = compress::compressDatabase(db, options, [&] { progress.advance(); }, &timings);
             }
             format::writeModel(o->output, model);
             size_t terms = 0, unmet = 0;
@@ -86,6 +87,11 @@ Command addCompressCommand(CLI::App& root) {
                         model.polygonCount(), model.channels, o->method.c_str(),
                         double(terms) / double(model.tensors.size()), alpha.c_str(),
                         unmet ? (", " + std::to_string(unmet) + " tensors stopped by --max-terms").c_str() : "");
+            // Timings are this run's report; the model's bytes depend only on the database and the options.
+            double cpu = 0;
+            for (double s : timings.polygonCpuSeconds) cpu += s;
+            std::printf("time: %.2f s wall, %.2f s CPU, %.2f ms CPU per channel tensor\n", timings.wallSeconds, cpu,
+                        1000.0 * cpu / double(model.tensors.size()));
           }};
 }
 

@@ -45,7 +45,7 @@ Command addInspectCommand(CLI::App& root) {
                                              : "RGB");
             struct Sum {
               size_t tensors = 0, terms = 0, maxTerms = 0, iterations = 0, unmet = 0;
-              double bytes = 0, seconds = 0, worstRatio = 0, rate = 0;
+              double bytes = 0, worstRatio = 0;
             };
             std::map<std::string, Sum> byMethod;
             auto add = [&](const format::ModelChannel& t, const std::string& prefix) {
@@ -60,7 +60,6 @@ Command addInspectCommand(CLI::App& root) {
               for (size_t d : t.terms.dims) dims += double(d);
               s.bytes += (tucker ? double(format::tuckerBytes(t.tucker)) : double(t.terms.terms()) * 2 * dims) +
                          2.0 * double(t.dc.q.size());
-              s.seconds += t.seconds;
               const double ratio = t.targetSquared > 0 ? t.residualSquared / t.targetSquared : 0;
               s.worstRatio = std::max(s.worstRatio, ratio);
               s.unmet += ratio > 1 ? 1 : 0;
@@ -68,12 +67,11 @@ Command addInspectCommand(CLI::App& root) {
             for (const format::ModelChannel& t : model.tensors) add(t, "");
             for (size_t p = 0; p < model.polygonCount(); ++p)
               if (const format::ModelChannel* a = model.alphaChannel(p)) add(*a, "alpha:");
-            std::printf("%-10s %8s %10s %9s %12s %12s %10s %12s %6s\n", "method", "tensors", "avg terms", "max",
-                        "avg bytes", "ms/tensor", "it/term", "worst R2/tgt", "unmet");
+            std::printf("%-10s %8s %10s %9s %12s %10s %12s %6s\n", "method", "tensors", "avg terms", "max",
+                        "avg bytes", "it/term", "worst R2/tgt", "unmet");
             for (const auto& [name, s] : byMethod)
-              std::printf("%-10s %8zu %10.2f %9zu %12.0f %12.2f %10.1f %12.4f %6zu\n", name.c_str(), s.tensors,
+              std::printf("%-10s %8zu %10.2f %9zu %12.0f %10.1f %12.4f %6zu\n", name.c_str(), s.tensors,
                           double(s.terms) / double(s.tensors), s.maxTerms, s.bytes / double(s.tensors),
-                          1000 * s.seconds / double(s.tensors),
                           s.terms ? double(s.iterations) / double(s.terms) : 0.0, s.worstRatio, s.unmet);
           }};
 }

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <mutex>
 
+#include "base/cpu_time.h"
 #include "base/parallel.h"
 
 namespace btfx::compress {
@@ -20,7 +21,6 @@ namespace {
 
 ModelChannel compressOne(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
                          const std::string& label, std::span<const uint8_t> present) {
-  const auto start = std::chrono::steady_clock::now();
   ChannelResult r = compressChannel(grid, values, options, label.c_str(), present);
   ModelChannel m;
   m.method = r.method;
@@ -30,17 +30,14 @@ ModelChannel compressOne(const Grid& grid, std::span<const float> values, const 
   m.powerIterations = uint32_t(r.stats.powerIterations);
   m.residualSquared = r.stats.residualSquared;
   m.targetSquared = r.stats.targetSquared;
-  m.seconds = std::chrono::duration<float>(std::chrono::steady_clock::now() - start).count();
   return m;
 }
 
-// Keeps whichever of the two meets the rule in fewer stored bytes; the time is both's.
+// Keeps whichever of the two meets the rule in fewer stored bytes.
 void keepBetter(ModelChannel& best, ModelChannel&& got) {
   const bool met = got.residualSquared <= got.targetSquared;
   const bool bestMet = best.residualSquared <= best.targetSquared;
-  const float seconds = best.seconds + got.seconds;
   if ((met && !bestMet) || (met == bestMet && storedBytes(got) < storedBytes(best))) best = std::move(got);
-  best.seconds = seconds; // the choice costs all of them
 }
 
 ChannelOptions withMethod(const ChannelOptions& options, Method m) {
@@ -108,7 +105,9 @@ std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const Ch
   return best;
 }
 
-Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const std::function<void()>& onPolygon) {
+Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const std::function<void()>& onPolygon,
+                       CompressTimings* timings) {
+  const auto wallStart = std::chrono::steady_clock::now();
   const DatabaseInfo& info = db.info();
   Model model;
   model.grid = info.grid;
@@ -126,7 +125,9 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
   model.presence.resize(info.polygonCount() * words);
   if (info.hasAlpha) model.alpha.resize(info.polygonCount());
   std::mutex readMutex; // one file stream; reading is a small share of the work
+  std::vector<double> cpuSeconds(info.polygonCount());
   parallelFor(info.polygonCount(), options.threads, [&](size_t i) {
+    const double cpuStart = threadCpuSeconds();
     PolygonTextures p = [&] {
       std::lock_guard lock(readMutex);
       return db.read(i).take();
@@ -139,8 +140,13 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
     const std::vector<uint32_t> bits = presenceBits(p.present);
     std::copy(bits.begin(), bits.end(), model.presence.begin() + std::ptrdiff_t(i * words));
     if (info.hasAlpha) model.alpha[i] = compressAlpha(p, options.channel, options.best, where);
+    cpuSeconds[i] = threadCpuSeconds() - cpuStart;
     if (onPolygon) onPolygon();
   });
+  if (timings) {
+    timings->polygonCpuSeconds = std::move(cpuSeconds);
+    timings->wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  }
   return model;
 }
 

@@ -27,7 +27,7 @@ struct CompressOptions {
   ColourSpace colourSpace = ColourSpace::Rgb;
 };
 
-// The model channels of one polygon, channel by channel, with timing.
+// The model channels of one polygon, channel by channel.
 // Throws Failure(Input) for non-finite samples.
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
                                           const std::string& where);
@@ -56,10 +56,17 @@ size_t storedBytes(const ModelChannel& channel);
 // ChannelOptions for a method with the paper's conventions (DC separation for TPE, none for SVD).
 ChannelOptions paperChannelOptions(Method method);
 
+// How long compression took: reported by the command, never stored in the model (whose bytes are the
+// same for the same input and options, whatever the thread count or the machine).
+struct CompressTimings {
+  std::vector<double> polygonCpuSeconds; // per polygon, every channel and alpha, CPU time of its thread
+  double wallSeconds = 0;
+};
+
 // Compresses every polygon of an open database into a model. `onPolygon` (may be empty) is called
-// once per finished polygon, from any thread.
+// once per finished polygon, from any thread; `timings` (may be null) receives the times.
 Model compressDatabase(DatabaseReader& db, const CompressOptions& options,
-                       const std::function<void()>& onPolygon = {});
+                       const std::function<void()>& onPolygon = {}, CompressTimings* timings = nullptr);
 
 // The samples a channel decodes to, texture-major (for checks and tools).
 std::vector<double> decodeModelChannel(const Grid& grid, const ModelChannel& channel);

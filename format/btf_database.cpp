@@ -6,6 +6,7 @@
 
 #include "format/byte_io.h"
 #include "format/crc32.h"
+#include "format/texel_lattice.h"
 
 namespace btfx::format {
 namespace {
@@ -17,6 +18,7 @@ constexpr uint32_t kFlagAlpha = 1;
 std::string infoProblem(const DatabaseInfo& i) {
   const Grid& g = i.grid;
   if (g.texels == 0 || g.texels > kMaxTexels) return "texel count out of range";
+  if (triangleSide(g.texels) == 0) return "texel count is not a triangle number n(n+1)/2";
   for (size_t n : {g.viewTheta, g.viewPhi, g.lightTheta, g.lightPhi})
     if (n == 0 || n > kMaxAngleSteps) return "angle step count out of range";
   if (g.textures() > kMaxTextures) return "too many textures per polygon";
@@ -152,8 +154,12 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   if (polygons == 0 || polygons > kMaxPolygons) return inputError(file, "polygon count", "out of range");
   if (vertices > kMaxVertices) return inputError(file, "vertex count", "out of range");
   if (dims[0] == 0 || dims[0] > kMaxTexels) return inputError(file, "texel count", "out of range");
+  if (triangleSide(dims[0]) == 0)
+    return inputError(file, "texel count", std::to_string(dims[0]) + " is not a triangle number n(n+1)/2 (the texel lattice)");
   for (int k = 1; k < 5; ++k)
     if (dims[k] == 0 || dims[k] > kMaxAngleSteps) return inputError(file, "angle steps", "out of range");
+  for (size_t b = 76; b < kHeaderBytes - 4; ++b)
+    if (head[b] != std::byte{0}) return inputError(file, "header", "reserved byte " + std::to_string(b) + " is not zero");
   if (info.grid.textures() > kMaxTextures) return inputError(file, "textures", "too many textures per polygon");
   if (channels == 0 || channels > kMaxChannels) return inputError(file, "channels", "out of range");
   const uint64_t meshBytes = uint64_t(vertices) * 12 + uint64_t(polygons) * 12;
@@ -226,6 +232,13 @@ Result<PolygonTextures> DatabaseReader::read(size_t polygon) {
     for (float v : p.values)
       if (!std::isfinite(v)) return inputError(file, where, "sample is not finite");
   }
+  // A missing texture's samples are zero (FORMATS.md); anything else is a corrupt or hand-made record.
+  for (size_t c = 0; c < info_.channels; ++c)
+    for (size_t t = 0; t < g.textures(); ++t)
+      if (!p.present[t])
+        for (size_t i = 0; i < g.texels; ++i)
+          if (p.values[(c * g.textures() + t) * g.texels + i] != 0.0f)
+            return inputError(file, where, "texture " + std::to_string(t) + " is missing but its samples are not zero");
   if (info_.hasAlpha) {
     std::vector<uint8_t> raw;
     r.getArray(raw, g.textures() * g.texels);

@@ -1,5 +1,6 @@
 #include "format/model_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include "base/atomic_file.h"
 #include "format/byte_io.h"
 #include "format/crc32.h"
+#include "format/texel_lattice.h"
 #include "format/btf_database.h"
 
 namespace btfx::format {
@@ -170,7 +172,7 @@ std::vector<std::byte> encodeModel(const Model& model) {
     w.put(layouts[i].scales);
     w.put(layouts[i].dc);
     w.put(t.dc.scale);
-    w.put(t.seconds);
+    w.put(uint32_t(0)); // reserved (version 2 stored compression seconds here)
     w.put(t.residualSquared);
     w.put(t.targetSquared);
   }
@@ -225,9 +227,10 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   r.skip(8);
   uint32_t version = 0, flags = 0, polygons = 0, vertices = 0, channels = 0, dims[5] = {}, words = 0;
   r.get(version);
-  if (version != kModelVersion)
+  if (version < kOldestModelVersion || version > kModelVersion)
     return bad(file, "version",
-               "version " + std::to_string(version) + " (this btfx reads " + std::to_string(kModelVersion) + ")");
+               "version " + std::to_string(version) + " (this btfx reads " + std::to_string(kOldestModelVersion) +
+                   " to " + std::to_string(kModelVersion) + "; re-run `btfx compress`)");
   r.get(flags);
   r.get(polygons);
   r.get(vertices);
@@ -247,6 +250,10 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   if (vertices > kMaxVertices) return bad(file, "vertex count", "out of range");
   if (channels == 0 || channels > kMaxChannels) return bad(file, "channels", "out of range");
   if (dims[0] == 0 || dims[0] > kMaxTexels) return bad(file, "texel count", "out of range");
+  if (triangleSide(dims[0]) == 0)
+    return bad(file, "texel count", std::to_string(dims[0]) + " is not a triangle number n(n+1)/2 (the texel lattice)");
+  for (size_t b = 100; b < kHeaderBytes; ++b)
+    if (bytes[b] != std::byte{0}) return bad(file, "header", "reserved byte " + std::to_string(b) + " is not zero");
   for (int k = 1; k < 5; ++k)
     if (dims[k] == 0 || dims[k] > kMaxAngleSteps) return bad(file, "angle steps", "out of range");
   model.grid = {dims[0], dims[1], dims[2], dims[3], dims[4]};
@@ -290,6 +297,14 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       if (model.presence[(p + 1) * words - 1] >> tail)
         return bad(file, "presence", "bits set beyond the last texture (polygon " + std::to_string(p) + ")");
 
+  // Every array of the payload, to check that none overlaps another.
+  struct Span {
+    uint64_t offset, size, entry;
+  };
+  constexpr uint64_t kPresenceEntry = ~uint64_t(0);
+  std::vector<Span> arrays;
+  arrays.reserve(size_t(entries) * 3 + 1);
+  if (presenceBytes) arrays.push_back({presenceOffset, presenceBytes, kPresenceEntry});
   model.tensors.resize(tensors);
   if (flags & kFlagAlpha) model.alpha.resize(polygons);
   for (uint64_t i = 0; i < entries; ++i) {
@@ -306,7 +321,9 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     r.get(scales);
     r.get(dc);
     r.get(t.dc.scale);
-    r.get(t.seconds);
+    uint32_t reserved = 0; // version 2: compression seconds, which a reader ignores
+    r.get(reserved);
+    if (version >= 3 && reserved != 0) return bad(file, field, "reserved word is not zero");
     r.get(t.residualSquared);
     r.get(t.targetSquared);
     if (isAlpha && entryFlags == kEntryOpaque) {
@@ -336,6 +353,12 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     if (!fits(factors, fb) || factors % 2 || !fits(scales, sb) || scales % 4 ||
         ((entryFlags & kEntryHasDc) && (!fits(dc, db) || dc % 2)))
       return bad(file, field, "array outside the payload");
+    for (const Span a : {Span{factors, fb, i}, Span{scales, sb, i}, Span{dc, (entryFlags & kEntryHasDc) ? db : 0, i}}) {
+      if (a.size == 0) continue;
+      if (a.offset / kStorageWindow != (a.offset + a.size - 1) / kStorageWindow)
+        return bad(file, field, "array straddles a 128 MiB storage window");
+      arrays.push_back(a);
+    }
     ByteReader f(payload.subspan(factors, fb)), s(payload.subspan(scales, sb));
     if (t.method == Method::Tucker) {
       QuantizedTucker& k = t.tucker;
@@ -377,6 +400,14 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     if (isAlpha) model.alpha[i - tensors] = std::move(t);
     else model.tensors[i] = std::move(t);
   }
+  // No two arrays share a byte (a table edited by hand or by a fault could alias factors).
+  std::sort(arrays.begin(), arrays.end(), [](const Span& a, const Span& b) { return a.offset < b.offset; });
+  for (size_t k = 1; k < arrays.size(); ++k)
+    if (arrays[k - 1].offset + arrays[k - 1].size > arrays[k].offset) {
+      const uint64_t e = std::max(arrays[k - 1].entry, arrays[k].entry);
+      return bad(file, e == kPresenceEntry ? "presence" : (e >= tensors ? "alpha entry " + std::to_string(e - tensors) : "tensor " + std::to_string(e)),
+                 "its arrays overlap another array in the payload");
+    }
   return model;
 }
 

@@ -16,7 +16,8 @@
 
 namespace btfx::format {
 
-constexpr uint32_t kModelVersion = 2; // 2: elevation starts, presence, alpha, tucker
+constexpr uint32_t kModelVersion = 3; // 3: no timing in the file (reproducible bytes); 2: elevation starts, presence, alpha, tucker
+constexpr uint32_t kOldestModelVersion = 2; // still read
 constexpr uint32_t kMaxModelTerms = 4096;             // per channel tensor; far above any rule in use
 constexpr uint64_t kStorageWindow = 128ull << 20;     // lavapipe's maxStorageBufferRange
 constexpr uint64_t kMaxModelBytes = 64ull << 30;      // readers refuse anything larger
@@ -27,7 +28,6 @@ struct ModelChannel {
   QuantizedExpansion terms; // dims = packedDims(method, grid); no terms for tucker
   QuantizedTucker tucker;   // method tucker only (FORMATS.md: core and bases)
   uint32_t powerIterations = 0;
-  float seconds = 0;          // compression time of this channel tensor
   double residualSquared = 0; // ||A - decode||^2 measured after quantisation
   double targetSquared = 0;   // the stopping rule's bound
 };

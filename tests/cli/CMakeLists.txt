@@ -151,8 +151,15 @@ btfx_cli_test(compress_make_db RC 0 STDOUT "3 synthetic polygons"
 btfx_cli_test(compress_tpe3 RC 0 STDOUT "cz\\.btfm: 3 polygons x 3 channels, tpe3, [0-9.]+ terms per tensor, alpha on [1-3] polygons"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz.btfm --method tpe3 --threads 2)
 btfx_cli_test(inspect_tpe3 RC 0
-              STDOUT "version 2, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*alpha:tpe3 .*tpe3 +9 "
+              STDOUT "version 3, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*alpha:tpe3 .*tpe3 +9 "
               ARGS inspect ${scratch}/cz.btfm)
+# Reproducible bytes: the same database and options give the same model with 1 or 2 threads (timing is
+# printed, not stored).
+btfx_cli_test(compress_tpe3_one_thread RC 0 STDOUT "time: [0-9.]+ s wall"
+              ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-1.btfm --method tpe3 --threads 1)
+add_test(NAME cli.compress_same_bytes_any_threads COMMAND ${CMAKE_COMMAND} -E compare_files ${scratch}/cz.btfm ${scratch}/cz-1.btfm)
+set_tests_properties(cli.compress_same_bytes_any_threads PROPERTIES LABELS cpu FIXTURES_REQUIRED "cz_model;cz_model_1")
+set_tests_properties(cli.compress_tpe3_one_thread PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_model_1)
 btfx_cli_test(compress_best RC 0 STDOUT "3 polygons x 3 channels, best"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-best.btfm --method best --max-terms 64)
 add_test(NAME cli.compress_make_truncated
@@ -210,6 +217,11 @@ btfx_cli_test(acquire_make_capture RC 0 ARGS synth postbox -o ${scratch}/acq --r
 btfx_cli_test(acquire_small RC 0 STDOUT "truth: texture RMS"
               ARGS acquire ${scratch}/acq -o ${scratch}/acq.btfdb --truth ${scratch}/acq-truth --polygons 600
                    --texels-per-edge 4 --hull-resolution 64 --threads 2)
+# A capture set is the same bytes whatever the thread count.
+btfx_cli_test(synth_one_thread RC 0 ARGS synth postbox -o ${scratch}/acq1 --rig small --size 96 96 --triangles 1500 --truth-views 1 --threads 1)
+set_tests_properties(cli.synth_one_thread PROPERTIES FIXTURES_SETUP acq_capture_1)
+add_test(NAME cli.synth_same_bytes_any_threads COMMAND diff -r ${scratch}/acq ${scratch}/acq1)
+set_tests_properties(cli.synth_same_bytes_any_threads PROPERTIES LABELS cpu FIXTURES_REQUIRED "acq_capture;acq_capture_1")
 btfx_cli_test(acquire_small_one_thread RC 0 ARGS acquire ${scratch}/acq -o ${scratch}/acq1.btfdb --polygons 600
                    --texels-per-edge 4 --hull-resolution 64 --threads 1)
 add_test(NAME cli.acquire_same_bytes_any_threads COMMAND ${CMAKE_COMMAND} -E compare_files ${scratch}/acq.btfdb ${scratch}/acq1.btfdb)

@@ -25,8 +25,9 @@ TEST_CASE("compressing a database gives byte-identical models for any thread cou
     DatabaseReader db = DatabaseReader::open(dir / "db.btfdb").take();
     CompressOptions o;
     o.threads = threads;
-    Model m = compressDatabase(db, o);
-    for (ModelChannel& t : m.tensors) t.seconds = 0; // timing is the one thing allowed to differ
+    CompressTimings timings;
+    const Model m = compressDatabase(db, o, {}, &timings);
+    CHECK(timings.polygonCpuSeconds.size() == 4); // timing goes to the report, not the model
     encoded.push_back(encodeModel(m));
     for (const ModelChannel& t : m.tensors) CHECK(t.residualSquared <= t.targetSquared);
   }

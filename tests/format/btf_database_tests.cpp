@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -111,6 +112,29 @@ TEST_CASE("corrupt, wrong-version and hostile raw databases give clear errors") 
     DatabaseReader r = DatabaseReader::open(bad).take();
     CHECK(r.read(0).ok());
     CHECK(r.read(1).error().describe() == bad.string() + ": polygon 1: checksum mismatch (corrupt record)");
+  }
+  SUBCASE("a texel count that is not a triangle number n(n+1)/2") {
+    CHECK(openWith(24, 27).error().message.find("not a triangle number") != std::string::npos);
+  }
+  SUBCASE("a non-zero reserved header byte") {
+    CHECK(openWith(100, 1).error().describe() == bad.string() + ": header: reserved byte 100 is not zero");
+  }
+  SUBCASE("a missing texture whose samples are not zero (its record's checksum fixed)") {
+    const DatabaseInfo info = smallInfo(2, SampleFormat::U8, false);
+    const PolygonTextures p = polygon(1, false);
+    const size_t t = size_t(std::find(p.present.begin(), p.present.end(), 0) - p.present.begin());
+    REQUIRE(t < p.present.size());
+    const size_t records = 128 + 12 * info.mesh.vertexCount() + 12 * info.mesh.triangleCount();
+    const size_t recordBytes = (good.size() - records) / 2, start = records + recordBytes;
+    std::string b = good;
+    b[start + p.present.size() + t * p.grid.texels + 3] = 1; // present flags (216, 4-aligned), then channel 0
+    const uint32_t crc = crc32(std::as_bytes(std::span(b.data() + start, recordBytes - 4)));
+    std::memcpy(b.data() + start + recordBytes - 4, &crc, 4);
+    spit(bad, b);
+    DatabaseReader r = DatabaseReader::open(bad).take();
+    CHECK(r.read(0).ok());
+    CHECK(r.read(1).error().describe() ==
+          bad.string() + ": polygon 1: texture " + std::to_string(t) + " is missing but its samples are not zero");
   }
   SUBCASE("trailing bytes") {
     spit(bad, good + "x");

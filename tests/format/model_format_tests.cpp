@@ -92,7 +92,9 @@ TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
     std::memcpy(b.data() + offset, &value, 4);
     return decodeModel(b, "m.btfm");
   };
-  CHECK(with(8, 1).error().describe() == "m.btfm: version: version 1 (this btfx reads 2)");
+  CHECK(with(8, 1).error().describe() ==
+        "m.btfm: version: version 1 (this btfx reads 2 to 3; re-run `btfx compress`)");
+  CHECK(with(8, 4).error().field == "version");
   CHECK(with(16, 0xFFFFFFFFu).error().field == "polygon count");
   CHECK(with(28, 0x7FFFFFFFu).error().field == "texel count");
   CHECK_FALSE(with(20, 1000000).ok()); // vertex count that the file cannot hold
@@ -102,6 +104,44 @@ TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
   std::vector<std::byte> longer = good;
   longer.push_back(std::byte{0});
   CHECK_FALSE(decodeModel(longer).ok());
+}
+
+TEST_CASE("a model's bytes hold no timing: the same model encodes to the same bytes, version 3") {
+  const std::vector<std::byte> a = encodeModel(smallModel()), b = encodeModel(smallModel());
+  CHECK(a == b);
+  CHECK(at<uint32_t>(a, 8) == 3);
+}
+
+TEST_CASE("the checked-in version-2 model (made by btfx at 0c02048..b51d769) still reads") {
+  const fs::path v2 = fs::path(BTFX_SOURCE_DIR) / "tests" / "data" / "model_v2.btfm";
+  const Model m = readModel(v2).take();
+  CHECK(m.polygonCount() == 1);
+  REQUIRE(m.tensors.size() == 3);
+  CHECK(m.grid.texels == 136);
+  CHECK(m.viewElevationStartDeg == 15.0f);
+  for (const ModelChannel& t : m.tensors) {
+    CHECK(t.method == Method::Tpe3);
+    CHECK(t.terms.terms() == 4);
+  }
+  // Written again it is version 3 and decodes to the same samples.
+  const std::vector<std::byte> v3 = encodeModel(m);
+  CHECK(at<uint32_t>(v3, 8) == 3);
+  const Model again = decodeModel(v3).take();
+  for (size_t c = 0; c < 3; ++c) CHECK(decodeModelChannel(m.grid, m.tensors[c]) == decodeModelChannel(again.grid, again.tensors[c]));
+}
+
+TEST_CASE("non-triangle texel counts, reserved bytes and overlapping arrays are refused at read time") {
+  const std::vector<std::byte> good = encodeModel(smallModel());
+  const Result<Model> texels = decodeModel(withValidCrc(good, 28, 27), "m");
+  CHECK(texels.error().field == "texel count");
+  CHECK(texels.error().message.find("not a triangle number") != std::string::npos);
+  CHECK(decodeModel(withValidCrc(good, 120, 1), "m").error().describe() == "m: header: reserved byte 120 is not zero");
+  const size_t table = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
+  CHECK(decodeModel(withValidCrc(good, table + 44, 1), "m").error().describe() == "m: tensor 0: reserved word is not zero");
+  // Tensor 1's factors moved onto tensor 0's: every size still fits, the checksum is right.
+  const Result<Model> overlap = decodeModel(withValidCrc(good, table + 64 + 16, at<uint32_t>(good, table + 16)), "m");
+  CHECK(overlap.error().field == "tensor 1");
+  CHECK(overlap.error().message == "its arrays overlap another array in the payload");
 }
 
 TEST_CASE("factor arrays are 16-byte aligned in the payload") {
