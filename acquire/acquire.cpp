@@ -37,6 +37,9 @@ AcquireReport runAcquire(const std::filesystem::path& capturePath, const std::fi
   }
   meter.end();
 
+  // A killed run's temporaries of these outputs go now, not only when this run reaches them.
+  removeStaleTemporaries(database);
+  removeStaleTemporaries(report.ply);
   meter.begin("silhouettes");
   SilhouetteOptions silhouetteOptions = options.silhouettes;
   silhouetteOptions.threads = options.threads;

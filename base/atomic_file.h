@@ -1,7 +1,8 @@
 #pragma once
 // Writes a file so that readers see either the old file or the whole new one, never a part:
-// the bytes go to "<path>.tmp-<pid>-<n>" beside the target, are flushed to disk, then renamed over it.
-// A writer that is destroyed without commit() (an exception, an early return) removes its temporary.
+// the bytes go to a registered temporary beside the target (base/temporary.h: removed on an exception,
+// an interrupt, or by the next run if this one is killed), are flushed to disk, then renamed over it.
+// Every error names the target, with the system's reason (a full disk, a file-size limit).
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
@@ -9,12 +10,13 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/temporary.h"
 
 namespace btfx {
 
 class AtomicFile {
 public:
-  // Opens the temporary; throws Failure(Runtime) naming the path if it cannot be created.
+  // Opens the temporary; throws Failure(Runtime) naming the target if it cannot be created.
   explicit AtomicFile(std::filesystem::path target);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -24,11 +26,10 @@ public:
   void write(const void* data, size_t size) { write({static_cast<const std::byte*>(data), size}); }
   // Flushes, fsyncs and renames onto the target. Throws Failure(Runtime) on any I/O error.
   void commit();
-  const std::filesystem::path& temporaryPath() const { return temp_; }
+  const std::filesystem::path& temporaryPath() const { return temp_.path(); }
 
 private:
-  std::filesystem::path target_;
-  std::filesystem::path temp_;
+  Temporary temp_;
   std::FILE* file_ = nullptr;
 };
 
@@ -38,22 +39,11 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::byt
 // Writes an output that some other library produces by file name (an image codec, a mesh writer):
 // write(tempPath) must create the file; it is renamed onto target only if write returns normally.
 template <typename WriteFn>
-void writeViaTemporary(const std::filesystem::path& target, WriteFn&& write);
-
-std::filesystem::path temporarySibling(const std::filesystem::path& target);
-void renameOver(const std::filesystem::path& from, const std::filesystem::path& to);
-
-template <typename WriteFn>
 void writeViaTemporary(const std::filesystem::path& target, WriteFn&& write) {
-  const std::filesystem::path temp = temporarySibling(target);
-  try {
-    write(temp);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw;
-  }
-  renameOver(temp, target);
+  Temporary temp(target);
+  write(temp.path());
+  faultPoint("write");
+  temp.commit();
 }
 
 } // namespace btfx

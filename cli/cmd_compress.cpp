@@ -5,6 +5,7 @@
 
 #include "base/error.h"
 #include "base/progress.h"
+#include "base/temporary.h"
 #include "format/btf_database.h"
 #include "format/model_format.h"
 #include "compress/polygon_compressor.h"
@@ -64,7 +65,10 @@ Command addCompressCommand(CLI::App& root) {
             compress::CompressTimings timings;
             {
               Progress progress("compress", db.info().polygonCount());
-              model = compress::compressDatabase(db, options, [&] { progress.advance(); }, &timings);
+              model = compress::compressDatabase(db, options, [&] {
+                progress.advance();
+                faultPoint("polygon");
+              }, &timings);
             }
             format::writeModel(o->output, model);
             size_t terms = 0, unmet = 0;

@@ -5,10 +5,12 @@
 #include <exception>
 
 #include "base/error.h"
+#include "base/temporary.h"
 #include "cli/command.h"
 
 int main(int argc, char** argv) {
   using namespace btfx;
+  installFaultHandlers(); // before any thread: interrupts remove every temporary (base/temporary.h)
   // Per-polygon tensors (2.8 MB each) are allocated and freed thousands of times: keep freed memory in
   // the heap instead of returning it to the kernel, whose fresh pages then fault on first touch (about
   // a tenth of compression's time, measured by perf).

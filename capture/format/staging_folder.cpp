@@ -1,6 +1,5 @@
 #include "capture/format/staging_folder.h"
 
-#include "base/atomic_file.h" // temporarySibling
 #include "base/error.h"
 
 namespace btfx::capture {
@@ -18,42 +17,40 @@ void checkReplaceable(const fs::path& target, const std::string& marker) {
                                                     "choose another output)"));
 }
 
+// "out/cap/" names "out/cap"; the target is checked and its parent made before the temporary is named.
+fs::path preparedTarget(fs::path target, const std::string& marker) {
+  if (target.filename().empty()) target = target.parent_path();
+  checkReplaceable(target, marker);
+  std::error_code ignored;
+  if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ignored);
+  return target;
+}
+
 } // namespace
 
 StagingFolder::StagingFolder(fs::path target, std::string marker)
-    : target_(std::move(target)), marker_(std::move(marker)) {
-  if (target_.filename().empty()) target_ = target_.parent_path(); // "out/cap/" names "out/cap"
-  checkReplaceable(target_, marker_);
+    : target_(preparedTarget(std::move(target), marker)), marker_(std::move(marker)), staging_(target_) {
   std::error_code ec;
-  if (!target_.parent_path().empty()) fs::create_directories(target_.parent_path(), ec);
-  staging_ = temporarySibling(target_);
-  if (!fs::create_directory(staging_, ec))
-    throw Failure(Error{ErrorKind::Runtime, staging_.string(), {}, "cannot create the folder: " + ec.message()});
-}
-
-StagingFolder::~StagingFolder() {
-  if (committed_) return;
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
+  if (!fs::create_directory(staging_.path(), ec))
+    throw Failure(Error{ErrorKind::Runtime, target_.string(), {}, "cannot create a folder beside it: " + ec.message()});
 }
 
 void StagingFolder::commit() {
   checkReplaceable(target_, marker_);
   std::error_code ec;
-  fs::path old;
+  std::optional<Temporary> old;
   if (fs::exists(target_, ec)) {
-    old = temporarySibling(target_);
-    fs::rename(target_, old, ec);
+    old.emplace(target_); // removed once the new folder is in place
+    fs::rename(target_, old->path(), ec);
     if (ec) throw Failure(Error{ErrorKind::Runtime, target_.string(), {}, "cannot move the old folder aside: " + ec.message()});
   }
-  fs::rename(staging_, target_, ec);
-  if (ec) {
+  try {
+    staging_.commit();
+  } catch (const Failure&) {
     std::error_code ignored;
-    if (!old.empty()) fs::rename(old, target_, ignored); // put the old one back
-    throw Failure(Error{ErrorKind::Runtime, target_.string(), {}, "cannot rename the finished folder into place: " + ec.message()});
+    if (old) fs::rename(old->path(), target_, ignored); // put the old one back
+    throw;
   }
-  committed_ = true;
-  if (!old.empty()) fs::remove_all(old, ec);
 }
 
 } // namespace btfx::capture

@@ -67,3 +67,32 @@ TEST_CASE("an atomic file appears whole on commit and leaves nothing when abando
     CHECK_THROWS_AS(AtomicFile(dir / "no" / "such" / "dir" / "x.bin"), Failure);
   }
 }
+
+TEST_CASE("a temporary of a run whose process is gone is removed by the next writer of the same output") {
+  const fs::path dir = freshDir("temporary_stale");
+  const fs::path target = dir / "model.btfm";
+  std::ofstream(dir / "model.tmp-2000000000-7.btfm") << "a killed run's";   // no such process
+  fs::create_directories(dir / "model.tmp-2000000001-0.btfm" / "inner"); // a folder temporary, too
+  std::ofstream(dir / "model.tmp-1-0.btfm") << "a live process's";        // pid 1 exists: left alone
+  std::ofstream(dir / "other.tmp-2000000000-7.btfm") << "another output's";
+  std::ofstream(dir / "model.tmp-x-7.btfm") << "not a temporary name";
+  writeFileAtomic(target, std::as_bytes(std::span("new", 3)));
+  CHECK(slurp(target) == "new");
+  CHECK_FALSE(fs::exists(dir / "model.tmp-2000000000-7.btfm"));
+  CHECK_FALSE(fs::exists(dir / "model.tmp-2000000001-0.btfm"));
+  CHECK(fs::exists(dir / "model.tmp-1-0.btfm"));
+  CHECK(fs::exists(dir / "other.tmp-2000000000-7.btfm"));
+  CHECK(fs::exists(dir / "model.tmp-x-7.btfm"));
+}
+
+TEST_CASE("a write error names the output, not its temporary") {
+  const fs::path dir = freshDir("temporary_errors");
+  try {
+    AtomicFile f(dir / "no-such-folder" / "out.btfm");
+    FAIL("created a file in a missing folder");
+  } catch (const Failure& e) {
+    CHECK(e.error().file == (dir / "no-such-folder" / "out.btfm").string());
+    CHECK(e.error().message.find("cannot create a file beside it") == 0);
+  }
+  CHECK(entries(dir) == 0);
+}

@@ -281,3 +281,57 @@ btfx_cli_test(render_acquired_novel_vs_truth RC 0 STDOUT "pass"
                    --tolerance 255 --max-failing 1)
 set_tests_properties(cli.render_acquired_lattice_vs_truth PROPERTIES FIXTURES_REQUIRED acq_render_lattice_0)
 set_tests_properties(cli.render_acquired_novel_vs_truth PROPERTIES FIXTURES_REQUIRED acq_render_novel_0)
+
+# Faults leave nothing behind (base/temporary.h): a signal at a named stage (BTFX_FAULT, deterministic), a
+# file-size limit (SIGXFSZ ignored, EFBIG reported naming the output), a folder that refuses new files, and
+# temporaries of a killed run (a process that is gone), which the next run on the same output removes.
+function(btfx_fault_test name)
+  cmake_parse_arguments(ARG "" "RC;STDERR;FAULT;FILE_LIMIT_KB;FIXTURES;LABELS" "ARGS;STALE" ${ARGN})
+  set(defs -DEXPECT_RC=${ARG_RC} "-DEXPECT_STDERR=${ARG_STDERR}" -DDIR=${scratch}/fault-${name})
+  if(ARG_FAULT)
+    list(APPEND defs -DFAULT=${ARG_FAULT})
+  endif()
+  if(ARG_FILE_LIMIT_KB)
+    list(APPEND defs -DFILE_LIMIT_KB=${ARG_FILE_LIMIT_KB})
+  endif()
+  if(ARG_STALE)
+    string(REPLACE ";" "|" stale "${ARG_STALE}")
+    list(APPEND defs "-DSTALE=${stale}")
+  endif()
+  string(REPLACE ";" "|" args "$<TARGET_FILE:btfx>;${ARG_ARGS}")
+  add_test(NAME cli.fault_${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${args}" ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_fault.cmake)
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS cpu)
+  endif()
+  set_tests_properties(cli.fault_${name} PROPERTIES LABELS "${ARG_LABELS}" FIXTURES_REQUIRED "${ARG_FIXTURES}"
+                       ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+endfunction()
+btfx_fault_test(compress_sigterm RC 143 FAULT write=TERM FIXTURES cz_db
+                STDERR "btfx: interrupted by SIGTERM: not written: out\\.btfm \\(temporaries removed\\)"
+                ARGS compress ${scratch}/cz.btfdb -o out.btfm)
+btfx_fault_test(compress_sigint_before_writing RC 130 FAULT polygon=INT FIXTURES cz_db
+                STDERR "btfx: interrupted by SIGINT" ARGS compress ${scratch}/cz.btfdb -o out.btfm)
+btfx_fault_test(compress_file_limit RC 1 FILE_LIMIT_KB 16 FIXTURES cz_db
+                STDERR "btfx: error: out\\.btfm: cannot write: File too large \\(nothing written\\)"
+                ARGS compress ${scratch}/cz.btfdb -o out.btfm)
+btfx_fault_test(compress_removes_a_killed_runs_temporary RC 1 FILE_LIMIT_KB 16 FIXTURES cz_db STALE out.tmp-2000000000-0.btfm
+                STDERR "out\\.btfm: cannot write" ARGS compress ${scratch}/cz.btfdb -o out.btfm)
+btfx_fault_test(synth_sighup RC 129 FAULT write=HUP
+                STDERR "btfx: interrupted by SIGHUP: not written: cap, cap-truth \\(temporaries removed\\)"
+                STALE cap.tmp-2000000000-3
+                ARGS synth postbox -o cap --rig small --size 48 48 --triangles 500 --truth-views 1)
+btfx_fault_test(acquire_sigterm RC 143 FAULT write=TERM FIXTURES acq_capture
+                STDERR "btfx: interrupted by SIGTERM: not written: db\\.btfdb" STALE db.tmp-2000000000-0.btfdb db.btfdb.tmp-2000000000-1.ply
+                ARGS acquire ${scratch}/acq -o db.btfdb --polygons 100)
+btfx_fault_test(acquire_file_limit RC 1 FILE_LIMIT_KB 64 FIXTURES acq_capture
+                STDERR "btfx: error: db\\.btfdb: cannot write: File too large" ARGS acquire ${scratch}/acq -o db.btfdb --polygons 100)
+btfx_fault_test(render_sigint RC 130 FAULT write=INT FIXTURES strip_model LABELS gpu
+                STDERR "btfx: interrupted by SIGINT: not written: out\\.png"
+                ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/strip.btfm -o out.png)
+btfx_fault_test(render_file_limit RC 1 FILE_LIMIT_KB 1 FIXTURES strip_model LABELS gpu
+                STDERR "btfx: error: out\\.png: cannot write PNG"
+                ARGS render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/strip.btfm -o out.png)
+# A folder that refuses new files (sysfs refuses even root, who ignores permission bits): exit 1 naming the output.
+btfx_cli_test(compress_unwritable_folder RC 1 STDERR "btfx-test\\.btfm: cannot create a file beside it: (Permission denied|Read-only)"
+              ARGS compress ${scratch}/cz.btfdb -o /sys/btfx-test.btfm)
+set_tests_properties(cli.compress_unwritable_folder PROPERTIES FIXTURES_REQUIRED cz_db)
