@@ -25,6 +25,7 @@ AcquireReport runAcquire(const std::filesystem::path& capturePath, const std::fi
 
   meter.begin("read capture");
   const capture::CaptureSet set = capture::readCaptureSet(capturePath).take();
+  for (const std::string& warning : set.warnings) std::fprintf(stderr, "btfx: warning: %s\n", warning.c_str());
   report.missingImages = set.rig.missing.size();
   report.images = set.rig.slotCount() - report.missingImages;
   // The truth's mesh is read first so that a bad --truth folder fails before the long stages.

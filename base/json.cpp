@@ -1,17 +1,62 @@
 #include "base/json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 namespace btfx {
 
+namespace {
+
+// Deepest nesting of arrays and objects outside strings; the parser and the destructor then never see
+// a hostile depth.
+size_t nestingDepth(const std::string& text) {
+  size_t depth = 0, deepest = 0;
+  bool inString = false, escaped = false;
+  for (char c : text) {
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+} // namespace
+
 nlohmann::json readJsonFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Failure(inputError(file, {}, "cannot open the file: no such file"));
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Failure(inputError(file, {}, "is not a regular file (a folder?); expected a JSON file"));
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw Failure(inputError(file, {}, "cannot read its size: " + ec.message()));
+  if (size > kMaxJsonBytes)
+    throw Failure(inputError(file, {}, std::to_string(size) + " bytes; JSON files btfx reads are at most " +
+                                           std::to_string(kMaxJsonBytes) + " bytes"));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Failure(inputError(path.string(), {}, "cannot open the file"));
+  std::string text(size_t(size), '\0');
+  if (!in || !in.read(text.data(), std::streamsize(text.size())))
+    throw Failure(inputError(file, {}, "cannot open the file"));
+  if (const size_t depth = nestingDepth(text); depth > kMaxJsonDepth)
+    throw Failure(inputError(file, {}, "nested " + std::to_string(depth) + " levels deep; at most " +
+                                           std::to_string(kMaxJsonDepth) + " are read"));
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw Failure(inputError(path.string(), "byte " + std::to_string(e.byte), "not valid JSON"));
+    throw Failure(inputError(file, "byte " + std::to_string(e.byte), "not valid JSON"));
+  } catch (const nlohmann::json::out_of_range&) {
+    throw Failure(inputError(file, {}, "a number is too large for a double (at most about 1.8e308)"));
+  } catch (const nlohmann::json::exception& e) {
+    throw Failure(inputError(file, {}, std::string("not valid JSON: ") + e.what()));
   }
 }
 

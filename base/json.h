@@ -11,7 +11,11 @@
 
 namespace btfx {
 
-// Parses the whole file; a missing file or a syntax error is an input Error naming the file.
+constexpr size_t kMaxJsonBytes = 64u << 20; // rig and scene files are kilobytes
+constexpr size_t kMaxJsonDepth = 64;         // btfx's own files nest 4 deep
+
+// Parses the whole file; a missing file, a folder, a syntax error, a number beyond a double, a file
+// over kMaxJsonBytes or nested deeper than kMaxJsonDepth is an input Error naming the file.
 nlohmann::json readJsonFile(const std::filesystem::path& path);
 
 // A view of one JSON value, its file and its path within the file, for readers that check as they go.

@@ -26,8 +26,7 @@ std::string infoProblem(const DatabaseInfo& i) {
   if (i.polygonCount() == 0 || i.polygonCount() > kMaxPolygons) return "polygon count out of range";
   if (i.mesh.vertexCount() > kMaxVertices) return "too many vertices";
   if (recordSize(i) > kMaxRecordBytes) return "polygon record too large";
-  for (float s : i.stepDegrees)
-    if (!std::isfinite(s) || s <= 0) return "sampling interval not positive";
+  if (const std::string problem = samplingProblem(g, i.stepDegrees); !problem.empty()) return problem;
   if (!elevationStartValid(i.viewElevationStartDeg) || !elevationStartValid(i.lightElevationStartDeg))
     return "elevation start not in [-90, 90]";
   if (i.format != SampleFormat::U8 && i.format != SampleFormat::F32) return "unknown sample format";
@@ -182,8 +181,8 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   ByteReader m(std::span<const std::byte>(all).subspan(kHeaderBytes));
   m.getArray(info.mesh.positions, size_t(vertices) * 3);
   m.getArray(info.mesh.indices, size_t(polygons) * 3);
-  for (float s : info.stepDegrees)
-    if (!std::isfinite(s) || s <= 0) return inputError(file, "sampling interval", "not positive");
+  if (const std::string problem = samplingProblem(info.grid, info.stepDegrees); !problem.empty())
+    return inputError(file, "sampling interval", problem);
   if (!elevationStartValid(info.viewElevationStartDeg))
     return inputError(file, "view elevation start", "not in [-90, 90] degrees");
   if (!elevationStartValid(info.lightElevationStartDeg))

@@ -1,5 +1,7 @@
 #include "format/grid.h"
 
+#include <cmath>
+
 namespace btfx::format {
 
 std::string_view methodName(Method m) {
@@ -27,6 +29,21 @@ std::vector<size_t> packedDims(Method m, const Grid& g) {
   case Method::Tpe3: return {g.texels, g.views(), g.lights()};
   case Method::Tpe4: return {g.texels, g.views(), g.lightTheta, g.lightPhi};
   case Method::Tucker: return {g.texels, g.views(), g.lights()};
+  }
+  return {};
+}
+
+std::string samplingProblem(const Grid& grid, const float stepDegrees[4]) {
+  const size_t counts[4] = {grid.viewTheta, grid.viewPhi, grid.lightTheta, grid.lightPhi};
+  const char* names[4] = {"view azimuth", "view elevation", "light azimuth", "light elevation"};
+  for (int k = 0; k < 4; ++k) {
+    const double step = stepDegrees[k];
+    if (!std::isfinite(step) || step <= 0) return std::string(names[k]) + " interval not positive";
+    const bool azimuth = k % 2 == 0;
+    const double span = azimuth ? double(counts[k]) * step : double(counts[k] - 1) * step;
+    if (span > (azimuth ? 360.0 : 180.0) + 1e-3)
+      return std::string(names[k]) + " interval " + std::to_string(step) + " x " + std::to_string(counts[k]) +
+             " steps spans " + std::to_string(span) + " degrees; at most " + (azimuth ? "360 (a turn)" : "180 (pole to pole)");
   }
   return {};
 }

@@ -3,6 +3,7 @@
 // the raw database, the compressed model and the engine agree on (format/FORMATS.md).
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -34,5 +35,10 @@ std::vector<size_t> packedDims(Method m, const Grid& g);
 // What the three colour channels of a model hold: RGB, or the orthonormal lum/chroma turn of it
 // (compress/colour_space.h) that decoding turns back.
 enum class ColourSpace : uint32_t { Rgb = 0, LumChroma = 1 };
+
+// What is wrong with a lattice's sampling intervals (degrees: view theta, view phi, light theta, light
+// phi), or empty: each is positive and finite, the azimuth steps cover at most a turn (N_theta x interval
+// <= 360) and the elevation steps at most a half turn ((N_phi - 1) x interval <= 180).
+std::string samplingProblem(const Grid& grid, const float stepDegrees[4]);
 
 } // namespace btfx::format

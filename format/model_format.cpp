@@ -261,8 +261,8 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   model.channels = channels;
   if ((flags & kFlagLumChroma) && channels != 3) return bad(file, "flags", "lum/chroma colour needs 3 channels");
   model.colourSpace = (flags & kFlagLumChroma) ? ColourSpace::LumChroma : ColourSpace::Rgb;
-  for (float s : model.stepDegrees)
-    if (!std::isfinite(s) || s <= 0) return bad(file, "sampling interval", "not positive");
+  if (const std::string problem = samplingProblem(model.grid, model.stepDegrees); !problem.empty())
+    return bad(file, "sampling interval", problem);
   if (!elevationStartValid(model.viewElevationStartDeg))
     return bad(file, "view elevation start", "not in [-90, 90] degrees");
   if (!elevationStartValid(model.lightElevationStartDeg))

@@ -48,7 +48,10 @@ Result<CaptureSet> readCaptureSet(const fs::path& dir, bool checkImageHeaders) {
     set.dir = dir;
     const fs::path rigPath = dir / "rig.json";
     if (!fs::is_directory(dir)) return inputError(dir.string(), {}, "not a folder");
-    set.rig = rigFromJson(readJsonFile(rigPath), rigPath.string());
+    const nlohmann::json rigDocument = readJsonFile(rigPath);
+    set.rig = rigFromJson(rigDocument, rigPath.string());
+    for (const std::string& field : unknownRigFields(rigDocument))
+      set.warnings.push_back(rigPath.string() + ": " + field + ": unknown field, ignored");
     set.lattice = validateRigLattice(set.rig, rigPath.string());
     const Rig& rig = set.rig;
 

@@ -19,6 +19,7 @@ struct CaptureSet {
   Lattice lattice;
   std::vector<std::filesystem::path> images; // by slotIndex; empty path for a missing slot
   std::filesystem::path scan;                // scan.ply, or empty when there is none
+  std::vector<std::string> warnings;         // what was ignored ("rig.json: unknown field ..."), for the user
 
   const std::filesystem::path& image(const Slot& s) const;
 };

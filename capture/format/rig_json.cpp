@@ -154,6 +154,27 @@ Rig rigFromJson(const nlohmann::json& document, const std::string& file) {
   return rig;
 }
 
+std::vector<std::string> unknownRigFields(const nlohmann::json& document) {
+  std::vector<std::string> unknown;
+  auto check = [&](const nlohmann::json& object, const std::string& path, std::initializer_list<const char*> known) {
+    if (!object.is_object()) return;
+    for (auto it = object.begin(); it != object.end(); ++it)
+      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return it.key() == k; }))
+        unknown.push_back(path.empty() ? it.key() : path + "." + it.key());
+  };
+  check(document, "", {"format", "version", "image_size", "turntable", "lamp_circle", "cameras", "lamps", "missing"});
+  if (!document.is_object()) return unknown;
+  for (const char* circle : {"turntable", "lamp_circle"})
+    if (document.contains(circle)) check(document[circle], circle, {"count", "step_deg"});
+  if (document.contains("cameras") && document["cameras"].is_array())
+    for (size_t i = 0; i < document["cameras"].size(); ++i)
+      check(document["cameras"][i], "cameras[" + std::to_string(i) + "]", {"K", "world_to_camera", "background"});
+  if (document.contains("lamps") && document["lamps"].is_array())
+    for (size_t i = 0; i < document["lamps"].size(); ++i)
+      check(document["lamps"][i], "lamps[" + std::to_string(i) + "]", {"direction"});
+  return unknown;
+}
+
 Lattice validateRigLattice(const Rig& rig, const std::string& file) {
   Lattice lattice;
   if (rig.turntableStepDeg != rig.lampCircleStepDeg || rig.turntableCount != rig.lampCircleCount)

@@ -2,6 +2,7 @@
 // rig.json of a btfx-capture set: writing, and reading with every field checked (capture/FORMAT.md).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,10 @@ Rig rigFromJson(const nlohmann::json& document, const std::string& file);
 // Checks that the rig's cameras and lamps fall on an even angular lattice and returns it; throws
 // Failure(Input) naming file and the field at fault otherwise. rigFromJson calls it.
 Lattice validateRigLattice(const Rig& rig, const std::string& file);
+
+// The fields of a rig document that this btfx does not know ("cameras[0].lens"): ignored, as
+// capture/FORMAT.md says, and named in a warning by readers.
+std::vector<std::string> unknownRigFields(const nlohmann::json& document);
 
 // Reads and validates a rig.json file; the error names the file and field.
 Result<Rig> readRigFile(const std::filesystem::path& path);

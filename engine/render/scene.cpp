@@ -36,8 +36,12 @@ Scene readScene(const std::filesystem::path& path) {
   if (std::abs(glm::length(light) - 1.0) > 1e-3) root["light"]["direction"].fail("expected a unit vector");
   scene.view.lightDirection = light;
   // Model files record where their lattice elevations start; a scene may override them.
-  if (root.has("view_elevation_start_deg")) scene.view.viewElevationStart = root["view_elevation_start_deg"].number();
-  if (root.has("light_elevation_start_deg")) scene.view.lightElevationStart = root["light_elevation_start_deg"].number();
+  for (const char* key : {"view_elevation_start_deg", "light_elevation_start_deg"})
+    if (root.has(key)) {
+      const double v = root[key].number();
+      if (v < -90 || v > 90) root[key].fail("expected an elevation in [-90, 90] degrees, got " + std::to_string(v));
+      (key[0] == 'v' ? scene.view.viewElevationStart : scene.view.lightElevationStart) = v;
+    }
   if (root.has("background")) {
     // [r, g, b] linear, opaque; or [r, g, b, a] (a = 0: transparent, for compositing and `btfx diff --covered`).
     const JsonField field = root["background"];

@@ -47,8 +47,9 @@ void Buffer::create(const Device& device, VkBufferUsageFlags usage, MemoryUse us
     flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
     alloc.pNext = &flags;
   }
-  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
-  VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
+  const std::string what = "a buffer of " + std::to_string(size_) + " bytes";
+  memory_ = allocateMemory(device_, alloc, what);
+  checkMemory(vkBindBufferMemory(device_, buffer_, memory_, 0), req.size, what);
   if (use != MemoryUse::DeviceLocal) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 

@@ -32,8 +32,9 @@ void Image::create(const Device& device, VkImageUsageFlags usage) {
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex = device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
-  VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+  const std::string what = "a " + std::to_string(width_) + " x " + std::to_string(height_) + " image";
+  memory_ = allocateMemory(device_, alloc, what);
+  checkMemory(vkBindImageMemory(device_, image_, memory_, 0), req.size, what);
 
   VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = image_;

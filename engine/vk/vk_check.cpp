@@ -1,5 +1,6 @@
 #include "engine/vk/vk_check.h"
 
+#include <cstdio>
 #include <string>
 
 namespace btfx::engine {
@@ -34,6 +35,22 @@ const char* vkResultName(VkResult result) {
 void throwVkFailure(VkResult result, const char* call, const char* file, int line) {
   throw Failure(runtimeError(std::string(call) + " failed with " + vkResultName(result) + " (" + std::to_string(int(result)) +
                              ") at " + file + ":" + std::to_string(line)));
+}
+
+void checkMemory(VkResult r, VkDeviceSize bytes, const std::string& what) {
+  if (r == VK_SUCCESS) return;
+  char size[64];
+  std::snprintf(size, sizeof size, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw Failure(runtimeError(std::string(r == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "out of device memory" : "out of host memory") +
+                               ": " + size + " asked for " + what + " (ask for less: a smaller image or model)"));
+  throw Failure(runtimeError("cannot allocate " + std::string(size) + " for " + what + ": " + vkResultName(r)));
+}
+
+VkDeviceMemory allocateMemory(VkDevice device, const VkMemoryAllocateInfo& info, const std::string& what) {
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  checkMemory(vkAllocateMemory(device, &info, nullptr, &memory), info.allocationSize, what);
+  return memory;
 }
 
 } // namespace btfx::engine

@@ -38,3 +38,23 @@ TEST_CASE("readJsonFile reports a missing file and a syntax error as input error
   std::ofstream(dir / "bad.json") << R"({"format": )";
   CHECK(errorOf([&] { readJsonFile(dir / "bad.json"); }).find("not valid JSON") != std::string::npos);
 }
+
+TEST_CASE("readJsonFile refuses a folder, a number beyond a double, deep nesting and a huge file, naming the file") {
+  const std::filesystem::path dir = std::filesystem::path(BTFX_TEST_OUTPUT_DIR) / "json_hostile";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "rig.json");
+  CHECK(errorOf([&] { readJsonFile(dir / "rig.json"); }) ==
+        (dir / "rig.json").string() + ": is not a regular file (a folder?); expected a JSON file");
+  std::ofstream(dir / "big.json") << R"({"fx": 1e999})";
+  CHECK(errorOf([&] { readJsonFile(dir / "big.json"); }) ==
+        (dir / "big.json").string() + ": a number is too large for a double (at most about 1.8e308)");
+  std::ofstream(dir / "deep.json") << std::string(1000000, '[') << std::string(1000000, ']');
+  CHECK(errorOf([&] { readJsonFile(dir / "deep.json"); }) ==
+        (dir / "deep.json").string() + ": nested 1000000 levels deep; at most 64 are read");
+  // Brackets inside strings are not nesting; 64 levels are read.
+  std::ofstream(dir / "strings.json") << std::string(64, '[') << R"("[[[[\"{{{{")" << std::string(64, ']');
+  CHECK(readJsonFile(dir / "strings.json").is_array());
+  std::ofstream(dir / "huge.json").close();
+  std::filesystem::resize_file(dir / "huge.json", kMaxJsonBytes + 1); // sparse: no disk used
+  CHECK(errorOf([&] { readJsonFile(dir / "huge.json"); }).find("JSON files btfx reads are at most") != std::string::npos);
+}

@@ -349,3 +349,14 @@ TEST_CASE("16-bit PNG and linear EXR images are accepted and decoded to linear R
   REQUIRE(cv::imwrite((dir / "images" / "a01_b01_g01_d01.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(0))));
   CHECK(contains(readError(dir), "both a .png and an .exr"));
 }
+
+TEST_CASE("rig.json: unknown fields are ignored and named, at any depth; the writer's own fields are all known") {
+  nlohmann::json j = rigToJson(smallRig(8, 8));
+  CHECK(unknownRigFields(j).empty());
+  j["operator"] = "me";
+  j["cameras"][1]["lens"] = "50mm";
+  j["turntable"]["speed"] = 1;
+  j["lamps"][0]["watts"] = 60;
+  CHECK_NOTHROW(rigFromJson(j, "rig.json"));
+  CHECK(unknownRigFields(j) == std::vector<std::string>{"operator", "turntable.speed", "cameras[1].lens", "lamps[0].watts"});
+}

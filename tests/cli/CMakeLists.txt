@@ -57,6 +57,7 @@ set_tests_properties(cli.view_under_xvfb PROPERTIES LABELS "gpu;window" ENVIRONM
 
 # btfx render end to end: a synthetic raw database, compressed by 3D TPE, rendered from a scene file,
 # and compared with its reference image.
+file(READ ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json strip_scene_text)
 btfx_cli_test(render_help RC 0 STDOUT "Usage:" ARGS render --help)
 btfx_cli_test(render_make_db RC 0 ARGS bench compress --polygons 4 --write-db ${scratch}/strip.btfdb)
 btfx_cli_test(render_make_model RC 0 STDOUT "4 polygons" ARGS compress ${scratch}/strip.btfdb -o ${scratch}/strip.btfm --method tpe3)
@@ -74,6 +75,11 @@ file(WRITE ${scratch}/bad_scene.json "{\"camera\": {\"K\": [1, 2, 3]}}")
 btfx_cli_test(render_bad_scene RC 2 STDERR "bad_scene\\.json: camera\\.K: expected an array of 9 numbers"
               ARGS render ${scratch}/bad_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
 file(WRITE ${scratch}/skewed_scene.json "{\"camera\": {\"K\": [250,0,159.5,0,250,119.5,0,0,1], \"world_to_camera\": [2,0,0,0,0,1,0,0,0,0,1,3,0,0,0,1], \"image_size\": [32, 24]}, \"light\": {\"direction\": [0,1,0]}}")
+string(REPLACE "\"light\":" "\"view_elevation_start_deg\": 1000, \"light\":" far_scene "${strip_scene_text}")
+file(WRITE ${scratch}/far_scene.json "${far_scene}")
+btfx_cli_test(render_elevation_out_of_range RC 2
+              STDERR "far_scene\\.json: view_elevation_start_deg: expected an elevation in \\[-90, 90\\] degrees, got 1000"
+              ARGS render ${scratch}/far_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
 btfx_cli_test(render_non_rigid_camera RC 2 STDERR "camera\\.world_to_camera: expected a rigid transform"
               ARGS render ${scratch}/skewed_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
 file(READ ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json strip_scene)
@@ -335,3 +341,10 @@ btfx_fault_test(render_file_limit RC 1 FILE_LIMIT_KB 1 FIXTURES strip_model LABE
 btfx_cli_test(compress_unwritable_folder RC 1 STDERR "btfx-test\\.btfm: cannot create a file beside it: (Permission denied|Read-only)"
               ARGS compress ${scratch}/cz.btfdb -o /sys/btfx-test.btfm)
 set_tests_properties(cli.compress_unwritable_folder PROPERTIES FIXTURES_REQUIRED cz_db)
+# Device out of memory (a 16384 x 16384 target is 4 GiB, twice lavapipe's largest allocation): exit 1 naming the size.
+string(REGEX REPLACE "\"image_size\": \\[[0-9]+, *[0-9]+\\]" "\"image_size\": [16384, 16384]" huge_scene "${strip_scene_text}")
+file(WRITE ${scratch}/huge_scene.json "${huge_scene}")
+btfx_cli_test(render_out_of_device_memory RC 1 LABELS gpu
+              STDERR "btfx: error: out of device memory: 4096\\.0 MiB asked for a 16384 x 16384 image"
+              ARGS render ${scratch}/huge_scene.json --model ${scratch}/strip.btfm -o ${scratch}/huge.png)
+set_tests_properties(cli.render_out_of_device_memory PROPERTIES FIXTURES_REQUIRED strip_model)

@@ -136,6 +136,10 @@ TEST_CASE("non-triangle texel counts, reserved bytes and overlapping arrays are 
   CHECK(texels.error().field == "texel count");
   CHECK(texels.error().message.find("not a triangle number") != std::string::npos);
   CHECK(decodeModel(withValidCrc(good, 120, 1), "m").error().describe() == "m: header: reserved byte 120 is not zero");
+  // View azimuth interval 61 degrees x 6 steps: past a turn.
+  const Result<Model> turn = decodeModel(withValidCrc(good, 48, 0x42740000u), "m");
+  CHECK(turn.error().field == "sampling interval");
+  CHECK(turn.error().message.find("view azimuth interval 61") == 0);
   const size_t table = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
   CHECK(decodeModel(withValidCrc(good, table + 44, 1), "m").error().describe() == "m: tensor 0: reserved word is not zero");
   // Tensor 1's factors moved onto tensor 0's: every size still fits, the checksum is right.
