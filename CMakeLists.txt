@@ -13,11 +13,20 @@ option(BTFX_CI "CI build: warnings as errors, ASan + UBSan" OFF)
 option(BTFX_WERROR "Treat warnings as errors" ${BTFX_CI})
 option(BTFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" ${BTFX_CI})
 option(BTFX_TESTS "Build the test suites" ON)
+option(BTFX_FUZZ "libFuzzer targets of the readers (clang; fuzz/, scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(BtfxArch)
 include(BtfxWarnings)
 include(BtfxShaders)
+if(BTFX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BTFX_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  # Every library instrumented for the fuzzer and sanitized; the fuzz executables add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
@@ -49,3 +58,6 @@ if(BTFX_TESTS)
   find_package(doctest CONFIG REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# The readers' fuzz targets (BTFX_FUZZ), or their corpus replay among the tests.
+add_subdirectory(fuzz)
