@@ -12,6 +12,9 @@ nlohmann::json readJsonFile(const std::filesystem::path& path) {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw Failure(inputError(path.string(), "byte " + std::to_string(e.byte), "not valid JSON"));
+  } catch (const nlohmann::json::exception& e) {
+    // The parser's other error: out_of_range.406, a number no double holds (1e999).
+    throw Failure(inputError(path.string(), {}, std::string("not valid JSON: ") + e.what()));
   }
 }
 
