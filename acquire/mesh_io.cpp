@@ -1,17 +1,90 @@
 #include "acquire/mesh_io.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <system_error>
+#include <vector>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 namespace btfx::acquire {
+namespace {
+
+// OpenMesh 9.0's PLY reader (Debian's libopenmesh) never returns on some headers it cannot finish (one
+// without end_header loops in _PLYReader_::can_u_read), so a .ply file's header is checked here before
+// OpenMesh sees it: "ply", then only format, comment, obj_info, element and property lines of their exact
+// form, then end_header; no element count larger than the bytes after the header (each element takes one
+// byte at least), so that no count makes OpenMesh loop or allocate beyond the file. Empty if it passes.
+std::string plyHeaderProblem(const std::filesystem::path& path) {
+  constexpr size_t kMaxHeaderLines = 4096; // far above any header a tool writes
+  static const std::vector<std::string> types = {"char",  "uchar",  "short", "ushort", "int",   "uint",
+                                                 "float", "double", "int8",  "uint8",  "int16", "uint16",
+                                                 "int32", "uint32", "float32", "float64"};
+  auto isType = [&](const std::string& t) { return std::find(types.begin(), types.end(), t) != types.end(); };
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const uint64_t fileSize = std::filesystem::file_size(path, ec);
+  if (!in || ec) return "cannot read the file";
+  std::string line;
+  bool format = false, element = false;
+  std::vector<uint64_t> counts;
+  for (size_t n = 0; n < kMaxHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (n == 0) {
+      if (line != "ply") return "not a PLY header (first line not \"ply\")";
+      continue;
+    }
+    if (w.empty()) return "empty header line";
+    if (w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header") {
+      if (w.size() != 1 || !format || counts.empty()) return "header ends before its format or elements";
+      const std::streamoff at = in.tellg();
+      for (uint64_t c : counts)
+        if (at < 0 || c > fileSize - std::min(fileSize, uint64_t(at))) return "element count larger than the file";
+      return {};
+    }
+    if (w[0] == "format") {
+      if (format || w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+        return "bad format line";
+      format = true;
+    } else if (w[0] == "element") {
+      const auto digit = [](unsigned char c) { return std::isdigit(c) != 0; };
+      if (!format || w.size() != 3 || w[2].size() > 10 || !std::all_of(w[2].begin(), w[2].end(), digit))
+        return "bad element line";
+      counts.push_back(std::stoull(w[2]));
+      element = true;
+    } else if (w[0] == "property") {
+      const bool list = w.size() == 5 && w[1] == "list" && isType(w[2]) && isType(w[3]);
+      if (!element || !(list || (w.size() == 3 && isType(w[1])))) return "bad property line";
+    } else {
+      return "unknown header line \"" + w[0] + "\"";
+    }
+  }
+  return "no end_header";
+}
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string e = path.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+} // namespace
 
 Result<capture::Mesh> readMesh(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return inputError(name, "", "no such mesh file");
+
+  if (lowerExtension(path) == ".ply")
+    if (const std::string problem = plyHeaderProblem(path); !problem.empty()) return inputError(name, "PLY header", problem);
 
   using OMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
   OMesh om;
