@@ -73,7 +73,7 @@ for t in "${targets[@]}"; do
   crashes=$(find "$work/artifacts" -type f | wc -l)
   if [ "$rc" -ne 0 ] && [ "$crashes" -eq 0 ]; then crashes=1; fi # died without an artifact
   seconds=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }')
-  rate=$(awk -v n="$execs" -v s="$seconds" 'BEGIN { printf "%.0f", s > 0 ? n / s : n }')
+  rate=$(awk -v n="$execs" -v s="$seconds" 'BEGIN { printf "%.0f", (s > 0 ? n / s : n) }')
   echo "| $(date +%Y-%m-%d) | $commit | $t | $execs | $rate | $crashes | $seconds |" >>"$results"
   echo "fuzz.sh: $t: $execs executions, $rate/s, $crashes crashes, $seconds s (log: $work/log)"
   if [ "$crashes" -gt 0 ]; then
