@@ -15,9 +15,9 @@ namespace btfx::acquire {
 namespace {
 
 // OpenMesh 9.0's PLY reader (Debian's libopenmesh) never returns on some headers it cannot finish (one
-// without end_header loops in _PLYReader_::can_u_read), so a .ply file's header is checked here before
-// OpenMesh sees it: "ply", then only format, comment, obj_info, element and property lines of their exact
-// form, then end_header; no element count larger than the bytes after the header (each element takes one
+// without end_header, or with a NUL in a line, loops in _PLYReader_::can_u_read), so a .ply file's header
+// is checked here before OpenMesh sees it: "ply", then only printable format (version 1.0), comment,
+// obj_info, element and property lines of their exact form, then end_header; no element count larger than the bytes after the header (each element takes one
 // byte at least), so that no count makes OpenMesh loop or allocate beyond the file. Empty if it passes.
 std::string plyHeaderProblem(const std::filesystem::path& path) {
   constexpr size_t kMaxHeaderLines = 4096; // far above any header a tool writes
@@ -34,6 +34,9 @@ std::string plyHeaderProblem(const std::filesystem::path& path) {
   std::vector<uint64_t> counts;
   for (size_t n = 0; n < kMaxHeaderLines && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // OpenMesh reads the header word by word: a NUL or other control byte inside it also makes it loop.
+    if (!std::all_of(line.begin(), line.end(), [](unsigned char c) { return c == '\t' || (c >= 0x20 && c < 0x7f); }))
+      return "header line with bytes that are not printable ASCII";
     std::istringstream words(line);
     std::vector<std::string> w;
     for (std::string word; words >> word;) w.push_back(word);
@@ -51,7 +54,8 @@ std::string plyHeaderProblem(const std::filesystem::path& path) {
       return {};
     }
     if (w[0] == "format") {
-      if (format || w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+      if (format || w.size() != 3 || w[2] != "1.0" ||
+          (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         return "bad format line";
       format = true;
     } else if (w[0] == "element") {
