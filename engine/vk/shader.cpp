@@ -51,7 +51,9 @@ VkShaderStageFlagBits stageOf(uint32_t model) {
 ShaderInterface reflectSpirv(const std::vector<uint32_t>& words, const std::string& name) {
   if (words.size() < 5 || words[0] != 0x07230203) malformed(name, "not a SPIR-V module");
   const uint32_t bound = words[3];
-  if (bound > (1u << 22)) malformed(name, "id bound too large");
+  // Compilers write the largest id + 1, and each id is defined by an instruction of two words at least:
+  // a bound beyond the module's length is corrupt, and would size the table below from a few input bytes.
+  if (bound > (1u << 22) || bound > words.size()) malformed(name, "id bound too large");
   std::vector<Id> ids(bound);
   ShaderInterface out;
   uint32_t localSizeIds[3] = {0, 0, 0};
