@@ -64,6 +64,7 @@ ShaderInterface reflectSpirv(const std::vector<uint32_t>& words, const std::stri
     if (count == 0 || at + count > words.size()) malformed(name, "truncated instruction");
     const uint32_t* w = &words[at];
     auto id = [&](uint32_t i) -> Id& {
+      if (i >= count) malformed(name, "instruction too short for its operands");
       if (w[i] >= bound) malformed(name, "id out of range");
       return ids[w[i]];
     };
