@@ -74,6 +74,35 @@ std::string plyHeaderProblem(const std::filesystem::path& path) {
   return "no end_header";
 }
 
+// OpenMesh 9.0's OBJ reader asserts (aborts) on a face whose vertex index is beyond the vertices read so
+// far, so an .obj file's face lines are checked here first: every vertex reference (the part before a
+// '/') is an integer, 1..V or -V..-1 for the V vertices ("v" lines) above it. Empty if it passes.
+std::string objFaceProblem(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot read the file";
+  std::string line;
+  long long vertices = 0;
+  for (size_t n = 1; std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string kind;
+    if (!(words >> kind)) continue;
+    if (kind == "v") ++vertices;
+    if (kind != "f") continue;
+    for (std::string ref; words >> ref;) {
+      const std::string index = ref.substr(0, ref.find('/'));
+      const bool negative = !index.empty() && index[0] == '-';
+      const std::string digits = negative ? index.substr(1) : index;
+      if (digits.empty() || digits.size() > 10 || !std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
+        return "line " + std::to_string(n) + ": face vertex \"" + ref + "\" is not an index";
+      const long long i = std::stoll(digits);
+      if (i == 0 || i > vertices)
+        return "line " + std::to_string(n) + ": face vertex " + index + " out of range (" + std::to_string(vertices) +
+               " vertices above it)";
+    }
+  }
+  return {};
+}
+
 std::string lowerExtension(const std::filesystem::path& path) {
   std::string e = path.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -89,6 +118,8 @@ Result<capture::Mesh> readMesh(const std::filesystem::path& path) {
 
   if (lowerExtension(path) == ".ply")
     if (const std::string problem = plyHeaderProblem(path); !problem.empty()) return inputError(name, "PLY header", problem);
+  if (lowerExtension(path) == ".obj")
+    if (const std::string problem = objFaceProblem(path); !problem.empty()) return inputError(name, "OBJ face", problem);
 
   using OMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
   OMesh om;

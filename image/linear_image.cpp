@@ -49,6 +49,16 @@ Result<cv::Mat> read(const std::filesystem::path& path, Channels channels, int w
   if (!header) return header.error();
   if (header.value().width > kMaxImageSide || header.value().height > kMaxImageSide)
     return inputError(file, "size", "image size out of range");
+  // No codec packs more than about a thousand raw bytes into one (deflate's limit is 1032:1; every pixel
+  // is a byte at least): a header claiming more pixels than its file can hold is refused before the
+  // decoder allocates them (the fuzzer found 16-byte files asking OpenCV for hundreds of megabytes).
+  std::error_code ec;
+  const uint64_t fileBytes = std::filesystem::file_size(path, ec);
+  const uint64_t pixels = uint64_t(header.value().width) * uint64_t(header.value().height);
+  if (!ec && pixels > 4096 * fileBytes + (1u << 16))
+    return inputError(file, "size", "the header claims " + sizeText(header.value().width, header.value().height) +
+                                        " pixels, more than a file of " + std::to_string(fileBytes) +
+                                        " bytes can hold (truncated?)");
   cv::Mat raw;
   try {
     raw = cv::imread(file, channels == Channels::Bgra ? cv::IMREAD_UNCHANGED : cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);

@@ -31,6 +31,7 @@ TEST_CASE("the layout of a shader is read back from its SPIR-V") {
 
 TEST_CASE("malformed SPIR-V is an error, not a crash") {
   CHECK_THROWS_AS(engine::reflectSpirv({1, 2, 3}, "tiny"), Failure);
-  std::vector<uint32_t> words = {0x07230203, 0x00010500, 0, 100, 0, (0xffffu << 16) | 71u, 1};
+  std::vector<uint32_t> words = {0x07230203, 0x00010500, 0, 5, 0, (0xffffu << 16) | 71u, 1};
+  CHECK_THROWS_WITH_AS(engine::reflectSpirv({0x07230203, 0x00010500, 0, 100, 0}, "bound"), doctest::Contains("id bound too large"), Failure);
   CHECK_THROWS_WITH_AS(engine::reflectSpirv(words, "truncated"), doctest::Contains("truncated instruction"), Failure);
 }
