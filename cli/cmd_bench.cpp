@@ -39,6 +39,7 @@ Command addBenchCommand(CLI::App& root) {
     std::vector<std::string> methods;
     size_t repeats = 1;
     std::string sourceDb;
+    std::string grid = "paper";
   };
   auto o = std::make_shared<Options>();
   CLI::App* bench = root.add_subcommand("bench", "Benchmarks (timings, not tests)");
@@ -56,6 +57,10 @@ Command addBenchCommand(CLI::App& root) {
                              "tpe3+refine", "tpe4+refine", "tpe3+colour", "tpe3+lumchroma", "tpe3+weighted", "tpe4+weighted", "tucker"}));
   app->add_option("--repeats", o->repeats, "runs per row; terms/s/core is the median run's")->check(CLI::Range(1, 100));
   app->add_option("--db", o->sourceDb, "benchmark a raw BTF database (e.g. from btfx acquire) instead of synthetic data");
+  app->add_option("--grid", o->grid, "synthetic lattice: paper (136 texels, 12x3 views, 12x6 lights) | small (28 texels, "
+                                     "6x2 views, 6x3 lights: quick runs of every row)")
+      ->check(CLI::IsMember({"paper", "small"}))
+      ->capture_default_str();
   app->add_option("--write-db", o->database, "write the synthetic polygons as a raw database and stop");
   app->add_option("--alpha", o->alphaFraction, "with --write-db: share of polygons with a soft alpha edge (paper 5.2)")
       ->check(CLI::Range(0.0, 1.0));
@@ -65,6 +70,7 @@ Command addBenchCommand(CLI::App& root) {
             options.plainPolygons = o->plainPolygons;
             options.threads = o->threads;
             options.data.seed = o->seed;
+            if (o->grid == "small") options.data.grid = {28, 6, 2, 6, 3};
             options.methods = o->methods;
             options.repeats = o->repeats;
             if (!o->sourceDb.empty()) {

@@ -348,3 +348,23 @@ btfx_cli_test(render_out_of_device_memory RC 1 LABELS gpu
               STDERR "btfx: error: out of device memory: 4096\\.0 MiB asked for a 16384 x 16384 image"
               ARGS render ${scratch}/huge_scene.json --model ${scratch}/strip.btfm -o ${scratch}/huge.png)
 set_tests_properties(cli.render_out_of_device_memory PROPERTIES FIXTURES_REQUIRED strip_model)
+
+# Every choice of every enumerated option that --help offers, on tiny inputs (tests/cli/every_option.sh):
+# the bench's methods alone and in pairs, compress's methods x colour spaces x missing modes x refine,
+# render's paths x alpha x transparency on a model and a database, bench render's path lists, synth's
+# objects x rigs.
+btfx_cli_test(every_option_make_db RC 0 ARGS bench compress --grid small --polygons 1 --alpha 1 --write-db ${scratch}/every.btfdb)
+set_tests_properties(cli.every_option_make_db PROPERTIES FIXTURES_SETUP every_db)
+foreach(group bench-compress-alone bench-compress-pairs compress render synth)
+  set(inputs)
+  if(group STREQUAL compress)
+    set(inputs ${scratch}/every.btfdb)
+  elseif(group STREQUAL render)
+    set(inputs ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json ${scratch}/strip.btfm ${scratch}/strip.btfdb)
+  endif()
+  add_test(NAME cli.every_option.${group}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_option.sh $<TARGET_FILE:btfx> ${scratch}/every-${group} ${group} ${inputs})
+  set_tests_properties(cli.every_option.${group} PROPERTIES LABELS cpu ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+endforeach()
+set_tests_properties(cli.every_option.compress PROPERTIES FIXTURES_REQUIRED every_db)
+set_tests_properties(cli.every_option.render PROPERTIES LABELS gpu FIXTURES_REQUIRED "strip_model;strip_db")
