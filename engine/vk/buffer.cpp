@@ -47,7 +47,7 @@ void Buffer::create(const Device& device, VkBufferUsageFlags usage, MemoryUse us
     flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
     alloc.pNext = &flags;
   }
-  const std::string what = "a buffer of " + std::to_string(size_) + " bytes";
+  const std::string what = "a buffer";
   memory_ = allocateMemory(device_, alloc, what);
   checkMemory(vkBindBufferMemory(device_, buffer_, memory_, 0), req.size, what);
   if (use != MemoryUse::DeviceLocal) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));

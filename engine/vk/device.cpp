@@ -1,11 +1,20 @@
 #include "engine/vk/device.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "engine/vk/vk_check.h"
 
 namespace btfx::engine {
+
+bool validationFeatureRequested(const char* feature) {
+  const char* v = std::getenv("BTFX_VALIDATION");
+  if (!v) return false;
+  const std::string list = std::string(",") + v + ",";
+  return list.find(std::string(",") + feature + ",") != std::string::npos;
+}
+
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
@@ -108,6 +117,18 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   instanceInfo.enabledExtensionCount = uint32_t(extensions.size());
   instanceInfo.ppEnabledExtensionNames = extensions.data();
   if (options.validation) instanceInfo.pNext = &messengerInfo; // also reports instance creation itself
+  // Synchronisation validation (hazards between commands and frames) and GPU-assisted validation
+  // (out-of-bounds descriptor access inside shaders), on request.
+  std::vector<VkValidationFeatureEnableEXT> enables;
+  if (options.synchronizationValidation) enables.push_back(VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT);
+  if (options.gpuAssistedValidation) enables.push_back(VK_VALIDATION_FEATURE_ENABLE_GPU_ASSISTED_EXT);
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.enabledValidationFeatureCount = uint32_t(enables.size());
+  features.pEnabledValidationFeatures = enables.data();
+  if (options.validation && !enables.empty()) {
+    features.pNext = instanceInfo.pNext;
+    instanceInfo.pNext = &features;
+  }
   if (VkResult r = vkCreateInstance(&instanceInfo, nullptr, &d->instance_); r != VK_SUCCESS)
     return runtimeError(std::string("vkCreateInstance failed with ") + vkResultName(r) +
                         ": no usable Vulkan driver (install mesa-vulkan-drivers for lavapipe, or set VK_DRIVER_FILES)");

@@ -28,9 +28,17 @@ struct ValidationLog {
   std::vector<std::string> messages;
 };
 
+// True where BTFX_VALIDATION lists `feature` (comma-separated).
+bool validationFeatureRequested(const char* feature);
+
 struct DeviceOptions {
   bool validation = kValidationByDefault;
   std::shared_ptr<ValidationLog> log; // made by create() when null
+  // With validation: synchronisation validation and GPU-assisted validation. Both default to the
+  // environment variable BTFX_VALIDATION ("sync", "gpu", or "sync,gpu"), so that a test can turn them on
+  // for any command.
+  bool synchronizationValidation = validationFeatureRequested("sync");
+  bool gpuAssistedValidation = validationFeatureRequested("gpu");
   // Instance extensions a window system needs (from glfwGetRequiredInstanceExtensions); when non-empty the
   // device also enables VK_KHR_swapchain.
   std::vector<const char*> windowExtensions;

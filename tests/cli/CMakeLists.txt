@@ -368,3 +368,17 @@ foreach(group bench-compress-alone bench-compress-pairs compress render synth)
 endforeach()
 set_tests_properties(cli.every_option.compress PROPERTIES FIXTURES_REQUIRED every_db)
 set_tests_properties(cli.every_option.render PROPERTIES LABELS gpu FIXTURES_REQUIRED "strip_model;strip_db")
+
+# Vulkan under stress: every device allocation of a render failed in turn (the first ones at start-up,
+# the last ones inside the frame) ends the run cleanly; synchronisation validation (BTFX_VALIDATION=sync)
+# is on for the renders, database renders and bench render of every_option.render, the window's frames in
+# flight and the demo. (GPU-assisted validation crashes inside Debian's validation layer 1.3.239 when it
+# instruments decode_model.comp, so it is not enabled; BTFX_VALIDATION=gpu turns it on by hand.)
+foreach(path decode factored)
+  add_test(NAME cli.render_failing_allocations_${path}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failing_allocations.sh ${scratch}/failing-${path}.png $<TARGET_FILE:btfx>
+                   render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/strip.btfm --path ${path} --validate)
+  set_tests_properties(cli.render_failing_allocations_${path} PROPERTIES LABELS gpu FIXTURES_REQUIRED strip_model
+                       ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+endforeach()
+set_property(TEST cli.every_option.render cli.view_under_xvfb cli.demo cli.render_strip APPEND PROPERTY ENVIRONMENT BTFX_VALIDATION=sync)

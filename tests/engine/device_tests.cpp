@@ -36,6 +36,32 @@ TEST_CASE("a validation error is caught and counted") {
   CHECK(log->messages[0].find("00912") != std::string::npos);
 }
 
+TEST_CASE("synchronisation validation, when asked for, reports a hazard that plain validation does not") {
+  // Two fills of one buffer with no barrier between them: a write-after-write hazard.
+  auto hazards = [](bool sync) {
+    auto log = std::make_shared<engine::ValidationLog>();
+    {
+      engine::DeviceOptions options;
+      options.validation = true;
+      options.synchronizationValidation = sync;
+      options.gpuAssistedValidation = false;
+      options.log = log;
+      auto device = engine::Device::create(options).take();
+      engine::Buffer buffer(*device, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUse::DeviceLocal);
+      device->submitAndWait([&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, buffer.handle(), 0, 256, 1);
+        vkCmdFillBuffer(cmd, buffer.handle(), 0, 256, 2);
+      });
+    }
+    std::lock_guard lock(log->mutex);
+    size_t found = 0;
+    for (const std::string& m : log->messages) found += m.find("WRITE_AFTER_WRITE") != std::string::npos;
+    return found;
+  };
+  CHECK(hazards(false) == 0);
+  CHECK(hazards(true) >= 1);
+}
+
 TEST_CASE("buffers map, write and move without double frees") {
   test::GpuFixture gpu;
   const float values[4] = {1, 2, 3, 4};
