@@ -32,7 +32,7 @@ Command addSynthCommand(CLI::App& root) {
       ->check(CLI::Range(capture::kMinTriangles, capture::kMaxTriangles))
       ->capture_default_str();
   app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->check(CLI::Range(0, 256))->capture_default_str();
-  app->add_option("--truth-views", o->novelViews, "Ground-truth images off the lattice (as many again on it)")
+  app->add_option("--truth-views", o->novelViews, "Ground-truth images of each kind: on the lattice, off it at random, and the view, the light or both half a step off (capture/FORMAT.md)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   app->add_flag("!--no-truth", o->truth, "Do not write the ground-truth folder");

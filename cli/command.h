@@ -29,5 +29,7 @@ Command addBenchCommand(CLI::App& root);
 Command addAcquireCommand(CLI::App& root);
 // Adds `bench render` under the `bench` subcommand that addBenchCommand made.
 Command addBenchRenderCommand(CLI::App& root);
+// Adds `bench fidelity` under `bench`.
+Command addBenchFidelityCommand(CLI::App& root);
 
 } // namespace btfx::cli

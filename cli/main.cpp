@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
       cli::addInspectCommand(root),
       cli::addBenchCommand(root),
       cli::addAcquireCommand(root),
-      cli::addBenchRenderCommand(root), // after addBenchCommand: it adds to `bench`
+      cli::addBenchRenderCommand(root),   // after addBenchCommand: it adds to `bench`
+      cli::addBenchFidelityCommand(root), // the same
   };
 
   try {

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "capture/format/rig_json.h"
 #include "capture/render/camera_encode.h"
 #include "base/parallel.h"
 #include "capture/synth/scan.h"
@@ -42,6 +44,53 @@ double offLattice(double deg, double step) {
   return deg;
 }
 
+// Midpoints of consecutive lattice elevations (a lattice of one elevation: that elevation).
+std::vector<double> midElevations(double first, double step, size_t count) {
+  std::vector<double> out;
+  for (size_t i = 0; i + 1 < count; ++i) out.push_back(first + (double(i) + 0.5) * step);
+  if (out.empty()) out.push_back(first);
+  return out;
+}
+
+// The fidelity benchmark's off-lattice groups (bench/fidelity.h): the view only ("view_off"), the light
+// only ("light_off") or both ("both_off") half a lattice step off in azimuth and midway between lattice
+// elevations, the other on the lattice; no lamp within 20 degrees of the camera. Turntable at 0, so the
+// object frame is the world frame. On the default rig: views at 15 and 45 degrees elevation, 15 degrees
+// off the turntable steps; lamps at -45..75 degrees, 15 degrees off the lamp-circle steps.
+template <typename Uniform>
+void appendOffLatticeGroups(const Rig& rig, const SynthOptions& o, Uniform& uniform, std::vector<TruthView>& views) {
+  const Lattice lattice = validateRigLattice(rig, "rig");
+  const double step = lattice.azimuthStepDeg;
+  const std::vector<double> viewMid = midElevations(lattice.viewElevation0Deg, lattice.viewElevationStepDeg, rig.cameras.size());
+  const std::vector<double> lightMid = midElevations(lattice.lightElevation0Deg, lattice.lightElevationStepDeg, rig.lamps.size());
+  auto pick = [&](size_t n) { return std::min(n - 1, size_t(uniform() * double(n))); };
+  const RigCamera& c0 = rig.cameras[0];
+  const double distance = cameraCentre(c0).norm();
+  for (const char* kind : {"view_off", "light_off", "both_off"}) {
+    const bool viewOff = kind[0] != 'l', lightOff = kind[0] != 'v';
+    for (int k = 0; k < o.novelViews; ++k) {
+      Eigen::Vector3d view, light;
+      for (int attempt = 0;; ++attempt) {
+        const double az = double(pick(size_t(rig.turntableCount))) * step + (viewOff ? step / 2 : 0);
+        const double el = viewOff ? viewMid[pick(viewMid.size())]
+                                  : lattice.viewElevation0Deg + double(pick(rig.cameras.size())) * lattice.viewElevationStepDeg;
+        view = directionFromAngles(az, el);
+        light = lightOff ? directionFromAngles(double(pick(size_t(rig.lampCircleCount))) * step + step / 2,
+                                               lightMid[pick(lightMid.size())])
+                         : lightDirectionWorld(rig, int(pick(size_t(rig.lampCircleCount))), int(pick(rig.lamps.size())));
+        if (view.dot(light) < std::cos(20.0 * std::numbers::pi / 180.0) || attempt >= 100) break;
+      }
+      const RigCamera c = lookAtOrigin(distance, azimuthDeg(view), elevationDeg(view), c0.K(0, 0), rig.width, rig.height);
+      TruthView v;
+      v.name = std::string(kind) + "_" + std::to_string(k);
+      v.kind = kind;
+      v.camera = {c.K, c.worldToCamera, rig.width, rig.height, 0.0};
+      v.lightWorld = light;
+      views.push_back(v);
+    }
+  }
+}
+
 std::vector<TruthView> chooseViews(const Rig& rig, const SynthOptions& o) {
   std::vector<TruthView> views;
   uint64_t counter = mixHash(o.seed ^ 0x7e57ull);
@@ -76,6 +125,7 @@ std::vector<TruthView> chooseViews(const Rig& rig, const SynthOptions& o) {
     v.lightWorld = directionFromAngles(offLattice(360 * uniform(), 30), offLattice(-45 + 130 * uniform(), 30));
     views.push_back(v);
   }
+  appendOffLatticeGroups(rig, o, uniform, views);
   return views;
 }
 
@@ -117,12 +167,26 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
     const TruthView& v = views[i];
     const Eigen::Matrix3d toObject = rotationY(-v.camera.turntableDeg);
     const Eigen::Vector3d l = toObject * v.lightWorld;
-    std::vector<float> linear(size_t(v.camera.width) * size_t(v.camera.height) * 3);
-    shadeView(scene, traceView(scene, v.camera), Vec3{float(l.x()), float(l.y()), float(l.z())}, linear.data());
-    const cv::Mat image = encodeSrgb8(linear.data(), v.camera.width, v.camera.height, 0, 0, 0);
-    writeViaTemporary(dir / "views" / (v.name + ".png"), [&](const fs::path& temp) {
-      if (!cv::imwrite(temp.string(), image)) throw Failure(Error{ErrorKind::Runtime, temp.string(), {}, "cannot write the image"});
-    });
+    const size_t pixels = size_t(v.camera.width) * size_t(v.camera.height);
+    std::vector<float> linear(pixels * 3), background(pixels * 3);
+    const ViewSamples traced = traceView(scene, v.camera);
+    shadeView(scene, traced, Vec3{float(l.x()), float(l.y()), float(l.z())}, linear.data());
+    renderBackground(v.camera, background.data());
+    // The object's coverage of each pixel (its samples' share; the backdrop has the rest), 8-bit.
+    cv::Mat mask(v.camera.height, v.camera.width, CV_8UC1);
+    for (size_t i = 0; i < pixels; ++i) {
+      float covered = 0;
+      for (uint32_t k = traced.first[i]; k < traced.first[i + 1]; ++k) covered += traced.samples[k].weight;
+      mask.data[i] = uint8_t(std::lround(255.0f * std::clamp(covered, 0.0f, 1.0f)));
+    }
+    auto write = [&](const std::string& suffix, const cv::Mat& image) {
+      writeViaTemporary(dir / "views" / (v.name + suffix), [&](const fs::path& temp) {
+        if (!cv::imwrite(temp.string(), image)) throw Failure(Error{ErrorKind::Runtime, temp.string(), {}, "cannot write the image"});
+      });
+    };
+    write(".png", encodeSrgb8(linear.data(), v.camera.width, v.camera.height, 0, 0, 0));
+    write(".background.png", encodeSrgb8(background.data(), v.camera.width, v.camera.height, 0, 0, 0));
+    write(".mask.png", mask);
     writeText(dir / "views" / (v.name + ".json"), sceneJson(v.camera, v.lightWorld).dump(1) + "\n");
     progress.advance();
   });
@@ -145,7 +209,11 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
   }
   index["views"] = nlohmann::json::array();
   for (const TruthView& v : views) {
-    nlohmann::json e = {{"kind", v.kind}, {"image", "views/" + v.name + ".png"}, {"scene", "views/" + v.name + ".json"},
+    nlohmann::json e = {{"kind", v.kind},
+                        {"image", "views/" + v.name + ".png"},
+                        {"background", "views/" + v.name + ".background.png"},
+                        {"mask", "views/" + v.name + ".mask.png"},
+                        {"scene", "views/" + v.name + ".json"},
                         {"noise", "none"}};
     if (v.kind == "lattice") e["slot"] = {v.slot.a, v.slot.b, v.slot.g, v.slot.d};
     index["views"].push_back(e);

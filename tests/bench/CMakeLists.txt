@@ -3,6 +3,7 @@
 btfx_add_test_suite(btfx_bench_tests LABELS cpu SOURCES
   table2_bench_tests.cpp
   demo_tests.cpp
+  fidelity_tests.cpp
   LIBS btfx_bench)
 
 btfx_add_test_suite(btfx_bench_gpu_tests LABELS gpu SOURCES

@@ -157,7 +157,7 @@ TEST_CASE("ground truth: scene files in the render form, on and off the lattice"
   const fs::path truth = truthFolderFor(dir);
   const nlohmann::json index = readJsonFile(truth / "truth.json");
   CHECK(index["format"] == "btfx-truth");
-  CHECK(index["views"].size() == 4);
+  CHECK(index["views"].size() == 10); // 2 of each kind: lattice, novel, view_off, light_off, both_off
   CHECK(index.contains("scan_to_object"));
   const Rig rig = readRigFile(dir / "rig.json").take();
   int lattice = 0, novel = 0;
@@ -172,13 +172,43 @@ TEST_CASE("ground truth: scene files in the render form, on and off the lattice"
     const double turntable = f["turntable_deg"].number();
     const cv::Mat image = cv::imread((truth / v["image"].get<std::string>()).string());
     CHECK(image.cols == 48);
+    // The backdrop alone and the object's coverage: the image is the backdrop where the mask is 0.
+    const cv::Mat background = cv::imread((truth / v["background"].get<std::string>()).string());
+    const cv::Mat mask = cv::imread((truth / v["mask"].get<std::string>()).string(), cv::IMREAD_GRAYSCALE);
+    REQUIRE(background.size() == image.size());
+    REQUIRE(mask.size() == image.size());
+    int object = 0, backdropDiffers = 0;
+    for (int y = 0; y < mask.rows; ++y)
+      for (int x = 0; x < mask.cols; ++x) {
+        object += mask.at<uint8_t>(y, x) == 255;
+        if (mask.at<uint8_t>(y, x) == 0) backdropDiffers += image.at<cv::Vec3b>(y, x) != background.at<cv::Vec3b>(y, x);
+      }
+    CHECK(object > 50);
+    CHECK(backdropDiffers == 0);
+    const std::string kind = v["kind"];
+    if (kind == "view_off" || kind == "light_off" || kind == "both_off") {
+      // Turntable 0; the off direction half a step off in azimuth and midway between lattice elevations
+      // the other on it.
+      CHECK(turntable == 0.0);
+      const Eigen::Vector3d light(l[0], l[1], l[2]);
+      RigCamera camera;
+      const std::vector<double> m = f["camera"]["world_to_camera"].numbers(16);
+      for (int i = 0; i < 16; ++i) camera.worldToCamera(i / 4, i % 4) = m[size_t(i)];
+      const Eigen::Vector3d view = cameraCentre(camera).normalized();
+      CHECK(view.dot(light) < std::cos(20.0 * 3.14159265358979 / 180.0));
+      const double step = rig.turntableStepDeg;
+      const double viewAz = std::fmod(azimuthDeg(view) + step / 4, step) - step / 4; // near 0 on the lattice
+      const double lightAz = std::fmod(azimuthDeg(light) + step / 4, step) - step / 4;
+      CHECK(std::abs(viewAz - (kind != "light_off" ? step / 2 : 0)) < 1e-6);
+      CHECK(std::abs(lightAz - (kind != "view_off" ? step / 2 : 0)) < 1e-6);
+    }
     if (v["kind"] == "lattice") {
       ++lattice;
       const Slot s{v["slot"][0], v["slot"][1], v["slot"][2], v["slot"][3]};
       CHECK(turntable == doctest::Approx(s.a * rig.turntableStepDeg));
       const Eigen::Vector3d lw = lightDirectionWorld(rig, s.g, s.d);
       CHECK((lw - Eigen::Vector3d(l[0], l[1], l[2])).norm() < 1e-9);
-    } else {
+    } else if (kind == "novel") {
       ++novel;
       CHECK(std::fmod(turntable, 30.0) > 1.0);
     }

@@ -285,6 +285,19 @@ btfx_cli_test(render_acquired_lattice_vs_truth RC 0 STDOUT "pass"
 btfx_cli_test(render_acquired_novel_vs_truth RC 0 STDOUT "pass"
               ARGS diff ${scratch}/acq_novel_0.png ${scratch}/acq-truth/views/novel_0.png --covered --min-psnr 13
                    --tolerance 255 --max-failing 1)
+# The fidelity benchmark on the same model and truth (one view of each kind): the captured group must keep
+# its PSNR (MEASURED dB when this test was written; the bound sits 2 dB below), worst frames written.
+btfx_cli_test(bench_fidelity_small RC 0 LABELS gpu
+              STDOUT "captured +1 +[0-9.]+ +0\\.[0-9]+.*view off +1 .*light off +1 .*both off +2 .*off lattice +4 "
+              ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfm --min-captured-psnr CAPTURED_BOUND
+                   -o ${scratch}/fidelity-worst --csv ${scratch}/fidelity.csv --validate)
+set_tests_properties(cli.bench_fidelity_small PROPERTIES FIXTURES_REQUIRED acq_model)
+btfx_cli_test(bench_fidelity_database RC 0 LABELS gpu STDOUT "captured +1 "
+              ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfdb --validate)
+set_tests_properties(cli.bench_fidelity_database PROPERTIES FIXTURES_REQUIRED acq_db)
+btfx_cli_test(bench_fidelity_not_truth RC 2 STDERR "acq/truth\\.json: cannot open"
+              ARGS bench fidelity ${scratch}/acq ${scratch}/acq.btfm)
+set_tests_properties(cli.bench_fidelity_not_truth PROPERTIES FIXTURES_REQUIRED acq_model)
 set_tests_properties(cli.render_acquired_lattice_vs_truth PROPERTIES FIXTURES_REQUIRED acq_render_lattice_0)
 set_tests_properties(cli.render_acquired_novel_vs_truth PROPERTIES FIXTURES_REQUIRED acq_render_novel_0)
 

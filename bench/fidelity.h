@@ -1,0 +1,77 @@
+#pragma once
+// `btfx bench fidelity`: how close the engine's renders of a compressed model (or of the raw database)
+// come to the ground truth of a synthetic capture (capture/FORMAT.md "Ground truth"), at captured
+// conditions and off the lattice. Each truth view is rendered with its true camera and light over a
+// transparent background, composited over the true backdrop with the render's alpha, and compared with
+// the noise-free truth image over the true object mask (coverage >= 1/2): PSNR and SSIM of 8-bit sRGB
+// codes, per frame and per group.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "engine/render/btf_view.h"
+#include "engine/vk/device.h"
+
+namespace btfx::bench {
+
+// Groups of truth views, by their kind in truth.json: captured (lattice), the view only off the lattice
+// (view_off), the light only (light_off), both (both_off and the random novel views).
+enum class FidelityGroup { Captured, ViewOff, LightOff, BothOff };
+inline constexpr int kFidelityGroups = 4;
+const char* fidelityGroupName(FidelityGroup g);
+
+struct FidelityFrame {
+  std::string name; // the truth view's name (views/NAME.png)
+  FidelityGroup group = FidelityGroup::Captured;
+  double psnr = 0, ssim = 0;
+  size_t maskPixels = 0;   // pixels the object covers at least half
+  double coveredShare = 0; // of those, the share the render covers at least half (alpha >= 1/2)
+};
+
+struct FidelityGroupSummary {
+  size_t frames = 0;
+  double meanPsnr = 0, meanSsim = 0, worstPsnr = 0;
+  std::string worstFrame;
+};
+
+struct FidelityReport {
+  std::string drawn; // the model or database
+  std::vector<FidelityFrame> frames;
+  FidelityGroupSummary groups[kFidelityGroups];
+  FidelityGroupSummary offLattice; // the three off-lattice groups together
+};
+
+struct FidelityOptions {
+  engine::RenderPath path = engine::RenderPath::Decode;
+  bool alpha = true;
+  // Where to write each group's worst frame beside its truth and a difference image (empty: nowhere).
+  std::filesystem::path worstDir;
+};
+
+// Renders every view of truthDir (a DIR-truth folder) with `drawn`, a compressed model (.btfm) or a raw
+// database (.btfdb). Input errors name the file and field; the views' images must match their scenes'
+// sizes. onFrame (may be empty) is called after each frame.
+FidelityReport runFidelity(const engine::Device& device, const std::filesystem::path& truthDir,
+                           const std::filesystem::path& drawn, const FidelityOptions& options,
+                           const std::function<void()>& onFrame = {});
+
+// The number of views of a truth folder (for a progress bar).
+size_t fidelityFrameCount(const std::filesystem::path& truthDir);
+
+// PSNR (dB, of 8-bit codes, every channel) and mean SSIM (Gaussian window, sigma 1.5, per channel then
+// averaged) of a against b, both CV_8UC3, over the pixels where mask (CV_8UC1) is >= 128. Identical
+// images give PSNR infinity and SSIM 1. Exposed for tests.
+struct ImageFidelity {
+  double psnr = 0, ssim = 0;
+  size_t pixels = 0;
+};
+ImageFidelity compareMasked(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
+
+// The report as a table (one line per group and for all off-lattice frames) and as CSV (one row a frame).
+std::string formatFidelity(const FidelityReport& report);
+std::string formatFidelityCsv(const FidelityReport& report);
+
+} // namespace btfx::bench
