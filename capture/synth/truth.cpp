@@ -174,10 +174,10 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
     renderBackground(v.camera, background.data());
     // The object's coverage of each pixel (its samples' share; the backdrop has the rest), 8-bit.
     cv::Mat mask(v.camera.height, v.camera.width, CV_8UC1);
-    for (size_t i = 0; i < pixels; ++i) {
+    for (size_t p = 0; p < pixels; ++p) {
       float covered = 0;
-      for (uint32_t k = traced.first[i]; k < traced.first[i + 1]; ++k) covered += traced.samples[k].weight;
-      mask.data[i] = uint8_t(std::lround(255.0f * std::clamp(covered, 0.0f, 1.0f)));
+      for (uint32_t k = traced.first[p]; k < traced.first[p + 1]; ++k) covered += traced.samples[k].weight;
+      mask.data[p] = uint8_t(std::lround(255.0f * std::clamp(covered, 0.0f, 1.0f)));
     }
     auto write = [&](const std::string& suffix, const cv::Mat& image) {
       writeViaTemporary(dir / "views" / (v.name + suffix), [&](const fs::path& temp) {

@@ -145,3 +145,24 @@ TEST_CASE("table2: svd alone runs (no best-of row), and best-of and tpeN@M come 
   CHECK(subset->bytesPerTerm == find(rows, "tpe3")->bytesPerTerm);
   CHECK(subset->averageFileBytes == 0); // size and speed only
 }
+
+TEST_CASE("table2: every method alone and every pair of methods runs, each row it asks for present once") {
+  // The rows `btfx bench compress --methods` offers (cli/cmd_bench.cpp); a pair may add rows made from
+  // its two (best-of, tpeN@M), never lose one. In process, on the small grid: the CLI's own list is run
+  // alone by tests/cli/every_option.sh.
+  const std::vector<std::string> methods = {"svd",         "svd+dc",      "tpe3",        "tpe3-plain",     "tpe4",
+                                            "tpe4-plain",  "tpe3-f64",    "tpe4-f64",    "tpe3+refine",    "tpe4+refine",
+                                            "tpe3+colour", "tpe3+lumchroma", "tpe3+weighted", "tpe4+weighted", "tucker"};
+  for (size_t i = 0; i < methods.size(); ++i)
+    for (size_t j = i + 1; j < methods.size(); ++j) {
+      CAPTURE(methods[i]);
+      CAPTURE(methods[j]);
+      const std::vector<BenchRow> rows = runTable2(smallOptions({methods[i], methods[j]}));
+      for (const std::string& m : {methods[i], methods[j]}) {
+        size_t found = 0;
+        for (const BenchRow& r : rows) found += r.method == m;
+        CHECK(found == 1);
+      }
+      CHECK_FALSE(formatTable2(rows).empty());
+    }
+}

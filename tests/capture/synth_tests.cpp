@@ -142,7 +142,7 @@ TEST_CASE("the same seed gives identical files, another seed other noise") {
   CHECK(fa == fb);
   // truth.json names its capture folder; everything else in the truth is byte-identical.
   auto ta = filesOf(truthFolderFor(a)), tb = filesOf(truthFolderFor(b));
-  CHECK(ta.size() == 2 + 1 + 8);
+  CHECK(ta.size() == 2 + 1 + 10 * 4); // mesh, material, truth.json; 2 views of 5 kinds: image, scene, backdrop, mask
   ta.erase("truth.json");
   tb.erase("truth.json");
   CHECK(ta == tb);
@@ -181,7 +181,10 @@ TEST_CASE("ground truth: scene files in the render form, on and off the lattice"
     for (int y = 0; y < mask.rows; ++y)
       for (int x = 0; x < mask.cols; ++x) {
         object += mask.at<uint8_t>(y, x) == 255;
-        if (mask.at<uint8_t>(y, x) == 0) backdropDiffers += image.at<cv::Vec3b>(y, x) != background.at<cv::Vec3b>(y, x);
+        if (mask.at<uint8_t>(y, x) == 0) { // no object, or under 1/510 of the pixel: at most a code off
+          const cv::Vec3b d = image.at<cv::Vec3b>(y, x), e = background.at<cv::Vec3b>(y, x);
+          for (int k = 0; k < 3; ++k) backdropDiffers += std::abs(int(d[k]) - int(e[k])) > 1;
+        }
       }
     CHECK(object > 50);
     CHECK(backdropDiffers == 0);

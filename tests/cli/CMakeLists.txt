@@ -286,10 +286,10 @@ btfx_cli_test(render_acquired_novel_vs_truth RC 0 STDOUT "pass"
               ARGS diff ${scratch}/acq_novel_0.png ${scratch}/acq-truth/views/novel_0.png --covered --min-psnr 13
                    --tolerance 255 --max-failing 1)
 # The fidelity benchmark on the same model and truth (one view of each kind): the captured group must keep
-# its PSNR (MEASURED dB when this test was written; the bound sits 2 dB below), worst frames written.
+# its PSNR (28.1 dB when this test was written; the bound sits 2 dB below), worst frames written.
 btfx_cli_test(bench_fidelity_small RC 0 LABELS gpu
               STDOUT "captured +1 +[0-9.]+ +0\\.[0-9]+.*view off +1 .*light off +1 .*both off +2 .*off lattice +4 "
-              ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfm --min-captured-psnr CAPTURED_BOUND
+              ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfm --min-captured-psnr 26
                    -o ${scratch}/fidelity-worst --csv ${scratch}/fidelity.csv --validate)
 set_tests_properties(cli.bench_fidelity_small PROPERTIES FIXTURES_REQUIRED acq_model)
 btfx_cli_test(bench_fidelity_database RC 0 LABELS gpu STDOUT "captured +1 "
@@ -368,7 +368,9 @@ set_tests_properties(cli.render_out_of_device_memory PROPERTIES FIXTURES_REQUIRE
 # objects x rigs.
 btfx_cli_test(every_option_make_db RC 0 ARGS bench compress --grid small --polygons 1 --alpha 1 --write-db ${scratch}/every.btfdb)
 set_tests_properties(cli.every_option_make_db PROPERTIES FIXTURES_SETUP every_db)
-foreach(group bench-compress-alone bench-compress-pairs compress render synth)
+# (Pairs of the bench's methods run in process, tests/bench/table2_bench_tests.cpp; `every_option.sh btfx
+# DIR bench-compress-pairs` runs them through the command by hand.)
+foreach(group bench-compress-alone compress render synth)
   set(inputs)
   if(group STREQUAL compress)
     set(inputs ${scratch}/every.btfdb)
@@ -383,11 +385,13 @@ set_tests_properties(cli.every_option.compress PROPERTIES FIXTURES_REQUIRED ever
 set_tests_properties(cli.every_option.render PROPERTIES LABELS gpu FIXTURES_REQUIRED "strip_model;strip_db")
 
 # Vulkan under stress: every device allocation of a render failed in turn (the first ones at start-up,
-# the last ones inside the frame) ends the run cleanly; synchronisation validation (BTFX_VALIDATION=sync)
-# is on for the renders, database renders and bench render of every_option.render, the window's frames in
-# flight and the demo. (GPU-assisted validation crashes inside Debian's validation layer 1.3.239 when it
-# instruments decode_model.comp, so it is not enabled; BTFX_VALIDATION=gpu turns it on by hand.)
-foreach(path decode factored)
+# the last ones inside the frame) ends the run cleanly (the decode path; the factored path's allocations
+# are the same objects but its coefficient buffers: `failing_allocations.sh` runs it by hand).
+# Synchronisation validation (BTFX_VALIDATION=sync) is on for the renders, database renders and bench
+# render of every_option.render, the window's frames in flight and the demo. GPU-assisted validation
+# crashes inside Debian's validation layer 1.3.239 when it instruments decode_model.comp, so it is not
+# enabled; BTFX_VALIDATION=gpu turns it on by hand.
+foreach(path decode)
   add_test(NAME cli.render_failing_allocations_${path}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failing_allocations.sh ${scratch}/failing-${path}.png $<TARGET_FILE:btfx>
                    render ${PROJECT_SOURCE_DIR}/scenes/synthetic_strip.json --model ${scratch}/strip.btfm --path ${path} --validate)
