@@ -116,9 +116,10 @@ Result<capture::Mesh> readMesh(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return inputError(name, "", "no such mesh file");
 
-  if (lowerExtension(path) == ".ply")
+  const std::string extension = lowerExtension(path);
+  if (extension == ".ply")
     if (const std::string problem = plyHeaderProblem(path); !problem.empty()) return inputError(name, "PLY header", problem);
-  if (lowerExtension(path) == ".obj")
+  if (extension == ".obj")
     if (const std::string problem = objFaceProblem(path); !problem.empty()) return inputError(name, "OBJ face", problem);
 
   using OMesh = OpenMesh::PolyMesh_ArrayKernelT<>;

@@ -54,8 +54,7 @@ Command addBenchFidelityCommand(CLI::App& root) {
               const std::string csv = bench::formatFidelityCsv(report);
               writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
             }
-            if (device->validationMessageCount() != 0)
-              throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
+            device->throwOnValidationMessages();
             const bench::FidelityGroupSummary& captured = report.groups[int(bench::FidelityGroup::Captured)];
             if (o->minCaptured > 0 && (captured.frames == 0 || captured.meanPsnr < o->minCaptured))
               throw Failure(runtimeError("captured conditions: mean PSNR " + std::to_string(captured.meanPsnr) +

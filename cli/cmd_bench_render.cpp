@@ -51,8 +51,7 @@ Command addBenchRenderCommand(CLI::App& root) {
             };
             const bench::RenderBenchResult result = bench::runRenderBench(*device, model, render, print);
             std::fputs(bench::formatRenderBenchSummary(o->model, model, render, result).c_str(), stdout);
-            if (device->validationMessageCount() != 0)
-              throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
+            device->throwOnValidationMessages();
             if (!o->csv.empty()) {
               const std::string csv = bench::formatRenderBenchCsv(result.rows);
               writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));

@@ -95,8 +95,7 @@ Command addRenderCommand(CLI::App& root) {
             image::writeImage(o->out, image);
             std::printf("rendered %s (%zu polygons) %dx%d through the %s path in %.1f ms: %s\n", drawn.c_str(),
                         mesh.triangleCount(), image.width, image.height, engine::renderPathName(o->path), ms, o->out.c_str());
-            if (device->validationMessageCount() != 0)
-              throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
+            device->throwOnValidationMessages();
           }};
 }
 

@@ -54,8 +54,7 @@ Command addViewCommand(CLI::App& root) {
               const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
               std::printf("%d frames in %.2f s (%.1f frames/s) on %s\n", frame, seconds, frame / seconds, device->name().c_str());
             }
-            if (device->validationMessageCount() != 0)
-              throw Failure(runtimeError(std::to_string(device->validationMessageCount()) + " Vulkan validation messages"));
+            device->throwOnValidationMessages();
           }};
 }
 

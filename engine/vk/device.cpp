@@ -277,4 +277,9 @@ void Device::endOneShot(VkCommandBuffer cmd) const {
   if (r != VK_SUCCESS) throwVkFailure(r, "vkQueueSubmit2/vkWaitForFences", __FILE__, __LINE__);
 }
 
+void Device::throwOnValidationMessages() const {
+  if (const uint32_t n = validationMessageCount(); n != 0)
+    throw Failure(runtimeError(std::to_string(n) + " Vulkan validation messages"));
+}
+
 } // namespace btfx::engine

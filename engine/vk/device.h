@@ -75,6 +75,8 @@ public:
 
   // Validation messages so far (errors, warnings, and performance warnings).
   uint32_t validationMessageCount() const { return log_->count.load(); }
+  // Throws Failure(Runtime) "N Vulkan validation messages" if the layer reported any: a command's last step.
+  void throwOnValidationMessages() const;
   std::shared_ptr<ValidationLog> validationLog() const { return log_; }
 
   // Called by the layer's callback; public for that reason only.
