@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -103,6 +104,78 @@ std::string objFaceProblem(const std::filesystem::path& path) {
   return {};
 }
 
+// OpenMesh 9.0's OFF reader grows a vertex-handle vector toward a face line's vertex count, however
+// large, and never returns on a huge one; so an .off file is checked here first against a strict form of
+// the ASCII format: a line "OFF" (the counts may follow on it), the counts "V F E" (V and F no larger than
+// the file's bytes), V vertex lines of exactly three numbers, then F face lines "n i1 .. in" with
+// 3 <= n <= V and every index in 0..V-1 (numbers after the indices, a colour, are allowed). Blank lines
+// are skipped; comments are refused (OpenMesh reads them as numbers). Binary OFF and the COFF/NOFF/4OFF variants are refused. Empty if it passes.
+std::string offProblem(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const uint64_t fileSize = std::filesystem::file_size(path, ec);
+  if (!in || ec) return "cannot read the file";
+  const auto isNumber = [](const std::string& w) {
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    return !w.empty() && end == w.c_str() + w.size() && std::isfinite(v);
+  };
+  const auto isCount = [](const std::string& w) {
+    return !w.empty() && w.size() <= 10 && std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  };
+  enum class Part { header, counts, vertices, faces, done } part = Part::header;
+  uint64_t vertices = 0, faces = 0, seen = 0;
+  std::string line;
+  for (size_t n = 1; std::getline(in, line); ++n) {
+    const std::string at = "line " + std::to_string(n) + ": ";
+    if (line.find('#') != std::string::npos) return at + "a comment ('#'), which OpenMesh's OFF reader does not skip";
+    if (!std::all_of(line.begin(), line.end(), [](unsigned char c) { return c == '\t' || c == '\r' || (c >= 0x20 && c < 0x7f); }))
+      return at + "bytes that are not printable ASCII (only ASCII OFF is read)";
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (w.empty()) continue;
+    size_t first = 0;
+    if (part == Part::header) {
+      if (w[0] != "OFF") return at + "not an OFF header (the first line must be \"OFF\"; binary and COFF/NOFF variants are not read)";
+      part = Part::counts;
+      if (w.size() == 1) continue;
+      first = 1;
+    }
+    if (part == Part::counts) {
+      if (w.size() - first != 3 || !isCount(w[first]) || !isCount(w[first + 1]) || !isCount(w[first + 2]))
+        return at + "the counts line must be three integers \"vertices faces edges\"";
+      vertices = std::stoull(w[first]);
+      faces = std::stoull(w[first + 1]);
+      if (vertices > fileSize || faces > fileSize) return at + "a count larger than the file";
+      part = vertices > 0 ? Part::vertices : (faces > 0 ? Part::faces : Part::done);
+      continue;
+    }
+    if (part == Part::vertices) {
+      if (w.size() != 3 || !isNumber(w[0]) || !isNumber(w[1]) || !isNumber(w[2]))
+        return at + "a vertex line must be three finite numbers";
+      if (++seen == vertices) { seen = 0; part = faces > 0 ? Part::faces : Part::done; }
+      continue;
+    }
+    if (part == Part::faces) {
+      if (!isCount(w[0])) return at + "a face line must start with its vertex count";
+      const uint64_t count = std::stoull(w[0]);
+      if (count < 3 || count > vertices || count >= w.size())
+        return at + "face vertex count " + w[0] + " out of range (3.." + std::to_string(vertices) + ", and the indices on the line)";
+      for (size_t i = 1; i <= count; ++i)
+        if (!isCount(w[i]) || std::stoull(w[i]) >= vertices)
+          return at + "face vertex \"" + w[i] + "\" is not an index in 0.." + std::to_string(vertices - 1);
+      for (size_t i = count + 1; i < w.size(); ++i)
+        if (!isNumber(w[i])) return at + "\"" + w[i] + "\" after the face's indices is not a number";
+      if (++seen == faces) part = Part::done;
+      continue;
+    }
+    return at + "more lines than the counts announce";
+  }
+  if (part != Part::done) return "the file ends before the vertices and faces its counts announce";
+  return {};
+}
+
 std::string lowerExtension(const std::filesystem::path& path) {
   std::string e = path.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -121,6 +194,8 @@ Result<capture::Mesh> readMesh(const std::filesystem::path& path) {
     if (const std::string problem = plyHeaderProblem(path); !problem.empty()) return inputError(name, "PLY header", problem);
   if (extension == ".obj")
     if (const std::string problem = objFaceProblem(path); !problem.empty()) return inputError(name, "OBJ face", problem);
+  if (extension == ".off")
+    if (const std::string problem = offProblem(path); !problem.empty()) return inputError(name, "OFF", problem);
 
   using OMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
   OMesh om;

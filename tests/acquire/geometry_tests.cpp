@@ -183,3 +183,31 @@ TEST_CASE("bad scans are input errors naming the file") {
     CHECK(g.error().kind == ErrorKind::Input);
   }
 }
+
+TEST_CASE("OFF meshes: a well-formed one reads, a face vertex count beyond the vertices is refused before OpenMesh") {
+  const fs::path dir = fs::path(BTFX_TEST_OUTPUT_DIR) / "acquire";
+  fs::create_directories(dir);
+  const std::string tetra = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  std::ofstream(dir / "tetra.off") << tetra;
+  const Result<capture::Mesh> good = readMesh(dir / "tetra.off");
+  INFO((good.ok() ? std::string() : good.error().describe()));
+  REQUIRE(good.ok());
+  CHECK(good.value().triangles.size() == 4);
+
+  // The form Debian's OpenMesh never returns on: a face line announcing a huge vertex count.
+  std::string huge = tetra;
+  huge.replace(huge.find("3 0 2 1"), 7, "40111111111 0 2 1");
+  std::ofstream(dir / "huge.off") << huge;
+  const Result<capture::Mesh> bad = readMesh(dir / "huge.off");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().kind == ErrorKind::Input);
+  CHECK(bad.error().file == (dir / "huge.off").string());
+  CHECK(bad.error().field == "OFF");
+
+  std::ofstream(dir / "index.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n";
+  CHECK_FALSE(readMesh(dir / "index.off").ok());
+  std::ofstream(dir / "short.off") << "OFF\n4 4 0\n0 0 0\n1 0 0\n";
+  CHECK_FALSE(readMesh(dir / "short.off").ok());
+  std::ofstream(dir / "comment.off") << "OFF\n# a comment\n" << tetra.substr(4);
+  CHECK_FALSE(readMesh(dir / "comment.off").ok());
+}
