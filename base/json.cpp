@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 namespace btfx {
@@ -29,6 +30,22 @@ size_t nestingDepth(const std::string& text) {
   return deepest;
 }
 
+// Levenshtein distance, for suggesting the key a typo meant.
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 } // namespace
 
 nlohmann::json readJsonFile(const std::filesystem::path& path) {
@@ -50,7 +67,23 @@ nlohmann::json readJsonFile(const std::filesystem::path& path) {
     throw Failure(inputError(file, {}, "nested " + std::to_string(depth) + " levels deep; at most " +
                                            std::to_string(kMaxJsonDepth) + " are read"));
   try {
-    return nlohmann::json::parse(text);
+    // A key given twice in one object is ambiguous (nlohmann keeps the last): refused, named. The
+    // callback sees keys in document order; one set of keys per open object.
+    std::vector<std::vector<std::string>> open;
+    std::string duplicate;
+    const auto callback = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+      if (event == nlohmann::json::parse_event_t::object_start) open.emplace_back();
+      else if (event == nlohmann::json::parse_event_t::object_end && !open.empty()) open.pop_back();
+      else if (event == nlohmann::json::parse_event_t::key && !open.empty() && duplicate.empty()) {
+        const std::string key = parsed.get<std::string>();
+        if (std::find(open.back().begin(), open.back().end(), key) != open.back().end()) duplicate = key;
+        else open.back().push_back(key);
+      }
+      return true;
+    };
+    nlohmann::json doc = nlohmann::json::parse(text, callback);
+    if (!duplicate.empty()) throw Failure(inputError(file, duplicate, "key given twice in one object (which one is meant?)"));
+    return doc;
   } catch (const nlohmann::json::parse_error& e) {
     throw Failure(inputError(file, "byte " + std::to_string(e.byte), "not valid JSON"));
   } catch (const nlohmann::json::out_of_range&) {
@@ -109,6 +142,35 @@ std::string JsonField::string() const {
 bool JsonField::boolean() const {
   if (!value_->is_boolean()) fail("expected true or false");
   return value_->get<bool>();
+}
+
+double JsonField::number(double lo, double hi) const {
+  const double v = number();
+  if (v < lo || v > hi) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "expected a number in [%g, %g], got %g", lo, hi, v);
+    fail(buffer);
+  }
+  return v;
+}
+
+void JsonField::expectKeys(std::initializer_list<const char*> known) const {
+  if (!value_->is_object()) fail("expected an object");
+  for (const auto& item : value_->items()) {
+    const std::string& key = item.key();
+    if (std::any_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) continue;
+    std::string best;
+    size_t bestDistance = 3; // a near miss: at most two edits
+    for (const char* k : known)
+      if (const size_t d = editDistance(key, k); d < bestDistance) bestDistance = d, best = k;
+    std::string message = "unknown key";
+    if (!best.empty()) message += " (did you mean \"" + best + "\"?)";
+    else {
+      message += "; known keys:";
+      for (const char* k : known) message += std::string(" ") + k;
+    }
+    JsonField(item.value(), file_, path_.empty() ? key : path_ + "." + key).fail(message);
+  }
 }
 
 std::vector<double> JsonField::numbers(size_t count) const {

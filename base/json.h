@@ -2,6 +2,7 @@
 // Reading JSON documents whose every bad field gets an Error naming the file and the field's path
 // ("cameras[2].K"). The btfx readers of rig files and scene files are built on these.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,9 @@ namespace btfx {
 constexpr size_t kMaxJsonBytes = 64u << 20; // rig and scene files are kilobytes
 constexpr size_t kMaxJsonDepth = 64;         // btfx's own files nest 4 deep
 
-// Parses the whole file; a missing file, a folder, a syntax error, a number beyond a double, a file
-// over kMaxJsonBytes or nested deeper than kMaxJsonDepth is an input Error naming the file.
+// Parses the whole file; a missing file, a folder, a syntax error, a number beyond a double, a key given
+// twice in one object, a file over kMaxJsonBytes or nested deeper than kMaxJsonDepth is an input Error
+// naming the file (and the key).
 nlohmann::json readJsonFile(const std::filesystem::path& path);
 
 // A view of one JSON value, its file and its path within the file, for readers that check as they go.
@@ -34,6 +36,16 @@ public:
   std::string string() const;
   bool boolean() const;
   std::vector<double> numbers(size_t count) const; // exactly count finite numbers
+  // A finite number in [lo, hi]; the error gives the range accepted.
+  double number(double lo, double hi) const;
+  bool isObject() const { return value_->is_object(); }
+  bool isArray() const { return value_->is_array(); }
+  bool isNumber() const { return value_->is_number(); }
+  bool isString() const { return value_->is_string(); }
+
+  // Throws unless this is an object whose every key is one of `known`: the error names the first unknown
+  // key and, for a near miss (a typo), the known key it was probably meant to be.
+  void expectKeys(std::initializer_list<const char*> known) const;
 
   [[noreturn]] void fail(const std::string& message) const;
   const nlohmann::json& json() const { return *value_; }

@@ -13,5 +13,5 @@ add_library(btfx_bench STATIC
 )
 target_include_directories(btfx_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btfx_bench PUBLIC btfx_engine btfx_compress btfx_format btfx_base
-                                 PRIVATE btfx_acquire btfx_capture btfx_image)
+                                 PRIVATE btfx_scene btfx_acquire btfx_capture btfx_image)
 btfx_target_defaults(btfx_bench)

@@ -16,7 +16,7 @@
 #include "engine/render/gpu_model.h"
 #include "engine/render/lit_mesh_pass.h"
 #include "engine/render/model_decode_pass.h"
-#include "engine/render/scene.h"
+#include "scene/scene_renderer.h"
 #include "engine/vk/device.h"
 #include "format/btf_database.h"
 #include "format/model_format.h"
@@ -145,11 +145,11 @@ DemoStage compressStage(const fs::path& out) {
 
 DemoStage renderTruthStage(const engine::Device& device, const fs::path& out, const std::string& view) {
   const fs::path truth = out / "capture-truth" / "views";
-  engine::Scene scene = engine::readScene(truth / (view + ".json"));
-  scene.view.background[3] = 0.0f;
+  engine::BtfView btfView = scene::firstObjectView(scene::readScene(truth / (view + ".json")), 0.0);
+  btfView.background[3] = 0.0f;
   const format::Model model = format::readModel(out / "post.btfm").take();
   const auto t0 = Clock::now();
-  const image::ImageData image = engine::renderBtfModel(device, model, scene.view);
+  const image::ImageData image = engine::renderBtfModel(device, model, btfView);
   const double ms = msSince(t0);
   image::writeImage(out / ("post_" + view + ".png"), image);
   image::DiffTolerance covered;

@@ -13,7 +13,7 @@
 #include "base/atomic_file.h"
 #include "base/json.h"
 #include "engine/render/database_source.h"
-#include "engine/render/scene.h"
+#include "scene/scene_renderer.h"
 #include "engine/render/texture_source.h"
 #include "format/model_format.h"
 #include "image/image_header.h"
@@ -158,8 +158,7 @@ FidelityReport runFidelity(const engine::Device& device, const fs::path& truthDi
     if (!group) v["kind"].fail("unknown kind (lattice, novel, view_off, light_off, both_off)");
     if (!v.has("mask") || !v.has("background"))
       v.fail("no mask or background: a truth folder from an older btfx synth; run btfx synth again");
-    engine::Scene scene = engine::readScene(truthDir / v["scene"].string());
-    engine::BtfView view = scene.view;
+    engine::BtfView view = scene::firstObjectView(scene::readScene(truthDir / v["scene"].string()), 0.0);
     view.path = options.path;
     view.alpha = options.alpha;
     view.background = {0, 0, 0, 0};

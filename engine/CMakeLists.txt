@@ -1,6 +1,6 @@
 # btfx_engine: Vulkan rendering of compressed models, headless on lavapipe or in a GLFW window.
 # vk/      Vulkan objects: device, buffers, images, shaders, pipelines, render targets, the window
-# render/  what is drawn with them: the frame plan, texture sources and cache, the passes, scenes
+# render/  what is drawn with them: the frame plan, texture sources and cache, the passes (scenes: scene/)
 # vk/ never includes render/ (tests/layering checks it).
 add_library(btfx_engine STATIC
   vk/vk_check.cpp
@@ -22,9 +22,9 @@ add_library(btfx_engine STATIC
   render/btf_model_pass.cpp
   render/btf_view.cpp
   render/deformation.cpp
-  render/scene.cpp
   render/camera.cpp
   render/lit_mesh_pass.cpp
+  render/pbr_mesh_pass.cpp
   render/decode_pass.cpp
   render/gpu_model.cpp
   render/model_decode_pass.cpp

@@ -5,6 +5,8 @@ file(MAKE_DIRECTORY ${BTFX_SPIRV_DIR})
 btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   lit_mesh.vert.glsl
   lit_mesh.frag.glsl
+  pbr_mesh.vert.glsl
+  pbr_mesh.frag.glsl
   decode_terms.comp.glsl
   decode_model.comp.glsl
   decode.vert.glsl

@@ -50,4 +50,5 @@ void main() {
     outColor = codesToLinear(covered > 0.0 ? color / covered : vec3(0.0));
     outColor.a = total > 0.0 ? covered / total : 0.0;
   }
+  outColor.rgb *= pc.tint.rgb;
 }

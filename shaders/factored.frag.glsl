@@ -38,4 +38,5 @@ void main() {
   if (pc.channels == 1u) color = vec3(color.r);
   if (pc.colourSpace == BTFX_COLOUR_LUM_CHROMA) color = lumChromaToRgb(color);
   outColor = codesToLinear(color);
+  outColor.rgb *= pc.tint.rgb;
 }

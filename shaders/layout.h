@@ -32,6 +32,27 @@ struct LitMeshConstants {
   vec4 albedo;         // linear RGB; a = ambient fraction
 };
 
+// Conventional meshes in a scene (pbr_mesh.*.glsl): push constants, then a storage buffer per draw with
+// the material and the frame's lights.
+#define BTFX_MAX_LIGHTS 8
+struct PbrMeshConstants {
+  mat4 objectToClip;  // object to Vulkan clip space
+  mat4 objectToWorld; // rotation, uniform scale and translation: normals use its upper 3x3
+};
+struct PbrLight {
+  vec4 direction; // unit, toward the light, world frame
+  vec4 radiance;  // rgb: colour x intensity (a Lambert surface of albedo 1 facing it shows rgb)
+};
+struct PbrShading {
+  vec4 baseColor;      // linear rgb; a unused
+  vec4 material;       // x roughness (perceptual), y metallic
+  vec4 cameraPosition; // world frame; w unused
+  vec4 ambient;        // rgb, times the base colour
+  uint lightCount;
+  uint pad0, pad1, pad2;
+  PbrLight lights[BTFX_MAX_LIGHTS];
+};
+
 // Push constants of decode_terms.comp.glsl: out[c][t] = dc[c] + sum_k coefficients[c][k] * basis[k][t].
 struct DecodeConstants {
   uint texelCount;
@@ -137,6 +158,7 @@ struct BtfModelConstants {
   uint factorsLo;    // factored path: device address of the model's int16 array, low and high words
   uint factorsHi;
   uint colourSpace;  // factored path: BTFX_COLOUR_RGB or BTFX_COLOUR_LUM_CHROMA (the decode path's cache is RGB)
+  vec4 tint;         // rgb: the light's colour x intensity the textures are multiplied by (1 for the rig's lamp); a unused
 };
 
 #ifdef __cplusplus
@@ -147,6 +169,13 @@ static_assert(sizeof(LitMeshConstants) == 96);
 static_assert(offsetof(LitMeshConstants, viewProjection) == 0 && offsetof(LitMeshConstants, lightDirection) == 64 &&
               offsetof(LitMeshConstants, albedo) == 80);
 static_assert(sizeof(LitMeshConstants) <= 128, "push constants beyond the guaranteed 128 bytes");
+
+static_assert(sizeof(PbrMeshConstants) == 128);
+static_assert(offsetof(PbrMeshConstants, objectToWorld) == 64);
+static_assert(sizeof(PbrLight) == 32);
+static_assert(sizeof(PbrShading) == 80 + 32 * BTFX_MAX_LIGHTS);
+static_assert(offsetof(PbrShading, material) == 16 && offsetof(PbrShading, cameraPosition) == 32 &&
+              offsetof(PbrShading, ambient) == 48 && offsetof(PbrShading, lightCount) == 64 && offsetof(PbrShading, lights) == 80);
 
 static_assert(sizeof(DecodeConstants) == 16);
 static_assert(offsetof(DecodeConstants, texelCount) == 0 && offsetof(DecodeConstants, termCount) == 4 &&
@@ -183,12 +212,12 @@ static_assert(offsetof(FactorConstants, texels) == 0 && offsetof(FactorConstants
               offsetof(FactorConstants, lightPhi) == 16 && offsetof(FactorConstants, polygons) == 20 &&
               offsetof(FactorConstants, factorsLo) == 24 && offsetof(FactorConstants, factorsHi) == 28);
 
-static_assert(sizeof(BtfModelConstants) == 96);
+static_assert(sizeof(BtfModelConstants) == 112);
 static_assert(offsetof(BtfModelConstants, objectToClip) == 0 && offsetof(BtfModelConstants, texels) == 64 &&
               offsetof(BtfModelConstants, side) == 68 && offsetof(BtfModelConstants, channels) == 72 &&
               offsetof(BtfModelConstants, stride) == 76 && offsetof(BtfModelConstants, alphaChannel) == 80 &&
               offsetof(BtfModelConstants, factorsLo) == 84 && offsetof(BtfModelConstants, factorsHi) == 88 &&
-              offsetof(BtfModelConstants, colourSpace) == 92);
+              offsetof(BtfModelConstants, colourSpace) == 92 && offsetof(BtfModelConstants, tint) == 96);
 static_assert(sizeof(BtfModelConstants) <= 128, "push constants beyond the guaranteed 128 bytes");
 } // namespace btfx::gpu
 #endif

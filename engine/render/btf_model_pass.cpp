@@ -24,9 +24,10 @@ uint32_t sideOf(size_t texels) {
 
 const char* renderPathName(RenderPath path) { return path == RenderPath::Decode ? "decode" : "factored"; }
 
-static GraphicsState graphicsState(const TextureSource& source) {
+static GraphicsState graphicsState(const TextureSource& source, bool additive = false) {
   GraphicsState state = RenderTarget::graphicsState();
   state.alphaBlend = source.hasAlpha();
+  state.additiveBlend = additive;
   return state;
 }
 
@@ -170,23 +171,27 @@ FrameStats BtfModelPass::prepareFactored(Frame& frame, const FrameConditions& co
   return {distinct, 0};
 }
 
-void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, bool alpha) const {
+void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, const DrawOptions& options) const {
   if (!samples_) throw Failure(runtimeError("BtfModelPass::draw: no frame was prepared"));
   const VkCommandBuffer cmd = frame.cmd();
   frame.keep(positions_);
   frame.keep(samples_);
-  const bool blend = alpha && source_->hasAlpha() && path_ == RenderPath::Decode;
+  const bool blend = options.alpha && source_->hasAlpha() && path_ == RenderPath::Decode;
   const gpu::BtfModelConstants constants{objectToClip, uint32_t(source_->grid().texels), side_, source_->channels(),
                                          source_->stride(), blend ? source_->channels() : BTFX_NO_ALPHA,
                                          gpuModel_ ? gpuModel_->factorsLo() : 0, gpuModel_ ? gpuModel_->factorsHi() : 0,
-                                         gpuModel_ ? gpuModel_->colourSpace() : BTFX_COLOUR_RGB};
-  pipeline_.bind(cmd);
+                                         gpuModel_ ? gpuModel_->colourSpace() : BTFX_COLOUR_RGB,
+                                         glm::vec4(options.tint, 1.0f)};
+  if (options.additive && !additivePipeline_)
+    additivePipeline_.emplace(Pipeline::graphics(*device_, vertex_, fragment_, graphicsState(*source_, true), sizeof(gpu::BtfModelConstants)));
+  const Pipeline& pipeline = options.additive ? *additivePipeline_ : pipeline_;
+  pipeline.bind(cmd);
   if (path_ == RenderPath::Decode)
-    pipeline_.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), samples_->descriptor(), cache_.view()});
+    pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), samples_->descriptor(), cache_.view()});
   else
-    pipeline_.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
-                                coefficients_.descriptor()});
-  pipeline_.pushConstants(cmd, constants);
+    pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
+                               coefficients_.descriptor()});
+  pipeline.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }
 

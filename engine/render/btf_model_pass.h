@@ -50,9 +50,19 @@ public:
   // the same visible triangles) reuses its plan and its cached textures: nothing is sampled, uploaded or
   // decoded.
   FrameStats prepare(Frame& frame, const FrameConditions& conditions);
-  // alpha: apply the paper's alpha blend where the source has alpha (decode path; the factored path
-  // draws opaque).
-  void draw(Frame& frame, const glm::mat4& objectToClip, bool alpha = true) const;
+  // How one draw lands in the frame. alpha: the paper's alpha blend where the source has alpha (decode
+  // path; the factored path draws opaque). tint: the light's colour x intensity (1: the rig's lamp).
+  // additive: adds to a surface this pass already drew in the frame (a further light: the BTF is linear
+  // in the light, so an object under several lights is the sum of its per-light lookups).
+  struct DrawOptions {
+    bool alpha = true;
+    glm::vec3 tint{1.0f};
+    bool additive = false;
+  };
+  void draw(Frame& frame, const glm::mat4& objectToClip, bool alpha = true) const {
+    draw(frame, objectToClip, DrawOptions{alpha, glm::vec3(1.0f), false});
+  }
+  void draw(Frame& frame, const glm::mat4& objectToClip, const DrawOptions& options) const;
   // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own, from
   // the next frame drawn on; frames in flight keep the positions they were recorded with.
   void setPositions(std::span<const float> positions);
@@ -80,6 +90,7 @@ private:
   uint32_t side_;
   Shader vertex_, fragment_, factorShader_;
   Pipeline pipeline_, factorPipeline_;
+  mutable std::optional<Pipeline> additivePipeline_; // made on the first additive draw
   std::shared_ptr<Buffer> positions_;
   Buffer indexBuffer_, coefficients_;
   // The per-triangle data of the last plan (samples or conditions), and the pool it comes from: a buffer

@@ -1,6 +1,7 @@
 #include "engine/render/btf_view.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,20 +17,24 @@ ViewFrame::ViewFrame(const TextureSource& source, const BtfView& view) {
   const format::Grid& g = source.grid();
   const std::array<double, 4> step = source.stepDegrees();
   const double radians = view.turntableDegrees * std::numbers::pi / 180.0;
-  const glm::dmat4 objectToWorld = glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0));
-  const glm::dmat3 worldToObject = glm::transpose(glm::dmat3(objectToWorld));
+  const glm::dmat4 objectToWorld = view.placement * glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0));
+  const glm::dmat4 worldToObject = glm::inverse(objectToWorld);
+  // The rotation alone (the transform's 3x3 over its uniform scale) turns directions into the object frame.
+  const glm::dmat3 linear(objectToWorld);
+  const glm::dmat3 worldToObjectRotation = glm::transpose(linear / std::cbrt(glm::determinant(linear)));
+  const glm::dvec3 cameraInObject(worldToObject * glm::dvec4(view.camera.position(), 1.0));
   const std::array<double, 2> start = source.elevationStarts();
   conditions.views = {int(g.viewTheta), step[0], int(g.viewPhi), view.viewElevationStart.value_or(start[0]), step[1]};
   conditions.lights = {int(g.lightTheta), step[2], int(g.lightPhi), view.lightElevationStart.value_or(start[1]), step[3]};
-  conditions.toCamera = worldToObject * view.camera.position();
-  conditions.toLight = worldToObject * view.lightDirection;
+  conditions.toCamera = cameraInObject;
+  conditions.toLight = glm::normalize(worldToObjectRotation * view.lightDirection);
   if (!view.deformedPositions.empty()) {
     rotations = vertexRotations(source.mesh(), view.deformedPositions);
     conditions.vertexRotations = rotations;
   }
   objectToClip = view.camera.viewProjection() * glm::mat4(objectToWorld);
   const std::vector<float>& positions = view.deformedPositions.empty() ? source.mesh().positions : view.deformedPositions;
-  visible = visibleTriangles(source.mesh().indices, positions, glm::dvec3(worldToObject * view.camera.position()), objectToClip);
+  visible = visibleTriangles(source.mesh().indices, positions, cameraInObject, objectToClip);
   conditions.visible = visible;
 }
 

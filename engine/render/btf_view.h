@@ -20,6 +20,10 @@ namespace btfx::engine {
 struct BtfView {
   Camera camera;
   double turntableDegrees = 0;
+  // Where the object (on its turntable) stands in the world: rotation, uniform scale and translation,
+  // applied after the turntable's turn. The view and light conditions are computed in the object's own
+  // frame from the whole transform.
+  glm::dmat4 placement{1.0};
   glm::dvec3 lightDirection{0, 1, 0};
   // Overrides of where the lattice elevations start; unset: the model's (or database's) own.
   std::optional<double> viewElevationStart, lightElevationStart;

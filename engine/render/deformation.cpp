@@ -4,23 +4,13 @@
 #include <numbers>
 
 #include "base/error.h"
+#include "engine/render/mesh.h"
 #include "engine/render/rotation_fit.h"
 
 namespace btfx::engine {
 namespace {
 
 glm::dvec3 at(std::span<const float> p, uint32_t v) { return {p[3 * v], p[3 * v + 1], p[3 * v + 2]}; }
-
-// Area-weighted vertex normals.
-std::vector<glm::dvec3> vertexNormals(const format::Mesh& mesh, std::span<const float> p) {
-  std::vector<glm::dvec3> n(mesh.vertexCount(), glm::dvec3(0));
-  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];
-    const glm::dvec3 face = glm::cross(at(p, b) - at(p, a), at(p, c) - at(p, a));
-    n[a] += face, n[b] += face, n[c] += face;
-  }
-  return n;
-}
 
 } // namespace
 
@@ -29,7 +19,7 @@ std::vector<glm::dmat3> vertexRotations(const format::Mesh& mesh, std::span<cons
     throw Failure(runtimeError("deformed mesh has " + std::to_string(deformed.size() / 3) + " vertices, the model " +
                                std::to_string(mesh.vertexCount())));
   const std::span<const float> original(mesh.positions);
-  const std::vector<glm::dvec3> n0 = vertexNormals(mesh, original), n1 = vertexNormals(mesh, deformed);
+  const std::vector<glm::dvec3> n0 = areaWeightedNormals(mesh, original), n1 = areaWeightedNormals(mesh, deformed);
   // Each vertex's pairs: its normal, then the edges to its neighbours (each triangle adds two).
   std::vector<std::vector<glm::dvec3>> before(mesh.vertexCount()), after(mesh.vertexCount());
   for (size_t v = 0; v < mesh.vertexCount(); ++v) {

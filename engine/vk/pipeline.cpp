@@ -91,12 +91,20 @@ Pipeline Pipeline::graphics(const Device& device, const Shader& vertex, const Sh
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = state.depthTest && state.depthFormat != VK_FORMAT_UNDEFINED;
-  depth.depthWriteEnable = depth.depthTestEnable;
+  depth.depthWriteEnable = depth.depthTestEnable && !state.additiveBlend;
   depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   std::vector<VkPipelineColorBlendAttachmentState> blends(state.colorFormats.size());
   for (auto& b : blends) {
     b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    if (state.alphaBlend) {
+    if (state.additiveBlend) {
+      b.blendEnable = VK_TRUE;
+      b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+      b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+      b.colorBlendOp = VK_BLEND_OP_ADD;
+      b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+      b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      b.alphaBlendOp = VK_BLEND_OP_ADD;
+    } else if (state.alphaBlend) {
       b.blendEnable = VK_TRUE;
       b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
       b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;

@@ -22,6 +22,9 @@ struct GraphicsState {
   // Straight-alpha "over" blending of colour (src alpha, 1 - src alpha); the frame's alpha accumulates
   // coverage (1, 1 - src alpha). Off: the fragment replaces what is there.
   bool alphaBlend = false;
+  // Adds the colour, weighted by its alpha, to what is there (src alpha, 1), keeping the frame's alpha,
+  // with no depth writes: a second light's contribution over a surface already drawn. Wins over alphaBlend.
+  bool additiveBlend = false;
 };
 
 // What one binding is bound to: a buffer (storage or uniform buffer) or a buffer view (uniform or

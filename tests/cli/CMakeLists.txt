@@ -78,7 +78,7 @@ file(WRITE ${scratch}/skewed_scene.json "{\"camera\": {\"K\": [250,0,159.5,0,250
 string(REPLACE "\"light\":" "\"view_elevation_start_deg\": 1000, \"light\":" far_scene "${strip_scene_text}")
 file(WRITE ${scratch}/far_scene.json "${far_scene}")
 btfx_cli_test(render_elevation_out_of_range RC 2
-              STDERR "far_scene\\.json: view_elevation_start_deg: expected an elevation in \\[-90, 90\\] degrees, got 1000"
+              STDERR "far_scene\\.json: view_elevation_start_deg: expected a number in \\[-90, 90\\], got 1000"
               ARGS render ${scratch}/far_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)
 btfx_cli_test(render_non_rigid_camera RC 2 STDERR "camera\\.world_to_camera: expected a rigid transform"
               ARGS render ${scratch}/skewed_scene.json --model ${scratch}/strip.btfm -o ${scratch}/x.png)

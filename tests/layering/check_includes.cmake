@@ -14,10 +14,11 @@ set(allowed_acquire  base image format capture acquire)
 set(allowed_shaders  shaders)
 set(allowed_vk       base image shaders vk)
 set(allowed_render   base image format shaders vk render)
-set(allowed_bench    base image format compress capture acquire shaders vk render bench)
-set(allowed_cli      base image format compress capture acquire shaders vk render bench cli)
-set(allowed_fuzz     base image format compress capture acquire shaders vk render bench cli fuzz) # the readers' fuzz targets
-set(layers base image format compress capture acquire shaders vk render bench cli fuzz)
+set(allowed_scene    base image format capture acquire shaders vk render scene)
+set(allowed_bench    base image format compress capture acquire shaders vk render scene bench)
+set(allowed_cli      base image format compress capture acquire shaders vk render scene bench cli)
+set(allowed_fuzz     base image format compress capture acquire shaders vk render scene bench cli fuzz) # the readers' fuzz targets
+set(layers base image format compress capture acquire shaders vk render scene bench cli fuzz)
 
 # The layer an include path or a source path (relative to ROOT) belongs to; empty if none.
 function(layer_of path out)
@@ -36,7 +37,7 @@ endfunction()
 
 set(violations "")
 set(checked 0)
-foreach(top base image format compress capture acquire shaders engine bench cli fuzz)
+foreach(top base image format compress capture acquire shaders engine scene bench cli fuzz)
   file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/${top}/*.h ${ROOT}/${top}/*.cpp ${ROOT}/${top}/*.glsl)
   foreach(source ${sources})
     layer_of(${source} from)

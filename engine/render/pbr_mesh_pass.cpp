@@ -1,0 +1,46 @@
+#include "engine/render/pbr_mesh_pass.h"
+
+#include <algorithm>
+
+#include "base/error.h"
+#include "engine/vk/device.h"
+#include "engine/vk/render_target.h"
+
+namespace btfx::engine {
+
+PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh)
+    : vertex_(device, "pbr_mesh.vert"), fragment_(device, "pbr_mesh.frag"),
+      pipeline_(Pipeline::graphics(device, vertex_, fragment_,
+                                   [] {
+                                     GraphicsState s = RenderTarget::graphicsState();
+                                     s.cullMode = VK_CULL_MODE_NONE; // planes and open meshes from either side
+                                     return s;
+                                   }(),
+                                   sizeof(gpu::PbrMeshConstants))),
+      vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
+      indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
+      indexCount_(uint32_t(mesh.indices.size())) {
+  if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
+  indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+}
+
+void PbrMeshPass::draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const {
+  gpu::PbrShading shading{};
+  shading.baseColor = glm::vec4(material.baseColor, 1.0f);
+  shading.material = glm::vec4(material.roughness, material.metallic, 0.0f, 0.0f);
+  shading.cameraPosition = glm::vec4(lighting.cameraPosition, 1.0f);
+  shading.ambient = glm::vec4(lighting.ambient, 0.0f);
+  shading.lightCount = uint32_t(std::min<size_t>(lighting.lights.size(), BTFX_MAX_LIGHTS));
+  for (uint32_t i = 0; i < shading.lightCount; ++i)
+    shading.lights[i] = {glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f), glm::vec4(lighting.lights[i].radiance, 0.0f)};
+  const BufferRange range = frame.upload(&shading, sizeof shading);
+  const gpu::PbrMeshConstants constants{lighting.worldToClip * objectToWorld, objectToWorld};
+  const VkCommandBuffer cmd = frame.cmd();
+  pipeline_.bind(cmd);
+  pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor()});
+  pipeline_.pushConstants(cmd, constants);
+  vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,52 @@
+#pragma once
+// Draws a conventional CG mesh of a scene into a RenderTarget frame, sharing its depth buffer with the
+// captured objects: a metallic-roughness material under the scene's directional lights
+// (shaders/pbr_mesh.frag.glsl). Per-draw data goes to the frame's upload ring, so frames may be in flight.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/render/mesh.h"
+#include "engine/vk/buffer.h"
+#include "engine/vk/frame_context.h"
+#include "engine/vk/pipeline.h"
+#include "engine/vk/shader.h"
+
+namespace btfx::engine {
+
+class Device;
+
+struct PbrMaterial {
+  glm::vec3 baseColor{0.8f};
+  float roughness = 0.5f;
+  float metallic = 0.0f;
+};
+
+struct DirectionalLight {
+  glm::vec3 direction{0, 1, 0}; // toward the light, world frame (normalised here)
+  glm::vec3 radiance{1.0f};     // colour x intensity
+};
+
+// What every mesh of a frame shares: the camera and the lights (at most BTFX_MAX_LIGHTS).
+struct PbrLighting {
+  glm::mat4 worldToClip{1.0f};
+  glm::vec3 cameraPosition{0.0f};
+  glm::vec3 ambient{0.0f};
+  std::vector<DirectionalLight> lights;
+};
+
+class PbrMeshPass {
+public:
+  // The mesh needs shading normals (addShadingNormals for one read from a file).
+  PbrMeshPass(const Device& device, const Mesh& mesh);
+  // Records the draw; call between RenderTarget::begin() and end().
+  void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
+
+private:
+  Shader vertex_, fragment_;
+  Pipeline pipeline_;
+  Buffer vertices_, indices_;
+  uint32_t indexCount_;
+};
+
+} // namespace btfx::engine

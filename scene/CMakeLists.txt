@@ -1,0 +1,16 @@
+# btfx_scene: scene files (scenes/README.md) and their composition: captured objects and conventional
+# meshes rendered together by the engine.
+#   scene.h           the scene description (cameras, lights, objects, meshes, animation tracks: track.h)
+#   scene_reader.cpp  version 2 reading, every key checked; scene_v1.cpp: version 1
+#   mesh_assets.h     a mesh entry's drawable mesh (primitives; files through acquire's mesh reader)
+#   scene_renderer.h  loads once, renders a frame at any time
+add_library(btfx_scene STATIC
+  scene.cpp
+  scene_reader.cpp
+  scene_v1.cpp
+  mesh_assets.cpp
+  scene_renderer.cpp
+)
+target_include_directories(btfx_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(btfx_scene PUBLIC btfx_engine btfx_format btfx_image btfx_base PRIVATE btfx_acquire)
+btfx_target_defaults(btfx_scene)

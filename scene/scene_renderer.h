@@ -1,0 +1,88 @@
+#pragma once
+// Renders a scene (scene.h) headless, frame by frame: every captured object and conventional mesh in one
+// frame, sharing one depth buffer and the same lights. Models, databases and meshes are loaded once,
+// when the renderer is made; each frame evaluates the animation at its time. A captured object under
+// several lights is the sum of its per-light lookups (the BTF is linear in the light): one BTF pass per
+// (object, light), the first drawn with the paper's alpha blend over what is behind, the others added.
+// Meshes get the metallic-roughness material of engine/render/pbr_mesh_pass.h. Shadows between objects
+// are not drawn yet.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/render/btf_model_pass.h"
+#include "engine/render/btf_view.h"
+#include "engine/render/pbr_mesh_pass.h"
+#include "engine/render/texture_source.h"
+#include "engine/vk/frame_context.h"
+#include "engine/vk/render_target.h"
+#include "format/model_format.h"
+#include "image/image_data.h"
+#include "scene/scene.h"
+
+namespace btfx::scene {
+
+struct RenderOptions {
+  engine::RenderPath path = engine::RenderPath::Decode;
+  bool alpha = true;             // the paper's alpha blend at captured silhouettes
+  std::string camera;            // a camera's name; empty: the scene's first
+  // Replace the source of the scene's one captured object (a version 1 scene names none): a
+  // compressed model, or a raw database (decode path only).
+  std::filesystem::path model, database;
+  bool transparent = false;      // background alpha 0
+};
+
+// What one frame asked of the captured objects' passes.
+struct SceneFrameStats {
+  size_t texturesUsed = 0, texturesDecoded = 0;
+};
+
+class SceneRenderer {
+public:
+  // Failure(Input) naming the file and key for what cannot be loaded (a model, a mesh, a camera name).
+  SceneRenderer(const engine::Device& device, const Scene& scene, const RenderOptions& options);
+  ~SceneRenderer();
+
+  // The frame at time t (seconds), linear RGBA.
+  image::ImageData render(double t, SceneFrameStats* stats = nullptr);
+
+  int width() const { return scene_.width; }
+  int height() const { return scene_.height; }
+  size_t btfPolygons() const; // triangles of every captured object, summed
+  const std::vector<std::filesystem::path>& sources() const { return sourcePaths_; }
+
+private:
+  struct Source {
+    std::unique_ptr<format::Model> model;
+    std::unique_ptr<engine::TextureSource> textures;
+  };
+  struct BtfObject {
+    const BtfObjectDesc* desc;
+    engine::TextureSource* source;
+    std::vector<std::unique_ptr<engine::BtfModelPass>> passes; // one per light
+    std::vector<float> deformedMesh;                           // from deformed_mesh; empty: none
+  };
+  struct MeshObject {
+    const MeshObjectDesc* desc;
+    std::unique_ptr<engine::PbrMeshPass> pass;
+  };
+
+  const engine::Device* device_;
+  Scene scene_;
+  RenderOptions options_;
+  const CameraDesc* camera_;
+  std::map<std::filesystem::path, Source> sourcesByPath_;
+  std::vector<std::filesystem::path> sourcePaths_;
+  std::vector<BtfObject> objects_;
+  std::vector<MeshObject> meshes_;
+  engine::RenderTarget target_;
+  engine::FrameContext frames_;
+};
+
+// The view of a version 1 scene's object (or any scene's first object under its first light) at time t:
+// what bench fidelity renders truth views with.
+engine::BtfView firstObjectView(const Scene& scene, double t);
+
+} // namespace btfx::scene

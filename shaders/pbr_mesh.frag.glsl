@@ -1,0 +1,43 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "layout.h"
+
+// A simple physically based material under the scene's directional lights: Lambert diffuse plus a GGX
+// specular lobe (Smith height-correlated visibility, Schlick Fresnel, F0 = 0.04 or the base colour for
+// metals), the usual metallic-roughness model; plus ambient x base colour. Lights are scaled so that a
+// Lambert surface of albedo a facing a light of radiance E shows a E, as the captured objects' textures
+// show the rig lamp's light. Linear RGB out; the readback encodes sRGB for PNG.
+layout(std430, set = 0, binding = 1) readonly buffer Shading { PbrShading shading; };
+
+layout(location = 0) in vec3 inWorld;
+layout(location = 1) in vec3 inNormal;
+layout(location = 0) out vec4 outColor;
+
+const float PI = 3.14159265358979;
+
+void main() {
+  vec3 n = normalize(inNormal);
+  vec3 v = normalize(shading.cameraPosition.xyz - inWorld);
+  if (dot(n, v) < 0.0) n = -n; // two-sided: planes and open meshes are lit on the side seen
+  vec3 base = shading.baseColor.rgb;
+  float roughness = clamp(shading.material.x, 0.03, 1.0), metallic = clamp(shading.material.y, 0.0, 1.0);
+  float a = roughness * roughness, a2 = a * a;
+  vec3 f0 = mix(vec3(0.04), base, metallic);
+  vec3 diffuse = (1.0 - metallic) * base;
+  vec3 color = shading.ambient.rgb * base;
+  float nv = max(dot(n, v), 1e-4);
+  for (uint i = 0u; i < shading.lightCount; ++i) {
+    vec3 l = shading.lights[i].direction.xyz;
+    float nl = dot(n, l);
+    if (nl <= 0.0) continue;
+    vec3 h = normalize(l + v);
+    float nh = max(dot(n, h), 0.0), vh = max(dot(v, h), 0.0);
+    float d = a2 / (PI * pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
+    float visibility = 0.5 / (nl * sqrt(nv * nv * (1.0 - a2) + a2) + nv * sqrt(nl * nl * (1.0 - a2) + a2));
+    vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - vh, 5.0);
+    vec3 specular = d * visibility * fresnel;
+    // (diffuse / PI + specular) x E x cos, times PI so that albedo a under E shows a E.
+    color += ((1.0 - fresnel) * diffuse + PI * specular) * shading.lights[i].radiance.rgb * nl;
+  }
+  outColor = vec4(color, 1.0);
+}
