@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <cstring>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -20,7 +22,22 @@ namespace {
 // is checked here before OpenMesh sees it: "ply", then only printable format (version 1.0), comment,
 // obj_info, element and property lines of their exact form, then end_header; no element count larger than the bytes after the header (each element takes one
 // byte at least), so that no count makes OpenMesh loop or allocate beyond the file. Empty if it passes.
-std::string plyHeaderProblem(const std::filesystem::path& path) {
+struct PlyProperty {
+  bool list = false;
+  std::string countType, type, name;
+};
+struct PlyElement {
+  std::string name;
+  uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+struct PlyHeader {
+  std::string format;
+  std::vector<PlyElement> elements;
+  uint64_t bodyStart = 0;
+};
+
+std::string plyHeaderProblem(const std::filesystem::path& path, PlyHeader& header) {
   constexpr size_t kMaxHeaderLines = 4096; // far above any header a tool writes
   static const std::vector<std::string> types = {"char",  "uchar",  "short", "ushort", "int",   "uint",
                                                  "float", "double", "int8",  "uint8",  "int16", "uint16",
@@ -52,6 +69,7 @@ std::string plyHeaderProblem(const std::filesystem::path& path) {
       const std::streamoff at = in.tellg();
       for (uint64_t c : counts)
         if (at < 0 || c > fileSize - std::min(fileSize, uint64_t(at))) return "element count larger than the file";
+      header.bodyStart = uint64_t(at);
       return {};
     }
     if (w[0] == "format") {
@@ -59,20 +77,113 @@ std::string plyHeaderProblem(const std::filesystem::path& path) {
           (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         return "bad format line";
       format = true;
+      header.format = w[1];
     } else if (w[0] == "element") {
       const auto digit = [](unsigned char c) { return std::isdigit(c) != 0; };
       if (!format || w.size() != 3 || w[2].size() > 10 || !std::all_of(w[2].begin(), w[2].end(), digit))
         return "bad element line";
       counts.push_back(std::stoull(w[2]));
+      header.elements.push_back({w[1], counts.back(), {}});
       element = true;
     } else if (w[0] == "property") {
       const bool list = w.size() == 5 && w[1] == "list" && isType(w[2]) && isType(w[3]);
       if (!element || !(list || (w.size() == 3 && isType(w[1])))) return "bad property line";
+      header.elements.back().properties.push_back(list ? PlyProperty{true, w[2], w[3], w[4]} : PlyProperty{false, "", w[1], w[2]});
     } else {
       return "unknown header line \"" + w[0] + "\"";
     }
   }
   return "no end_header";
+}
+
+// OpenMesh 9.0's PLY readers loop without end on a list whose count is negative (ASCII "-3 0 2 1"), so
+// the body is walked here too, element by element as the header declares them: ASCII, one element per
+// line, each scalar one number and each list a count in 0..(numbers left on the line) followed by that
+// many numbers, nothing more; binary, every list count in 0..(bytes left) and the body no shorter than
+// the elements. Face lists (element "face") index only the vertices declared. Empty if it passes.
+std::string plyBodyProblem(const std::filesystem::path& path, const PlyHeader& header) {
+  const auto size = [](const std::string& t) -> size_t {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "double" || t == "float64") return 8;
+    return 4;
+  };
+  uint64_t vertices = 0;
+  for (const PlyElement& e : header.elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot read the file";
+  in.seekg(std::streamoff(header.bodyStart));
+  const auto isIndex = [&](double v) { return v >= 0 && v < double(vertices) && v == std::floor(v); };
+  if (header.format == "ascii") {
+    std::string line;
+    for (const PlyElement& e : header.elements)
+      for (uint64_t i = 0; i < e.count; ++i) {
+        const std::string at = e.name + " " + std::to_string(i) + ": ";
+        do {
+          if (!std::getline(in, line)) return at + "the file ends before the elements its header declares";
+        } while (line.find_first_not_of(" \t\r") == std::string::npos);
+        std::istringstream words(line);
+        std::vector<double> v;
+        for (std::string word; words >> word;) {
+          char* end = nullptr;
+          const double x = std::strtod(word.c_str(), &end);
+          if (end != word.c_str() + word.size()) return at + "\"" + word + "\" is not a number";
+          v.push_back(x);
+        }
+        size_t k = 0;
+        for (const PlyProperty& p : e.properties) {
+          if (k >= v.size()) return at + "fewer numbers than its properties";
+          if (!p.list) { ++k; continue; }
+          const double count = v[k++];
+          if (!(count >= 0 && count == std::floor(count) && count <= double(v.size() - k)))
+            return at + "list count out of range (0.." + std::to_string(v.size() - k) + ", the numbers after it)";
+          if (e.name == "face")
+            for (size_t j = k; j < k + size_t(count); ++j)
+              if (!isIndex(v[j])) return at + "vertex index out of range (" + std::to_string(vertices) + " vertices)";
+          k += size_t(count);
+        }
+        if (k != v.size()) return at + "more numbers than its properties";
+      }
+    return {};
+  }
+  const bool little = header.format == "binary_little_endian";
+  const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t at = 0;
+  // The value of type t at `at` as a double (endianness of the file), or NaN past the end.
+  const auto value = [&](const std::string& t) -> double {
+    const size_t n = size(t);
+    if (at + n > body.size()) return std::nan("");
+    unsigned char b[8];
+    for (size_t i = 0; i < n; ++i) b[i] = uint8_t(body[at + (little ? i : n - 1 - i)]);
+    at += n;
+    uint64_t u = 0;
+    for (size_t i = 0; i < n; ++i) u |= uint64_t(b[i]) << (8 * i);
+    const bool isSigned = t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
+    if (t == "float" || t == "float32") { float f; const uint32_t u32 = uint32_t(u); std::memcpy(&f, &u32, 4); return f; }
+    if (t == "double" || t == "float64") { double d; std::memcpy(&d, &u, 8); return d; }
+    if (isSigned) return double(int64_t(u << (64 - 8 * n)) >> (64 - 8 * n));
+    return double(u);
+  };
+  for (const PlyElement& e : header.elements)
+    for (uint64_t i = 0; i < e.count; ++i)
+      for (const PlyProperty& p : e.properties) {
+        const std::string where = e.name + " " + std::to_string(i) + ": ";
+        if (!p.list) {
+          if (at + size(p.type) > body.size()) return where + "the file ends before the elements its header declares";
+          at += size(p.type);
+          continue;
+        }
+        const double count = value(p.countType);
+        if (std::isnan(count)) return where + "the file ends before the elements its header declares";
+        if (count < 0 || count * double(size(p.type)) > double(body.size() - at))
+          return where + "list count out of range (0.." + std::to_string((body.size() - at) / size(p.type)) + ", the bytes left)";
+        for (size_t j = 0; j < size_t(count); ++j) {
+          const double x = value(p.type);
+          if (e.name == "face" && !isIndex(x)) return where + "vertex index out of range (" + std::to_string(vertices) + " vertices)";
+        }
+      }
+  return {};
 }
 
 // OpenMesh 9.0's OBJ reader asserts (aborts) on a face whose vertex index is beyond the vertices read so
@@ -190,8 +301,11 @@ Result<capture::Mesh> readMesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) return inputError(name, "", "no such mesh file");
 
   const std::string extension = lowerExtension(path);
-  if (extension == ".ply")
-    if (const std::string problem = plyHeaderProblem(path); !problem.empty()) return inputError(name, "PLY header", problem);
+  if (extension == ".ply") {
+    PlyHeader header;
+    if (const std::string problem = plyHeaderProblem(path, header); !problem.empty()) return inputError(name, "PLY header", problem);
+    if (const std::string problem = plyBodyProblem(path, header); !problem.empty()) return inputError(name, "PLY", problem);
+  }
   if (extension == ".obj")
     if (const std::string problem = objFaceProblem(path); !problem.empty()) return inputError(name, "OBJ face", problem);
   if (extension == ".off")

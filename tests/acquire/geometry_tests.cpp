@@ -211,3 +211,35 @@ TEST_CASE("OFF meshes: a well-formed one reads, a face vertex count beyond the v
   std::ofstream(dir / "comment.off") << "OFF\n# a comment\n" << tetra.substr(4);
   CHECK_FALSE(readMesh(dir / "comment.off").ok());
 }
+
+TEST_CASE("PLY bodies are walked before OpenMesh: a negative list count or a face index beyond the vertices is refused") {
+  const fs::path dir = fs::path(BTFX_TEST_OUTPUT_DIR) / "acquire";
+  fs::create_directories(dir);
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                             "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  std::ofstream(dir / "tetra_ascii.ply") << header << "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const Result<capture::Mesh> good = readMesh(dir / "tetra_ascii.ply");
+  INFO((good.ok() ? std::string() : good.error().describe()));
+  REQUIRE(good.ok());
+  CHECK(good.value().triangles.size() == 4);
+  // Debian's OpenMesh never returns on this one (a fuzzer's find: regressions/mesh/ply_ascii_negative_list_count).
+  std::ofstream(dir / "negative.ply") << header << "-3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const Result<capture::Mesh> bad = readMesh(dir / "negative.ply");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().field == "PLY");
+  CHECK(bad.error().message.find("face 0") != std::string::npos);
+  std::ofstream(dir / "index.ply") << header << "3 0 2 9\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  CHECK_FALSE(readMesh(dir / "index.ply").ok());
+  std::ofstream(dir / "short.ply") << header << "3 0 2 1\n";
+  CHECK_FALSE(readMesh(dir / "short.ply").ok());
+  // Binary: btfx's own writer, then the same bytes cut short.
+  capture::Mesh tetra;
+  tetra.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetra.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::vector<std::byte> bytes = capture::plyBytes(tetra);
+  std::ofstream(dir / "tetra_binary.ply", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  CHECK(readMesh(dir / "tetra_binary.ply").ok());
+  bytes.resize(bytes.size() - 5);
+  std::ofstream(dir / "cut_binary.ply", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  CHECK_FALSE(readMesh(dir / "cut_binary.ply").ok());
+}
