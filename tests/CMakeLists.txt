@@ -26,6 +26,7 @@ add_subdirectory(compress)
 add_subdirectory(capture)
 add_subdirectory(acquire)
 add_subdirectory(engine)
+add_subdirectory(scene)
 add_subdirectory(bench)
 add_subdirectory(cli)
 
