@@ -399,3 +399,32 @@ foreach(path decode)
                        ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 endforeach()
 set_property(TEST cli.every_option.render cli.view_under_xvfb cli.demo cli.render_strip APPEND PROPERTY ENVIRONMENT BTFX_VALIDATION=sync)
+# Scenes (scene/, scenes/README.md) composed around the demo's post box model: golden images at two
+# frames of an animated scene (orbiting camera, moving light, turning turntable, CG table and ball),
+# and equalities the composition must keep: the object and camera moved together, a rotation about y
+# against the turntable, two half-intensity lights against one (the BTF is linear in the light).
+file(COPY ${CMAKE_CURRENT_SOURCE_DIR}/scenes/ DESTINATION ${scratch}/scenes)
+set_tests_properties(cli.demo PROPERTIES FIXTURES_SETUP demo_model)
+btfx_cli_test(scene_table RC 0 STDOUT "rendered 2 frames" LABELS gpu
+              ARGS render ${scratch}/scenes/table.json --frames 2 -o ${scratch}/scene_table --validate)
+foreach(frame 0000 0001)
+  btfx_cli_test(scene_table_${frame}_matches RC 0 STDOUT "pass"
+                ARGS diff ${scratch}/scene_table/frame_${frame}.png ${PROJECT_SOURCE_DIR}/tests/references/scene_table_${frame}.png)
+  set_tests_properties(cli.scene_table_${frame}_matches PROPERTIES FIXTURES_REQUIRED scene_table_frames)
+endforeach()
+set_tests_properties(cli.scene_table PROPERTIES FIXTURES_REQUIRED demo_model FIXTURES_SETUP scene_table_frames)
+foreach(variant still still_translated still_rotated still_two_half_lights still_second_light)
+  btfx_cli_test(scene_${variant} RC 0 STDOUT "rendered" LABELS gpu
+                ARGS render ${scratch}/scenes/${variant}.json -o ${scratch}/scene_${variant}.png --validate)
+  set_tests_properties(cli.scene_${variant} PROPERTIES FIXTURES_REQUIRED demo_model FIXTURES_SETUP scene_${variant})
+endforeach()
+foreach(variant still_translated still_rotated still_two_half_lights)
+  btfx_cli_test(scene_${variant}_same RC 0 STDOUT "pass" ARGS diff ${scratch}/scene_${variant}.png ${scratch}/scene_still.png)
+  set_tests_properties(cli.scene_${variant}_same PROPERTIES FIXTURES_REQUIRED "scene_${variant};scene_still")
+endforeach()
+btfx_cli_test(scene_still_second_light_differs RC 1 STDOUT "FAIL" ARGS diff ${scratch}/scene_still_second_light.png ${scratch}/scene_still.png)
+set_tests_properties(cli.scene_still_second_light_differs PROPERTIES FIXTURES_REQUIRED "scene_still_second_light;scene_still")
+btfx_cli_test(scene_unknown_camera RC 2 STDERR "no camera named \"side\"; the scene has: orbit"
+              ARGS render ${scratch}/scenes/table.json --camera side -o ${scratch}/scene_nothing.png)
+set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_model)
+
