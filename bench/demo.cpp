@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "acquire/acquire.h"
 #include "base/atomic_file.h"
 #include "bench/synthetic_btf.h"
@@ -166,6 +168,49 @@ DemoStage litMeshStage(const engine::Device& device, const fs::path& out, int wi
   return {"render lit mesh " + std::to_string(width) + "x" + std::to_string(height), msSince(t0), "-"};
 }
 
+// The scene the demo ends with (scenes/README.md): the post box model on a CG table beside a metal ball,
+// an orbiting camera, a light that moves, the turntable turning; the table's top is at the model's
+// lowest point.
+nlohmann::json composedScene(const format::Mesh& mesh, int width, int height) {
+  float low = 0, high = 0, radius = 0;
+  for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+    const float* p = &mesh.positions[3 * v];
+    low = std::min(low, p[1]), high = std::max(high, p[1]);
+    radius = std::max(radius, std::sqrt(p[0] * p[0] + p[2] * p[2]));
+  }
+  const double size = std::max(double(high - low), 2.0 * radius), mid = 0.5 * (low + high);
+  using J = nlohmann::json;
+  const auto keys = [](double a, double b) { return J{{"keys", J::array({J::array({0, a}), J::array({1, b})})}}; };
+  J camera = {{"name", "orbit"}};
+  camera["orbit"] = {{"target", {0, mid, 0}}, {"radius", 3.0 * size}, {"elevation_deg", 20}, {"azimuth_deg", keys(20, 60)}, {"fov_y_deg", 40}};
+  J light = {{"azimuth_deg", keys(-40, 40)}, {"elevation_deg", 50}, {"color", {1, 0.95, 0.9}}};
+  J object = {{"name", "post box"}, {"model", "post.btfm"}, {"turntable_deg", keys(0, 30)}};
+  J table = {{"name", "table"}, {"translation", {0, low - 0.05 * size, 0}}};
+  table["primitive"]["box"] = {2.4 * size, 0.1 * size, 1.8 * size};
+  table["material"] = {{"base_color", {0.45, 0.3, 0.18}}, {"roughness", 0.6}};
+  J ball = {{"name", "ball"}, {"translation", {0.8 * size, low + 0.22 * size, 0.35 * size}}};
+  ball["primitive"]["sphere"] = 0.22 * size;
+  ball["material"] = {{"base_color", {0.9, 0.9, 0.92}}, {"roughness", 0.2}, {"metallic", 1.0}};
+  J scene = {{"version", 2}, {"image_size", {width, height}}, {"background", {0.05, 0.06, 0.08}}, {"ambient", {0.05, 0.05, 0.06}}};
+  scene["cameras"] = J::array({camera});
+  scene["lights"] = J::array({light});
+  scene["objects"] = J::array({object});
+  scene["meshes"] = J::array({table, ball});
+  scene["animation"] = {{"fps", 1}};
+  return scene;
+}
+
+DemoStage composedSceneStage(const engine::Device& device, const fs::path& out, int width, int height) {
+  const format::Model model = format::readModel(out / "post.btfm").take();
+  writeText(out / "scene.json", composedScene(model.mesh, width, height).dump(2) + "\n");
+  const auto t0 = Clock::now();
+  scene::SceneRenderer renderer(device, scene::readScene(out / "scene.json"), {});
+  for (int frame = 0; frame < 2; ++frame)
+    image::writeImage(out / ("scene_000" + std::to_string(frame) + ".png"), renderer.render(double(frame)));
+  return {"render composed scene.json (post box on a CG table, 2 frames) " + std::to_string(width) + "x" + std::to_string(height),
+          msSince(t0), "-"};
+}
+
 DemoReport runDemo(const DemoOptions& o, const std::function<void(const std::string&)>& print) {
   fs::create_directories(o.out);
   DemoReport report;
@@ -184,6 +229,7 @@ DemoReport runDemo(const DemoOptions& o, const std::function<void(const std::str
   for (DemoStage& s : table2Stage(o.out, o.polygons, print)) stages.push_back(std::move(s));
   stages.push_back(modelDecodeStage(*device, uint32_t(std::min<size_t>(o.polygons, 64))));
   stages.push_back(litMeshStage(*device, o.out, o.width, o.height));
+  stages.push_back(composedSceneStage(*device, o.out, o.width, o.height));
 
   writeText(o.out / "report.csv", demoReportCsv(stages));
   report.validationMessages = device->validationMessageCount();

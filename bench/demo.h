@@ -5,7 +5,8 @@
 // each compared with the platform's noise-free ground truth; the paper's Table 2 runs on synthetic
 // polygons beside it, and the GPU decode is checked against the CPU's.
 // Files under the output folder: capture/ and capture-truth/, post.btfdb (+ .ply), post.btfm,
-// post_lattice_0.png, post_novel_0.png, table2.csv, lit_mesh.png, report.csv.
+// post_lattice_0.png, post_novel_0.png, table2.csv, lit_mesh.png, scene.json (the post box composed with
+// CG meshes, scenes/README.md) and its frames scene_0000.png and scene_0001.png, report.csv.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
