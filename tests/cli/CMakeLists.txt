@@ -424,6 +424,17 @@ foreach(variant still_translated still_rotated still_two_half_lights)
 endforeach()
 btfx_cli_test(scene_still_second_light_differs RC 1 STDOUT "FAIL" ARGS diff ${scratch}/scene_still_second_light.png ${scratch}/scene_still.png)
 set_tests_properties(cli.scene_still_second_light_differs PROPERTIES FIXTURES_REQUIRED "scene_still_second_light;scene_still")
+# The shipped scenes (scenes/*.json, version 2) render as they are beside the model `btfx demo` makes.
+file(GLOB shipped_scenes ${PROJECT_SOURCE_DIR}/scenes/postbox_*.json)
+file(COPY ${shipped_scenes} DESTINATION ${scratch}/shipped/scenes)
+add_test(NAME cli.scenes_shipped_model COMMAND ${CMAKE_COMMAND} -E copy ${scratch}/demo/post.btfm ${scratch}/shipped/btfx-demo/post.btfm)
+set_tests_properties(cli.scenes_shipped_model PROPERTIES LABELS cpu FIXTURES_REQUIRED demo_model FIXTURES_SETUP shipped_model)
+foreach(path ${shipped_scenes})
+  get_filename_component(name ${path} NAME_WE)
+  btfx_cli_test(scenes_${name} RC 0 STDOUT "rendered" LABELS gpu
+                ARGS render ${scratch}/shipped/scenes/${name}.json --time 1.5 -o ${scratch}/shipped/${name}.png --validate)
+  set_tests_properties(cli.scenes_${name} PROPERTIES FIXTURES_REQUIRED shipped_model)
+endforeach()
 btfx_cli_test(scene_unknown_camera RC 2 STDERR "no camera named \"side\"; the scene has: orbit"
               ARGS render ${scratch}/scenes/table.json --camera side -o ${scratch}/scene_nothing.png)
 set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_model)
