@@ -25,6 +25,7 @@ add_library(btfx_engine STATIC
   render/camera.cpp
   render/lit_mesh_pass.cpp
   render/pbr_mesh_pass.cpp
+  render/shadow_map.cpp
   render/decode_pass.cpp
   render/gpu_model.cpp
   render/model_decode_pass.cpp

@@ -38,6 +38,8 @@ struct LightDesc {
   Track<glm::dvec3> direction{glm::dvec3(0, 1, 0)}; // toward the light, world frame (normalised when used)
   glm::dvec3 color{1, 1, 1};                        // linear RGB
   Track<double> intensity{1.0};
+  bool shadows = true;          // casts shadows (a shadow map)
+  double shadowStrength = 0.8;  // the fraction of this light a shadow takes away (0..1)
   glm::dvec3 directionAt(double t) const { return glm::normalize(direction.at(t)); }
   glm::dvec3 radianceAt(double t) const { return color * intensity.at(t); }
 };
@@ -85,6 +87,7 @@ struct Scene {
   int width = 640, height = 480;
   std::array<float, 4> background{0, 0, 0, 1}; // linear RGBA; a = 0: transparent where nothing is drawn
   glm::dvec3 ambient{0.03, 0.03, 0.03};        // on CG meshes only (captured textures hold their lighting)
+  int shadowMapSize = 1024;                    // texels along a side of each shadowed light's map
   std::vector<CameraDesc> cameras;             // at least one; the first is the default
   std::vector<LightDesc> lights;
   std::vector<BtfObjectDesc> objects;

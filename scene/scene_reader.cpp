@@ -96,7 +96,7 @@ CameraDesc camera(const JsonField& f, std::set<std::string>& names, size_t index
 }
 
 LightDesc light(const JsonField& f) {
-  f.expectKeys({"direction", "azimuth_deg", "elevation_deg", "color", "intensity"});
+  f.expectKeys({"direction", "azimuth_deg", "elevation_deg", "color", "intensity", "shadows", "shadow_strength"});
   LightDesc l;
   if (f.has("direction")) {
     if (f.has("azimuth_deg") || f.has("elevation_deg")) f.fail("give \"direction\" or \"azimuth_deg\"/\"elevation_deg\", not both");
@@ -118,6 +118,8 @@ LightDesc light(const JsonField& f) {
   }
   if (f.has("color")) l.color = vec3(f["color"], 0, kMaxRadiance);
   if (f.has("intensity")) l.intensity = scalar(f["intensity"], 0, kMaxRadiance);
+  if (f.has("shadows")) l.shadows = f["shadows"].boolean();
+  if (f.has("shadow_strength")) l.shadowStrength = f["shadow_strength"].number(0, 1);
   return l;
 }
 
@@ -206,16 +208,18 @@ std::array<float, 4> background(const JsonField& f) {
 }
 
 Scene readVersion2(const JsonField& root, const std::filesystem::path& path) {
-  root.expectKeys({"version", "image_size", "background", "ambient", "cameras", "lights", "objects", "meshes", "animation"});
+  root.expectKeys({"version", "image_size", "background", "ambient", "shadow_map_size", "cameras", "lights", "objects", "meshes",
+                   "animation"});
   Scene s;
   s.file = path;
   if (root.has("image_size")) {
+    if (root["image_size"].size() != 2) root["image_size"].fail("expected [width, height]");
     s.width = int(root["image_size"][0].integer(1, 16384));
     s.height = int(root["image_size"][1].integer(1, 16384));
-    if (root["image_size"].size() != 2) root["image_size"].fail("expected [width, height]");
   }
   if (root.has("background")) s.background = background(root["background"]);
   if (root.has("ambient")) s.ambient = vec3(root["ambient"], 0, kMaxRadiance);
+  if (root.has("shadow_map_size")) s.shadowMapSize = int(root["shadow_map_size"].integer(16, 8192));
   std::set<std::string> cameraNames, objectNames;
   const JsonField cameras = root["cameras"];
   if (cameras.size() == 0) cameras.fail("expected at least one camera");

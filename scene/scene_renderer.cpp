@@ -1,5 +1,8 @@
 #include "scene/scene_renderer.h"
 
+#include <algorithm>
+#include <span>
+
 #include "acquire/mesh_io.h"
 #include "engine/render/btf_view.h"
 #include "engine/render/database_source.h"
@@ -41,6 +44,20 @@ engine::BtfView viewOf(const BtfObjectDesc& o, const engine::Camera& camera, con
   v.viewElevationStart = o.viewElevationStart;
   v.lightElevationStart = o.lightElevationStart;
   return v;
+}
+
+template <typename Bounds>
+Bounds boundsOf(std::span<const float> positions) {
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (size_t i = 0; i + 2 < positions.size(); i += 3) {
+    const glm::dvec3 p(positions[i], positions[i + 1], positions[i + 2]);
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  }
+  Bounds b;
+  if (positions.empty()) return b;
+  b.centre = 0.5 * (lo + hi);
+  b.radius = 0.5 * glm::length(hi - lo);
+  return b;
 }
 
 } // namespace
@@ -98,7 +115,8 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
       }
       sourcePaths_.push_back(path);
     }
-    BtfObject object{&o, it->second.textures.get(), {}, {}};
+    BtfObject object{&o, {}, it->second.textures.get(), {}, {}};
+    object.bounds = boundsOf<Bounds>(object.source->mesh().positions);
     if (!o.deformedMesh.empty()) object.deformedMesh = readDeformedPositions(o.deformedMesh, object.source->mesh());
     const bool deformed = !object.deformedMesh.empty() || o.twistDegPerUnit.animated() || o.twistDegPerUnit.at(0) != 0;
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
@@ -109,7 +127,36 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     }
     objects_.push_back(std::move(object));
   }
-  for (const MeshObjectDesc& m : scene_.meshes) meshes_.push_back({&m, std::make_unique<engine::PbrMeshPass>(device, loadMesh(m))});
+  for (const MeshObjectDesc& m : scene_.meshes) {
+    const engine::Mesh mesh = loadMesh(m);
+    meshes_.push_back({&m, boundsOf<Bounds>(mesh.positions), std::make_unique<engine::PbrMeshPass>(device, mesh)});
+  }
+  // Shadow maps where something can receive a foreign shadow: a mesh, or a second captured object.
+  uint32_t shadowed = 0;
+  for (const LightDesc& l : scene_.lights) {
+    const bool casts = l.shadows && (!meshes_.empty() || objects_.size() > 1);
+    shadowSlot_.push_back(casts ? shadowed++ : BTFX_NO_SHADOW);
+  }
+  if (shadowed > 0) {
+    atlas_ = std::make_unique<engine::ShadowAtlas>(device, uint32_t(scene_.shadowMapSize), shadowed);
+    casters_ = std::make_unique<engine::ShadowCasterPass>(device);
+  }
+}
+
+SceneRenderer::Bounds SceneRenderer::sceneBounds(double t) const {
+  std::vector<Bounds> world;
+  const auto place = [&](const Bounds& b, const glm::dmat4& m) {
+    const double scale = std::max({glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2]))});
+    world.push_back({glm::dvec3(m * glm::dvec4(b.centre, 1.0)), b.radius * scale});
+  };
+  for (const BtfObject& o : objects_) place(o.bounds, o.desc->objectToWorld(t));
+  for (const MeshObject& m : meshes_) place(m.bounds, m.desc->transform.at(t));
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const Bounds& b : world) lo = glm::min(lo, b.centre - b.radius), hi = glm::max(hi, b.centre + b.radius);
+  Bounds all{0.5 * (lo + hi), 0.0};
+  for (const Bounds& b : world) all.radius = std::max(all.radius, glm::length(b.centre - all.centre) + b.radius);
+  all.radius = std::max(all.radius, 1e-6);
+  return all;
 }
 
 SceneRenderer::~SceneRenderer() { frames_.wait(); }
@@ -144,6 +191,29 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
       if (stats) stats->texturesUsed += s.texturesUsed, stats->texturesDecoded += s.texturesDecoded;
     }
   }
+  // Shadow maps: every object and mesh from each shadowed light. Caster ids: objects 1.., then meshes.
+  std::vector<glm::mat4> lightClip(scene_.lights.size(), glm::mat4(1.0f));
+  if (atlas_) {
+    const Bounds bounds = sceneBounds(t);
+    atlas_->beginFrame(frame.cmd());
+    for (size_t l = 0; l < scene_.lights.size(); ++l) {
+      if (shadowSlot_[l] == BTFX_NO_SHADOW) continue;
+      lightClip[l] = glm::mat4(engine::ShadowAtlas::lightViewProjection(scene_.lights[l].directionAt(t), bounds.centre, bounds.radius));
+      atlas_->beginMap(frame.cmd());
+      for (size_t i = 0; i < objects_.size(); ++i)
+        objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
+      for (size_t i = 0; i < meshes_.size(); ++i)
+        meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(meshes_[i].desc->transform.at(t)),
+                                    uint32_t(1 + objects_.size() + i));
+      atlas_->endMap(frame.cmd(), shadowSlot_[l]);
+      const float floor = float(1.0 - scene_.lights[l].shadowStrength);
+      const float texel = float(2.0 * bounds.radius / atlas_->size());
+      lighting.lights[l].shadow = atlas_->lookup(lightClip[l], shadowSlot_[l], BTFX_SELF_NONE, floor, 1.5f * texel);
+    }
+    atlas_->endFrame(frame.cmd());
+    lighting.shadowAtlas = atlas_->descriptor();
+  }
+
   target_.begin(frame.cmd(), scene_.background);
   for (const MeshObject& m : meshes_) {
     const engine::PbrMaterial material{glm::vec3(m.desc->material.baseColor), float(m.desc->material.roughness),
@@ -151,9 +221,19 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
     m.pass->draw(frame, lighting, glm::mat4(m.desc->transform.at(t)), material);
   }
   size_t v = 0;
-  for (BtfObject& o : objects_)
-    for (size_t l = 0; l < scene_.lights.size(); ++l, ++v)
-      o.passes[l]->draw(frame, views[v]->objectToClip, {options_.alpha, lighting.lights[l].radiance, l > 0});
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    const BtfObject& o = objects_[i];
+    const glm::mat4 objectToWorld(o.desc->objectToWorld(t));
+    for (size_t l = 0; l < scene_.lights.size(); ++l, ++v) {
+      engine::BtfModelPass::DrawOptions draw{options_.alpha, lighting.lights[l].radiance, l > 0, std::nullopt, {}};
+      if (atlas_ && shadowSlot_[l] != BTFX_NO_SHADOW) {
+        draw.shadow = atlas_->lookup(lightClip[l] * objectToWorld, shadowSlot_[l], uint32_t(1 + i),
+                                     float(1.0 - scene_.lights[l].shadowStrength), 0.0f);
+        draw.shadowAtlas = atlas_->descriptor();
+      }
+      o.passes[l]->draw(frame, views[v]->objectToClip, draw);
+    }
+  }
   target_.end(frame.cmd());
   const engine::Readback readback = target_.recordReadback(frame);
   frames_.submit();

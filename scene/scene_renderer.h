@@ -4,8 +4,10 @@
 // when the renderer is made; each frame evaluates the animation at its time. A captured object under
 // several lights is the sum of its per-light lookups (the BTF is linear in the light): one BTF pass per
 // (object, light), the first drawn with the paper's alpha blend over what is behind, the others added.
-// Meshes get the metallic-roughness material of engine/render/pbr_mesh_pass.h. Shadows between objects
-// are not drawn yet.
+// Meshes get the metallic-roughness material of engine/render/pbr_mesh_pass.h. Each light with shadows
+// on gets a shadow map per frame (engine/render/shadow_map.h) over a sphere that holds every object and
+// mesh at that time: captured objects cast shadows on meshes and on each other, meshes on everything;
+// a captured object ignores its own (its textures hold them).
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -15,6 +17,7 @@
 #include "engine/render/btf_model_pass.h"
 #include "engine/render/btf_view.h"
 #include "engine/render/pbr_mesh_pass.h"
+#include "engine/render/shadow_map.h"
 #include "engine/render/texture_source.h"
 #include "engine/vk/frame_context.h"
 #include "engine/vk/render_target.h"
@@ -58,14 +61,21 @@ private:
     std::unique_ptr<format::Model> model;
     std::unique_ptr<engine::TextureSource> textures;
   };
+  // A sphere that holds an object or a mesh, in its own frame.
+  struct Bounds {
+    glm::dvec3 centre{0.0};
+    double radius = 0;
+  };
   struct BtfObject {
     const BtfObjectDesc* desc;
+    Bounds bounds;
     engine::TextureSource* source;
     std::vector<std::unique_ptr<engine::BtfModelPass>> passes; // one per light
     std::vector<float> deformedMesh;                           // from deformed_mesh; empty: none
   };
   struct MeshObject {
     const MeshObjectDesc* desc;
+    Bounds bounds;
     std::unique_ptr<engine::PbrMeshPass> pass;
   };
 
@@ -77,8 +87,14 @@ private:
   std::vector<std::filesystem::path> sourcePaths_;
   std::vector<BtfObject> objects_;
   std::vector<MeshObject> meshes_;
+  std::unique_ptr<engine::ShadowAtlas> atlas_; // null: no light casts shadows
+  std::unique_ptr<engine::ShadowCasterPass> casters_;
+  std::vector<uint32_t> shadowSlot_;           // per light: its map in the atlas, or BTFX_NO_SHADOW
   engine::RenderTarget target_;
   engine::FrameContext frames_;
+
+  // The sphere that holds every object and mesh at time t, world frame.
+  Bounds sceneBounds(double t) const;
 };
 
 // The view of a version 1 scene's object (or any scene's first object under its first light) at time t:

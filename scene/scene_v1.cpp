@@ -61,6 +61,7 @@ Scene readVersion1(const JsonField& root, const std::filesystem::path& path) {
   if (std::abs(glm::length(d) - 1.0) > 1e-3) direction.fail("expected a unit vector");
   LightDesc light;
   light.direction = d;
+  light.shadows = false; // one object, its own shadows in its textures
   s.lights.push_back(light);
 
   BtfObjectDesc o;

@@ -7,6 +7,9 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   lit_mesh.frag.glsl
   pbr_mesh.vert.glsl
   pbr_mesh.frag.glsl
+  shadow.frag.glsl
+  shadow_mesh.vert.glsl
+  shadow_btf.vert.glsl
   decode_terms.comp.glsl
   decode_model.comp.glsl
   decode.vert.glsl

@@ -12,10 +12,15 @@
 // modulated weights, so background captured at the contour never bleeds in; the fragment's alpha is the
 // modulated weights' share, blended over what the frame holds.
 layout(set = 0, binding = 3) uniform samplerBuffer cache; // RGBA texel slot * texels + t (layout.h)
+#define BTFX_SHADOW_ATLAS_BINDING 4
+#include "shadow.h"
+// Shadows other objects cast on this one under the draw's light (the captured textures hold its own).
+layout(std430, set = 0, binding = 5) readonly buffer Shadow { BtfShadow shadow; };
 
 layout(location = 0) in vec3 inBary;
 layout(location = 1) flat in uvec4 inSlot[7];  // the triangle's distinct cache slots (decode.vert.glsl)
 layout(location = 8) in vec4 inWeight[7];      // their weights, blended across the triangle
+layout(location = 15) in vec3 inObject;
 layout(location = 0) out vec4 outColor;
 
 // Texture `slot` at the lattice point: three texel fetches, each one RGBA texel.
@@ -50,5 +55,5 @@ void main() {
     outColor = codesToLinear(covered > 0.0 ? color / covered : vec3(0.0));
     outColor.a = total > 0.0 ? covered / total : 0.0;
   }
-  outColor.rgb *= pc.tint.rgb;
+  outColor.rgb *= pc.tint.rgb * shadowVisibility(shadow.lookup, inObject);
 }

@@ -12,6 +12,7 @@ layout(std430, set = 0, binding = 2) readonly buffer Samples { TriangleSamples s
 layout(location = 0) out vec3 outBary; // the paper's (1 - s0 - s1, s0, s1)
 layout(location = 1) flat out uvec4 outSlot[7];   // TriangleSamples.slot[e] at [e / 4][e % 4], its count at [6].w
 layout(location = 8) out vec4 outWeight[7];       // weight of entry e at this corner at [e / 4][e % 4]
+layout(location = 15) out vec3 outObject;         // object-frame position, for the shadow lookup
 
 void main() {
   uint triangle = modelTriangle(), corner = modelCorner();
@@ -26,5 +27,6 @@ void main() {
   }
   outSlot[6].w = count;
   outBary = modelCornerBary();
+  outObject = modelPosition();
   gl_Position = modelClipPosition();
 }

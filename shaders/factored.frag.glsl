@@ -13,9 +13,14 @@
 // opaque (the decode path does the paper's alpha blend).
 layout(std430, set = 0, binding = 2) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
 layout(std430, set = 0, binding = 3) readonly buffer Coefficients { float coefficients[]; };
+#define BTFX_SHADOW_ATLAS_BINDING 4
+#include "shadow.h"
+// Shadows other objects cast on this one under the draw's light (the captured textures hold its own).
+layout(std430, set = 0, binding = 5) readonly buffer Shadow { BtfShadow shadow; };
 
 layout(location = 0) flat in uint inTriangle;
 layout(location = 1) in vec3 inBary;
+layout(location = 2) in vec3 inObject;
 layout(location = 0) out vec4 outColor;
 
 void main() {
@@ -38,5 +43,5 @@ void main() {
   if (pc.channels == 1u) color = vec3(color.r);
   if (pc.colourSpace == BTFX_COLOUR_LUM_CHROMA) color = lumChromaToRgb(color);
   outColor = codesToLinear(color);
-  outColor.rgb *= pc.tint.rgb;
+  outColor.rgb *= pc.tint.rgb * shadowVisibility(shadow.lookup, inObject);
 }

@@ -39,9 +39,29 @@ struct PbrMeshConstants {
   mat4 objectToClip;  // object to Vulkan clip space
   mat4 objectToWorld; // rotation, uniform scale and translation: normals use its upper 3x3
 };
+// Shadow maps (engine/render/shadow_map.h): each shadowed light's map is a square of (depth, caster id)
+// texels in one storage buffer, the atlas; casters write it through shadow.frag.glsl, receivers read
+// it through shadow.h.
+#define BTFX_NO_SHADOW 0xFFFFFFFFu // ShadowLookup.slot: the light casts no shadow
+#define BTFX_SELF_NONE 0xFFFFFFFFu // ShadowLookup.self: every caster shadows this receiver (CG meshes)
+struct ShadowConstants {
+  mat4 objectToLightClip;
+  uint casterId; // 1, 2, ...; 0 where nothing was drawn
+  uint pad0, pad1, pad2;
+};
+struct ShadowLookup {
+  mat4 toShadow; // the receiver's frame (object frame for captured objects, world for meshes) to the light's clip space
+  uint slot;     // which map of the atlas, or BTFX_NO_SHADOW
+  uint size;     // texels along a side of a map
+  uint self;     // the receiver's own caster id, whose shadows it ignores (captured textures hold their own), or BTFX_SELF_NONE
+  uint pad0;
+  vec4 params;   // x: depth bias (light clip units), y: light left in shadow (0..1), z: normal offset (world units)
+};
+
 struct PbrLight {
   vec4 direction; // unit, toward the light, world frame
   vec4 radiance;  // rgb: colour x intensity (a Lambert surface of albedo 1 facing it shows rgb)
+  ShadowLookup shadow;
 };
 struct PbrShading {
   vec4 baseColor;      // linear rgb; a unused
@@ -51,6 +71,11 @@ struct PbrShading {
   uint lightCount;
   uint pad0, pad1, pad2;
   PbrLight lights[BTFX_MAX_LIGHTS];
+};
+
+// Per draw of a captured object (decode.frag.glsl, factored.frag.glsl): its light's shadow map.
+struct BtfShadow {
+  ShadowLookup lookup;
 };
 
 // Push constants of decode_terms.comp.glsl: out[c][t] = dc[c] + sum_k coefficients[c][k] * basis[k][t].
@@ -172,8 +197,13 @@ static_assert(sizeof(LitMeshConstants) <= 128, "push constants beyond the guaran
 
 static_assert(sizeof(PbrMeshConstants) == 128);
 static_assert(offsetof(PbrMeshConstants, objectToWorld) == 64);
-static_assert(sizeof(PbrLight) == 32);
-static_assert(sizeof(PbrShading) == 80 + 32 * BTFX_MAX_LIGHTS);
+static_assert(sizeof(ShadowConstants) == 80);
+static_assert(sizeof(ShadowLookup) == 96);
+static_assert(offsetof(ShadowLookup, slot) == 64 && offsetof(ShadowLookup, params) == 80);
+static_assert(sizeof(PbrLight) == 128);
+static_assert(offsetof(PbrLight, shadow) == 32);
+static_assert(sizeof(PbrShading) == 80 + 128 * BTFX_MAX_LIGHTS);
+static_assert(sizeof(BtfShadow) == 96);
 static_assert(offsetof(PbrShading, material) == 16 && offsetof(PbrShading, cameraPosition) == 32 &&
               offsetof(PbrShading, ambient) == 48 && offsetof(PbrShading, lightCount) == 64 && offsetof(PbrShading, lights) == 80);
 

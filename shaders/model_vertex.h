@@ -18,9 +18,12 @@ vec3 modelCornerBary() {
   return vec3(corner == 0u ? 1.0 : 0.0, corner == 1u ? 1.0 : 0.0, corner == 2u ? 1.0 : 0.0);
 }
 
-vec4 modelClipPosition() {
+// The corner's position in the object frame.
+vec3 modelPosition() {
   uint v = indices[modelTriangle() * 3u + modelCorner()];
-  return pc.objectToClip * vec4(positions[3u * v], positions[3u * v + 1u], positions[3u * v + 2u], 1.0);
+  return vec3(positions[3u * v], positions[3u * v + 1u], positions[3u * v + 2u]);
 }
+
+vec4 modelClipPosition() { return pc.objectToClip * vec4(modelPosition(), 1.0); }
 
 #endif

@@ -8,6 +8,8 @@
 // Lambert surface of albedo a facing a light of radiance E shows a E, as the captured objects' textures
 // show the rig lamp's light. Linear RGB out; the readback encodes sRGB for PNG.
 layout(std430, set = 0, binding = 1) readonly buffer Shading { PbrShading shading; };
+#define BTFX_SHADOW_ATLAS_BINDING 2
+#include "shadow.h"
 
 layout(location = 0) in vec3 inWorld;
 layout(location = 1) in vec3 inNormal;
@@ -30,6 +32,9 @@ void main() {
     vec3 l = shading.lights[i].direction.xyz;
     float nl = dot(n, l);
     if (nl <= 0.0) continue;
+    // Looked up a little off the surface, along its normal, so that it does not shadow itself (acne).
+    ShadowLookup s = shading.lights[i].shadow;
+    float visible = shadowVisibility(s, inWorld + s.params.z * n);
     vec3 h = normalize(l + v);
     float nh = max(dot(n, h), 0.0), vh = max(dot(v, h), 0.0);
     float d = a2 / (PI * pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
@@ -37,7 +42,7 @@ void main() {
     vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - vh, 5.0);
     vec3 specular = d * visibility * fresnel;
     // (diffuse / PI + specular) x E x cos, times PI so that albedo a under E shows a E.
-    color += ((1.0 - fresnel) * diffuse + PI * specular) * shading.lights[i].radiance.rgb * nl;
+    color += ((1.0 - fresnel) * diffuse + PI * specular) * shading.lights[i].radiance.rgb * nl * visible;
   }
   outColor = vec4(color, 1.0);
 }

@@ -8,6 +8,7 @@
 
 #include "format/texel_lattice.h"
 #include "engine/render/deformation.h"
+#include "engine/render/shadow_map.h"
 #include "engine/vk/device.h"
 #include "engine/vk/render_target.h"
 
@@ -51,6 +52,7 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
                        MemoryUse::DeviceLocal, "the texture cache");
   const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
   coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+  noAtlas_ = Buffer(device, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
 }
 
 void BtfModelPass::upload(const void* data, size_t bytes) {
@@ -185,14 +187,25 @@ void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, const DrawO
   if (options.additive && !additivePipeline_)
     additivePipeline_.emplace(Pipeline::graphics(*device_, vertex_, fragment_, graphicsState(*source_, true), sizeof(gpu::BtfModelConstants)));
   const Pipeline& pipeline = options.additive ? *additivePipeline_ : pipeline_;
+  const bool shadowed = options.shadow && options.shadowAtlas.buffer;
+  const gpu::BtfShadow shadow{shadowed ? *options.shadow : ShadowAtlas::none()};
+  const BufferRange lookup = frame.upload(&shadow, sizeof shadow);
+  const VkDescriptorBufferInfo atlas = shadowed ? options.shadowAtlas : noAtlas_.descriptor();
   pipeline.bind(cmd);
   if (path_ == RenderPath::Decode)
-    pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), samples_->descriptor(), cache_.view()});
+    pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), samples_->descriptor(), cache_.view(), atlas,
+                               lookup.descriptor()});
   else
     pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
-                               coefficients_.descriptor()});
+                               coefficients_.descriptor(), atlas, lookup.descriptor()});
   pipeline.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
+}
+
+void BtfModelPass::castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip,
+                              uint32_t casterId) const {
+  frame.keep(positions_);
+  casters.drawBtf(frame.cmd(), positions_->descriptor(), indexBuffer_.descriptor(), uint32_t(indices_.size()), objectToLightClip, casterId);
 }
 
 void BtfModelPass::setPositions(std::span<const float> positions) {

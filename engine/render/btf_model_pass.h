@@ -28,6 +28,7 @@
 namespace btfx::engine {
 
 class Device;
+class ShadowCasterPass;
 
 enum class RenderPath { Decode, Factored };
 const char* renderPathName(RenderPath path);
@@ -54,10 +55,14 @@ public:
   // path; the factored path draws opaque). tint: the light's colour x intensity (1: the rig's lamp).
   // additive: adds to a surface this pass already drew in the frame (a further light: the BTF is linear
   // in the light, so an object under several lights is the sum of its per-light lookups).
+  // shadow: the draw's light's shadow map lookup from the object frame (ShadowAtlas::lookup, with this
+  // object's caster id as `self`) and the atlas; unset: no shadow.
   struct DrawOptions {
     bool alpha = true;
     glm::vec3 tint{1.0f};
     bool additive = false;
+    std::optional<gpu::ShadowLookup> shadow;
+    VkDescriptorBufferInfo shadowAtlas{};
   };
   void draw(Frame& frame, const glm::mat4& objectToClip, bool alpha = true) const {
     draw(frame, objectToClip, DrawOptions{alpha, glm::vec3(1.0f), false});
@@ -66,6 +71,8 @@ public:
   // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own, from
   // the next frame drawn on; frames in flight keep the positions they were recorded with.
   void setPositions(std::span<const float> positions);
+  // Records the mesh (deformed, if set) into a shadow map (between ShadowAtlas::beginMap and endMap).
+  void castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
 
   RenderPath path() const { return path_; }
   // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
@@ -93,6 +100,7 @@ private:
   mutable std::optional<Pipeline> additivePipeline_; // made on the first additive draw
   std::shared_ptr<Buffer> positions_;
   Buffer indexBuffer_, coefficients_;
+  Buffer noAtlas_; // bound where the draw has no shadow map
   // The per-triangle data of the last plan (samples or conditions), and the pool it comes from: a buffer
   // is free when only the pool holds it (frames keep what they draw with until they retire).
   std::shared_ptr<Buffer> samples_;

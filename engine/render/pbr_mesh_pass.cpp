@@ -4,6 +4,7 @@
 
 #include "base/error.h"
 #include "engine/vk/device.h"
+#include "engine/render/shadow_map.h"
 #include "engine/vk/render_target.h"
 
 namespace btfx::engine {
@@ -19,7 +20,7 @@ PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh)
                                    sizeof(gpu::PbrMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
-      indexCount_(uint32_t(mesh.indices.size())) {
+      noAtlas_(device, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal), indexCount_(uint32_t(mesh.indices.size())) {
   if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
 }
@@ -32,15 +33,24 @@ void PbrMeshPass::draw(Frame& frame, const PbrLighting& lighting, const glm::mat
   shading.ambient = glm::vec4(lighting.ambient, 0.0f);
   shading.lightCount = uint32_t(std::min<size_t>(lighting.lights.size(), BTFX_MAX_LIGHTS));
   for (uint32_t i = 0; i < shading.lightCount; ++i)
-    shading.lights[i] = {glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f), glm::vec4(lighting.lights[i].radiance, 0.0f)};
+    shading.lights[i] = {glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f), glm::vec4(lighting.lights[i].radiance, 0.0f),
+                         lighting.shadowAtlas.buffer ? lighting.lights[i].shadow : ShadowAtlas::none()};
   const BufferRange range = frame.upload(&shading, sizeof shading);
   const gpu::PbrMeshConstants constants{lighting.worldToClip * objectToWorld, objectToWorld};
   const VkCommandBuffer cmd = frame.cmd();
   pipeline_.bind(cmd);
-  pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor()});
+  pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor(),
+                              lighting.shadowAtlas.buffer ? lighting.shadowAtlas : noAtlas_.descriptor()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
+}
+
+gpu::ShadowLookup DirectionalLight::noShadow() { return ShadowAtlas::none(); }
+
+void PbrMeshPass::castShadow(VkCommandBuffer cmd, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip,
+                             uint32_t casterId) const {
+  casters.drawMesh(cmd, vertices_.descriptor(), indices_.handle(), indexCount_, objectToLightClip, casterId);
 }
 
 } // namespace btfx::engine

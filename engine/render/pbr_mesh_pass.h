@@ -11,6 +11,7 @@
 #include "engine/vk/frame_context.h"
 #include "engine/vk/pipeline.h"
 #include "engine/vk/shader.h"
+#include "shaders/layout.h"
 
 namespace btfx::engine {
 
@@ -25,6 +26,9 @@ struct PbrMaterial {
 struct DirectionalLight {
   glm::vec3 direction{0, 1, 0}; // toward the light, world frame (normalised here)
   glm::vec3 radiance{1.0f};     // colour x intensity
+  // Its shadow map lookup from the world frame (ShadowAtlas::lookup), or none.
+  gpu::ShadowLookup shadow = noShadow();
+  static gpu::ShadowLookup noShadow();
 };
 
 // What every mesh of a frame shares: the camera and the lights (at most BTFX_MAX_LIGHTS).
@@ -33,7 +37,11 @@ struct PbrLighting {
   glm::vec3 cameraPosition{0.0f};
   glm::vec3 ambient{0.0f};
   std::vector<DirectionalLight> lights;
+  // The shadow atlas the lights' lookups read (ShadowAtlas::descriptor()); empty: no shadows.
+  VkDescriptorBufferInfo shadowAtlas{};
 };
+
+class ShadowCasterPass;
 
 class PbrMeshPass {
 public:
@@ -41,11 +49,14 @@ public:
   PbrMeshPass(const Device& device, const Mesh& mesh);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
+  // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap).
+  void castShadow(VkCommandBuffer cmd, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
 
 private:
   Shader vertex_, fragment_;
   Pipeline pipeline_;
   Buffer vertices_, indices_;
+  Buffer noAtlas_; // bound where the frame has no shadow maps
   uint32_t indexCount_;
 };
 

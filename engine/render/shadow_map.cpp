@@ -1,0 +1,131 @@
+#include "engine/render/shadow_map.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/vk/device.h"
+
+namespace btfx::engine {
+
+GraphicsState ShadowAtlas::graphicsState() {
+  GraphicsState s;
+  s.colorFormats = {kColorFormat};
+  s.depthFormat = kDepthFormat;
+  s.cullMode = VK_CULL_MODE_NONE; // both sides cast: open meshes, and no light leaks through thin parts
+  return s;
+}
+
+ShadowAtlas::ShadowAtlas(const Device& device, uint32_t size, uint32_t maps)
+    : size_(size), maps_(std::max(maps, 1u)),
+      color_(device, size, size, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+      depth_(device, size, size, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT),
+      texels_(device, VkDeviceSize(size) * size * 8 * maps_, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+              MemoryUse::DeviceLocal) {}
+
+void ShadowAtlas::beginFrame(VkCommandBuffer cmd) {
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+}
+
+void ShadowAtlas::beginMap(VkCommandBuffer cmd) {
+  transitionImage(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = color_.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color.float32[0] = 1.0f; // farthest depth, no caster (id 0)
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = depth_.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = {{0, 0}, {size_, size_}};
+  info.layerCount = 1;
+  info.colorAttachmentCount = 1;
+  info.pColorAttachments = &color;
+  info.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &info);
+  const VkViewport viewport{0, 0, float(size_), float(size_), 0, 1};
+  const VkRect2D scissor{{0, 0}, {size_, size_}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot) {
+  vkCmdEndRendering(cmd);
+  transitionImage(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  VkBufferImageCopy region{};
+  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * 8;
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {size_, size_, 1};
+  vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, texels_.handle(), 1, &region);
+}
+
+void ShadowAtlas::endFrame(VkCommandBuffer cmd) {
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+glm::dmat4 ShadowAtlas::lightViewProjection(const glm::dvec3& towardLight, const glm::dvec3& centre, double radius) {
+  const glm::dvec3 d = glm::normalize(towardLight);
+  const glm::dvec3 up = std::abs(d.y) > 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dmat4 view = glm::lookAt(centre + 2.0 * radius * d, centre, up); // right-handed, looking down -z
+  // Orthographic, Vulkan clip space: x, y over [-radius, radius], depth 0..1 from radius to 3 radius.
+  glm::dmat4 p(1.0);
+  p[0][0] = 1.0 / radius;
+  p[1][1] = 1.0 / radius;
+  p[2][2] = -1.0 / (2.0 * radius);
+  p[3][2] = -0.5; // z_view = -radius -> 0, z_view = -3 radius -> 1
+  return p * view;
+}
+
+gpu::ShadowLookup ShadowAtlas::lookup(const glm::mat4& receiverToLightClip, uint32_t slot, uint32_t self, float floor,
+                                      float normalOffset) const {
+  gpu::ShadowLookup s{};
+  s.toShadow = receiverToLightClip;
+  s.slot = slot;
+  s.size = size_;
+  s.self = self;
+  s.params = glm::vec4(2.0f / float(size_), floor, normalOffset, 0.0f); // bias: two texels of depth at 45 degrees
+  return s;
+}
+
+gpu::ShadowLookup ShadowAtlas::none() {
+  gpu::ShadowLookup s{};
+  s.toShadow = glm::mat4(1.0f);
+  s.slot = BTFX_NO_SHADOW;
+  s.self = BTFX_SELF_NONE;
+  s.params = glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
+  return s;
+}
+
+ShadowCasterPass::ShadowCasterPass(const Device& device)
+    : meshVertex_(device, "shadow_mesh.vert"), btfVertex_(device, "shadow_btf.vert"), fragment_(device, "shadow.frag"),
+      mesh_(Pipeline::graphics(device, meshVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))),
+      btf_(Pipeline::graphics(device, btfVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))) {}
+
+void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t indexCount,
+                                const glm::mat4& objectToLightClip, uint32_t casterId) const {
+  const gpu::ShadowConstants c{objectToLightClip, casterId, 0, 0, 0};
+  mesh_.bind(cmd);
+  mesh_.pushBuffers(cmd, {vertices});
+  mesh_.pushConstants(cmd, c);
+  vkCmdBindIndexBuffer(cmd, indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
+}
+
+void ShadowCasterPass::drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,
+                               uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId) const {
+  const gpu::ShadowConstants c{objectToLightClip, casterId, 0, 0, 0};
+  btf_.bind(cmd);
+  btf_.pushBuffers(cmd, {positions, indices});
+  btf_.pushConstants(cmd, c);
+  vkCmdDraw(cmd, indexCount, 1, 0, 0);
+}
+
+} // namespace btfx::engine

@@ -1,0 +1,74 @@
+#pragma once
+// Shadow maps for directional lights. ShadowAtlas renders one map per shadowed light (orthographic, over a
+// sphere that holds the scene) into an R32G32 image of (light-clip depth, caster id) and copies it into
+// its slot of one storage buffer, the atlas, which receivers read (shaders/shadow.h): 3 x 3
+// percentage-closer filtering, and a receiver ignores its own id, so that a captured object, whose
+// textures already hold its own shadows, is darkened only by others. ShadowCasterPass holds the
+// depth-only pipelines the casters draw with (PbrMeshPass::castShadow, BtfModelPass::castShadow).
+#include <glm/glm.hpp>
+
+#include "engine/vk/buffer.h"
+#include "engine/vk/image.h"
+#include "engine/vk/pipeline.h"
+#include "engine/vk/shader.h"
+#include "shaders/layout.h"
+
+namespace btfx::engine {
+
+class Device;
+
+class ShadowAtlas {
+public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R32G32_SFLOAT;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+  static GraphicsState graphicsState();
+
+  // `maps` maps of size x size texels (8 bytes each).
+  ShadowAtlas(const Device& device, uint32_t size, uint32_t maps);
+
+  // Orders this frame's copies after the fragment reads of frames before it; once per frame, first.
+  void beginFrame(VkCommandBuffer cmd);
+  // Clears the map image and begins rendering into it; casters draw between beginMap and endMap.
+  void beginMap(VkCommandBuffer cmd);
+  // Ends rendering and copies the map into `slot`.
+  void endMap(VkCommandBuffer cmd, uint32_t slot);
+  // Makes the copies visible to the frame's fragment shaders; once per frame, after the last map.
+  void endFrame(VkCommandBuffer cmd);
+
+  VkDescriptorBufferInfo descriptor() const { return texels_.descriptor(); }
+  uint32_t size() const { return size_; }
+  uint32_t maps() const { return maps_; }
+  VkDeviceSize bytes() const { return texels_.size(); }
+
+  // World to the light's clip space: looking along -towardLight, x and y over the sphere's extent, depth
+  // 0..1 over its diameter.
+  static glm::dmat4 lightViewProjection(const glm::dvec3& towardLight, const glm::dvec3& centre, double radius);
+  // The lookup a receiver hands its shader: `receiverToLightClip` from the receiver's frame, its own
+  // caster id (or BTFX_SELF_NONE), the light left in shadow (0..1) and the normal offset (world units).
+  gpu::ShadowLookup lookup(const glm::mat4& receiverToLightClip, uint32_t slot, uint32_t self, float floor,
+                           float normalOffset) const;
+  // A lookup that finds no shadow.
+  static gpu::ShadowLookup none();
+
+private:
+  uint32_t size_, maps_;
+  Image color_, depth_;
+  Buffer texels_;
+};
+
+class ShadowCasterPass {
+public:
+  explicit ShadowCasterPass(const Device& device);
+  // A conventional mesh: MeshVertex storage buffer and an index buffer.
+  void drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t indexCount,
+                const glm::mat4& objectToLightClip, uint32_t casterId) const;
+  // A captured object's mesh: x y z floats and a storage buffer of 3 indices per triangle.
+  void drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,
+               uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId) const;
+
+private:
+  Shader meshVertex_, btfVertex_, fragment_;
+  Pipeline mesh_, btf_;
+};
+
+} // namespace btfx::engine
