@@ -1,0 +1,85 @@
+// Shadows in composed scenes (scene/scene_renderer.h): a CG box shadows a captured object below it, a
+// captured object shadows the CG floor below it, and what no shadow reaches is the same picture as with
+// shadows off. The captured object is a flat square whose textures are one grey under every condition,
+// so any change in its pixels is the shadow's.
+#include <doctest/doctest.h>
+
+#include <fstream>
+
+#include "compress/polygon_compressor.h"
+#include "format/model_format.h"
+#include "scene/scene_renderer.h"
+#include "support/gpu_fixture.h"
+#include "support/test_data.h"
+
+using namespace btfx;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A 1 x 1 square in y = 0 facing +y, its textures all code 200 (4 x 2 views, 4 x 3 lights, 6 texels).
+format::Model greySquare() {
+  format::PolygonTextures p;
+  p.grid = {6, 4, 2, 4, 3};
+  p.channels = 3;
+  p.values.assign(3 * p.grid.textures() * p.grid.texels, 200.0f);
+  p.present.assign(p.grid.textures(), 1);
+  format::Model m;
+  m.grid = p.grid;
+  m.channels = 3;
+  m.stepDegrees[0] = 90, m.stepDegrees[1] = 30, m.stepDegrees[2] = 90, m.stepDegrees[3] = 30;
+  m.viewElevationStartDeg = 0;
+  m.lightElevationStartDeg = -30;
+  m.mesh.positions = {-0.5f, 0, -0.5f, -0.5f, 0, 0.5f, 0.5f, 0, 0.5f, 0.5f, 0, -0.5f};
+  m.mesh.indices = {0, 1, 2, 0, 2, 3}; // counter-clockwise seen from +y
+  const compress::ChannelOptions options = compress::paperChannelOptions(format::Method::Tpe3);
+  for (int polygon = 0; polygon < 2; ++polygon)
+    for (format::ModelChannel& c : compress::compressPolygon(p, options, "square")) m.tensors.push_back(std::move(c));
+  return m;
+}
+
+std::string sceneText(bool shadows) {
+  return std::string(R"({"version": 2, "image_size": [320, 240], "background": [0, 0, 0], "ambient": [0.1, 0.1, 0.1],
+    "cameras": [{"look_at": {"eye": [0, 6, 6], "target": [0, -0.5, 0], "fov_y_deg": 45}}],
+    "lights": [{"direction": [0, 1, 0], "shadow_strength": 0.8, "shadows": )") +
+         (shadows ? "true" : "false") + R"(}],
+    "objects": [{"name": "left", "model": "square.btfm", "translation": [-1.5, 0, 0]},
+                {"name": "right", "model": "square.btfm", "translation": [1.5, 0, 0]}],
+    "meshes": [{"name": "box", "primitive": {"box": [0.4, 0.4, 0.4]}, "translation": [-1.5, 1, 0]},
+               {"name": "floor", "primitive": {"plane": [8, 8]}, "translation": [0, -1, 0],
+                "material": {"base_color": [0.6, 0.6, 0.6], "roughness": 1}}]})";
+}
+
+float luminanceAt(const image::ImageData& image, const engine::Camera& camera, glm::dvec3 world) {
+  const glm::dvec2 p = camera.project(world);
+  const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
+  REQUIRE((x >= 0 && y >= 0 && x < image.width && y < image.height));
+  const float* rgba = &image.rgba[4 * (size_t(y) * size_t(image.width) + size_t(x))];
+  return (rgba[0] + rgba[1] + rgba[2]) / 3.0f;
+}
+
+} // namespace
+
+TEST_CASE("shadows: CG on captured, captured on CG, and nothing else changes") {
+  const fs::path dir = test::freshDir("scene_shadows");
+  format::writeModel(dir / "square.btfm", greySquare());
+  std::ofstream(dir / "on.json") << sceneText(true);
+  std::ofstream(dir / "off.json") << sceneText(false);
+  test::GpuFixture gpu;
+  const scene::Scene on = scene::readScene(dir / "on.json"), off = scene::readScene(dir / "off.json");
+  scene::SceneRenderer withShadows(gpu.device(), on, {}), without(gpu.device(), off, {});
+  const image::ImageData a = withShadows.render(0), b = without.render(0);
+  const engine::Camera camera = on.cameras[0].at(0, on.width, on.height);
+
+  const glm::dvec3 onLeftSquareUnderBox(-1.5, 0, 0.05), onLeftSquareInLight(-1.5, 0, -0.42);
+  const glm::dvec3 onFloorUnderRightSquare(1.5, -1, -0.4), onFloorInLight(1.5, -1, -1.5);
+  // The box takes 80% of the light from the captured square below it; the square from the floor.
+  CHECK(luminanceAt(a, camera, onLeftSquareUnderBox) < 0.5f * luminanceAt(b, camera, onLeftSquareUnderBox));
+  CHECK(luminanceAt(a, camera, onFloorUnderRightSquare) < 0.6f * luminanceAt(b, camera, onFloorUnderRightSquare));
+  // Where no shadow falls (and the captured squares cast none on themselves), the same picture.
+  CHECK(luminanceAt(a, camera, onLeftSquareInLight) == doctest::Approx(luminanceAt(b, camera, onLeftSquareInLight)).epsilon(1e-4));
+  CHECK(luminanceAt(a, camera, onFloorInLight) == doctest::Approx(luminanceAt(b, camera, onFloorInLight)).epsilon(1e-4));
+  const glm::dvec3 rightSquareCentre(1.5, 0, 0);
+  CHECK(luminanceAt(a, camera, rightSquareCentre) == doctest::Approx(luminanceAt(b, camera, rightSquareCentre)).epsilon(1e-4));
+  CHECK(luminanceAt(b, camera, rightSquareCentre) > 0.3f); // the square is drawn: code 200 is 0.58 linear
+}
