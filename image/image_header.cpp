@@ -1,6 +1,7 @@
 #include "image/image_header.h"
 
 #include <cstring>
+#include <optional>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -41,6 +42,12 @@ Result<ImageHeader> parsePng(std::span<const std::byte> b, const std::string& fi
 
 Result<ImageHeader> parseExr(std::span<const std::byte> b, const std::string& file) {
   // magic (4), version and flags (4), then attributes: name\0 type\0 int32 size, value; an empty name ends them.
+  // Every attribute is walked, not only up to dataWindow: OpenEXR allocates an attribute's declared size
+  // before reading it (the fuzzer found 700-byte files that made it allocate and clear gigabytes).
+  // Multi-part and deep files (flags 0x1000, 0x800), which btfx never writes, are refused.
+  const uint32_t flags = uint32_t(littleEndian32(&b[4]));
+  if (flags & 0x1800u) return inputError(file, "EXR header", "a multi-part or deep EXR file (btfx reads single-part scanline or tiled images)");
+  std::optional<ImageHeader> header;
   size_t at = 8;
   auto readString = [&](std::string& out) -> bool {
     out.clear();
@@ -67,11 +74,13 @@ Result<ImageHeader> parseExr(std::span<const std::byte> b, const std::string& fi
       const int64_t x1 = littleEndian32(&b[at + 8]), y1 = littleEndian32(&b[at + 12]);
       const int64_t w = x1 - x0 + 1, h = y1 - y0 + 1;
       if (w < 1 || h < 1 || w > 65535 || h > 65535) return inputError(file, "EXR header", "dataWindow out of range");
-      return ImageHeader{int(w), int(h), 32};
+      if (header) return inputError(file, "EXR header", "two dataWindow attributes");
+      header = ImageHeader{int(w), int(h), 32};
     }
     at += size_t(size);
   }
-  return inputError(file, "EXR header", "no dataWindow attribute");
+  if (!header) return inputError(file, "EXR header", "no dataWindow attribute");
+  return *header;
 }
 
 } // namespace

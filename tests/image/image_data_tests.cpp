@@ -67,6 +67,24 @@ TEST_CASE("bad image files are input errors that name the file") {
       }
     }
   }
+  SUBCASE("an EXR attribute after dataWindow declaring more bytes than the file (OpenEXR would allocate them)") {
+    image::writeImage(dir / "whole.exr", pattern());
+    std::ifstream in(dir / "whole.exr", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string window = std::string("dataWindow") + '\0' + "box2i" + '\0';
+    const size_t after = bytes.find(window) + window.size() + 4 + 16;
+    REQUIRE(after < bytes.size());
+    const std::string evil = std::string("zz") + '\0' + "opaque" + '\0' + std::string("\xf0\xff\xff\x7f", 4) + "abcd";
+    const fs::path bad = dir / "huge_attribute.exr";
+    std::ofstream(bad, std::ios::binary) << bytes.substr(0, after) + evil + bytes.substr(after);
+    try {
+      image::readImage(bad);
+      FAIL("an attribute larger than its file was handed to OpenEXR");
+    } catch (const Failure& f) {
+      CHECK(f.error().field == "EXR header");
+      CHECK(f.error().message.find("attribute zz") != std::string::npos);
+    }
+  }
   SUBCASE("an unknown extension") {
     CHECK_THROWS_WITH_AS(image::writeImage(dir / "x.bmp", pattern()), doctest::Contains("expected .png or .exr"), Failure);
   }
