@@ -1,6 +1,7 @@
 # btfx_bench: benchmarks and the demo, apart from the libraries they measure:
 #   table2_bench.h   the paper's Table 2 (compression) on the synthetic BTF (synthetic_btf.h) or a raw database
 #   render_bench.h   milliseconds per frame of a compressed model on the engine's two render paths
+#   scene_bench.h    milliseconds per frame of a composed scene, per pass
 #   fidelity.h       renders against a synthetic capture's ground truth, captured and off the lattice
 #   demo.h           the whole pipeline on the built-in post box, each stage timed against its error
 # The btfx command's `bench` and `demo` subcommands only parse options and call these.
@@ -8,10 +9,11 @@ add_library(btfx_bench STATIC
   synthetic_btf.cpp
   table2_bench.cpp
   render_bench.cpp
+  scene_bench.cpp
   demo.cpp
   fidelity.cpp
 )
 target_include_directories(btfx_bench PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_bench PUBLIC btfx_engine btfx_compress btfx_format btfx_base
-                                 PRIVATE btfx_scene btfx_acquire btfx_capture btfx_image)
+target_link_libraries(btfx_bench PUBLIC btfx_scene btfx_engine btfx_compress btfx_format btfx_base
+                                 PRIVATE btfx_acquire btfx_capture btfx_image)
 btfx_target_defaults(btfx_bench)

@@ -1,5 +1,5 @@
-// btfx bench render: milliseconds per frame of a compressed model (bench/render_bench.h), printed row by
-// row and as CSV. A benchmark, not a test.
+// btfx bench render: milliseconds per frame of a compressed model (bench/render_bench.h) or of a composed
+// scene, per pass (bench/scene_bench.h), printed row by row and as CSV. A benchmark, not a test.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -7,6 +7,7 @@
 
 #include "base/atomic_file.h"
 #include "bench/render_bench.h"
+#include "bench/scene_bench.h"
 #include "cli/command.h"
 #include "engine/vk/device.h"
 #include "format/model_format.h"
@@ -23,8 +24,9 @@ Command addBenchRenderCommand(CLI::App& root) {
   auto o = std::make_shared<Options>();
   bench::RenderBenchOptions& b = o->render;
   CLI::App* app = root.get_subcommand("bench")->add_subcommand(
-      "render", "Milliseconds per frame of a compressed model: decode and factored paths, still and moving camera");
-  app->add_option("model", o->model, "Compressed model (btfx compress)")->required();
+      "render", "Milliseconds per frame of a compressed model (decode and factored paths, still and moving camera), or of a "
+                "composed scene per pass (its captured objects alone, as given, and with one more shadowed light)");
+  app->add_option("model", o->model, "Compressed model (btfx compress), or a scene file (.json, scenes/README.md)")->required();
   app->add_option("--size", o->size, "Frame width and height")->expected(2)->capture_default_str()->check(CLI::Range(16, 8192));
   app->add_option("--frames", b.frames, "Timed frames per row (the median is reported)")->capture_default_str()
       ->check(CLI::Range(1, 100000));
@@ -38,6 +40,32 @@ Command addBenchRenderCommand(CLI::App& root) {
   app->add_option("--csv", o->csv, "Also write the table as CSV here");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer (slower)");
   return {app, [o] {
+            if (std::filesystem::path(o->model).extension() == ".json") {
+              const scene::Scene scene = scene::readScene(o->model);
+              engine::DeviceOptions options;
+              options.validation = o->validate;
+              auto device = engine::Device::create(options).take();
+              std::vector<bench::SceneBenchRow> rows;
+              for (const std::string& path : o->render.paths) {
+                bench::SceneBenchOptions b;
+                b.width = o->size[0], b.height = o->size[1];
+                b.frames = o->render.frames, b.warmup = o->render.warmup;
+                b.path = path == "factored" ? engine::RenderPath::Factored : engine::RenderPath::Decode;
+                std::printf("%s, %s path, %dx%d on %s:\n", o->model.c_str(), path.c_str(), b.width, b.height, device->name().c_str());
+                const std::vector<bench::SceneBenchRow> r = bench::runSceneBench(*device, scene, b, [](const bench::SceneBenchRow& row) {
+                  std::fputs(bench::formatSceneBenchRow(row).c_str(), stdout);
+                  std::fflush(stdout);
+                });
+                std::fputs(bench::formatSceneBenchSummary(r).c_str(), stdout);
+                rows.insert(rows.end(), r.begin(), r.end());
+              }
+              device->throwOnValidationMessages();
+              if (!o->csv.empty()) {
+                const std::string csv = bench::formatSceneBenchCsv(rows);
+                writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
+              }
+              return;
+            }
             const format::Model model = format::readModel(o->model).take();
             engine::DeviceOptions options;
             options.validation = o->validate;

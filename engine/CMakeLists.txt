@@ -12,6 +12,7 @@ add_library(btfx_engine STATIC
   vk/pipeline.cpp
   vk/render_target.cpp
   vk/frame_context.cpp
+  vk/gpu_timer.cpp
   vk/window.cpp
   render/mesh.cpp
   render/sampling.cpp

@@ -1,6 +1,7 @@
 #include "scene/scene_renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <span>
 
 #include "acquire/mesh_io.h"
@@ -72,7 +73,7 @@ engine::BtfView firstObjectView(const Scene& scene, double t) {
 
 SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, const RenderOptions& options)
     : device_(&device), scene_(scene), options_(options), camera_(&scene_.cameras.front()),
-      target_(device, uint32_t(scene.width), uint32_t(scene.height)), frames_(device, 1) {
+      target_(device, uint32_t(scene.width), uint32_t(scene.height)), timer_(device, 5), frames_(device, 1) {
   const std::string file = scene_.file.string();
   if (!options.camera.empty()) {
     camera_ = scene_.camera(options.camera);
@@ -168,6 +169,7 @@ size_t SceneRenderer::btfPolygons() const {
 }
 
 image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
   const engine::Camera camera = camera_->at(t, scene_.width, scene_.height);
   engine::PbrLighting lighting;
   lighting.worldToClip = camera.viewProjection();
@@ -176,6 +178,8 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
   for (const LightDesc& l : scene_.lights) lighting.lights.push_back({glm::vec3(l.directionAt(t)), glm::vec3(l.radianceAt(t))});
 
   engine::Frame& frame = frames_.begin();
+  timer_.reset(frame.cmd());
+  timer_.mark(frame.cmd(), 0);
   // Conditions and compute work first, outside the rendering: one plan per (object, light).
   std::vector<std::unique_ptr<engine::ViewFrame>> views;
   for (BtfObject& o : objects_) {
@@ -191,6 +195,7 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
       if (stats) stats->texturesUsed += s.texturesUsed, stats->texturesDecoded += s.texturesDecoded;
     }
   }
+  timer_.mark(frame.cmd(), 1);
   // Shadow maps: every object and mesh from each shadowed light. Caster ids: objects 1.., then meshes.
   std::vector<glm::mat4> lightClip(scene_.lights.size(), glm::mat4(1.0f));
   if (atlas_) {
@@ -211,15 +216,17 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
       lighting.lights[l].shadow = atlas_->lookup(lightClip[l], shadowSlot_[l], BTFX_SELF_NONE, floor, 1.5f * texel);
     }
     atlas_->endFrame(frame.cmd());
-    lighting.shadowAtlas = atlas_->descriptor();
+    lighting.shadowAtlas = atlas_->view();
   }
 
+  timer_.mark(frame.cmd(), 2);
   target_.begin(frame.cmd(), scene_.background);
   for (const MeshObject& m : meshes_) {
     const engine::PbrMaterial material{glm::vec3(m.desc->material.baseColor), float(m.desc->material.roughness),
                                        float(m.desc->material.metallic)};
     m.pass->draw(frame, lighting, glm::mat4(m.desc->transform.at(t)), material);
   }
+  timer_.mark(frame.cmd(), 3);
   size_t v = 0;
   for (size_t i = 0; i < objects_.size(); ++i) {
     const BtfObject& o = objects_[i];
@@ -229,16 +236,25 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
       if (atlas_ && shadowSlot_[l] != BTFX_NO_SHADOW) {
         draw.shadow = atlas_->lookup(lightClip[l] * objectToWorld, shadowSlot_[l], uint32_t(1 + i),
                                      float(1.0 - scene_.lights[l].shadowStrength), 0.0f);
-        draw.shadowAtlas = atlas_->descriptor();
+        draw.shadowAtlas = atlas_->view();
       }
       o.passes[l]->draw(frame, views[v]->objectToClip, draw);
     }
   }
   target_.end(frame.cmd());
+  timer_.mark(frame.cmd(), 4);
   const engine::Readback readback = target_.recordReadback(frame);
+  const auto recorded = std::chrono::steady_clock::now();
   frames_.submit();
   frames_.wait();
-  return readback.image();
+  image::ImageData image = readback.image();
+  if (stats) {
+    const std::vector<double> gpu = timer_.intervalsMs();
+    stats->planMs = std::chrono::duration<double, std::milli>(recorded - t0).count();
+    stats->decodeMs = gpu[0], stats->shadowMs = gpu[1], stats->meshMs = gpu[2], stats->btfMs = gpu[3];
+    stats->frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return image;
 }
 
 } // namespace btfx::scene

@@ -20,6 +20,7 @@
 #include "engine/render/shadow_map.h"
 #include "engine/render/texture_source.h"
 #include "engine/vk/frame_context.h"
+#include "engine/vk/gpu_timer.h"
 #include "engine/vk/render_target.h"
 #include "format/model_format.h"
 #include "image/image_data.h"
@@ -37,9 +38,13 @@ struct RenderOptions {
   bool transparent = false;      // background alpha 0
 };
 
-// What one frame asked of the captured objects' passes.
+// What one frame asked of the captured objects' passes, and where its time went: CPU planning and
+// recording, then the GPU's passes (timestamps; 0 where the device has none), then the whole frame.
 struct SceneFrameStats {
   size_t texturesUsed = 0, texturesDecoded = 0;
+  double planMs = 0;                                    // conditions, frame plans, recording (CPU)
+  double decodeMs = 0, shadowMs = 0, meshMs = 0, btfMs = 0; // GPU: BTF decode/coefficients, shadow maps, mesh draws, BTF draws
+  double frameMs = 0;                                   // planning to readback
 };
 
 class SceneRenderer {
@@ -91,7 +96,8 @@ private:
   std::unique_ptr<engine::ShadowCasterPass> casters_;
   std::vector<uint32_t> shadowSlot_;           // per light: its map in the atlas, or BTFX_NO_SHADOW
   engine::RenderTarget target_;
-  engine::FrameContext frames_;
+  engine::GpuTimer timer_; // marks: start, decoded, shadows, meshes, captured objects
+  engine::FrameContext frames_; // last: destroyed first, so no frame outlives what it records with
 
   // The sphere that holds every object and mesh at time t, world frame.
   Bounds sceneBounds(double t) const;

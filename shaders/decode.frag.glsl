@@ -15,7 +15,7 @@ layout(set = 0, binding = 3) uniform samplerBuffer cache; // RGBA texel slot * t
 #define BTFX_SHADOW_ATLAS_BINDING 4
 #include "shadow.h"
 // Shadows other objects cast on this one under the draw's light (the captured textures hold its own).
-layout(std430, set = 0, binding = 5) readonly buffer Shadow { BtfShadow shadow; };
+layout(std140, set = 0, binding = 5) uniform Shadow { BtfShadow shadow; };
 
 layout(location = 0) in vec3 inBary;
 layout(location = 1) flat in uvec4 inSlot[7];  // the triangle's distinct cache slots (decode.vert.glsl)

@@ -16,7 +16,7 @@ layout(std430, set = 0, binding = 3) readonly buffer Coefficients { float coeffi
 #define BTFX_SHADOW_ATLAS_BINDING 4
 #include "shadow.h"
 // Shadows other objects cast on this one under the draw's light (the captured textures hold its own).
-layout(std430, set = 0, binding = 5) readonly buffer Shadow { BtfShadow shadow; };
+layout(std140, set = 0, binding = 5) uniform Shadow { BtfShadow shadow; };
 
 layout(location = 0) flat in uint inTriangle;
 layout(location = 1) in vec3 inBary;

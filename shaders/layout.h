@@ -32,8 +32,9 @@ struct LitMeshConstants {
   vec4 albedo;         // linear RGB; a = ambient fraction
 };
 
-// Conventional meshes in a scene (pbr_mesh.*.glsl): push constants, then a storage buffer per draw with
-// the material and the frame's lights.
+// Conventional meshes in a scene (pbr_mesh.*.glsl): push constants, then a uniform buffer per draw with
+// the material and the frame's lights (std140 gives these structs the offsets std430 gives: every
+// member is a vec4, a mat4 or four uints, and PbrLight is a multiple of 16 bytes).
 #define BTFX_MAX_LIGHTS 8
 struct PbrMeshConstants {
   mat4 objectToClip;  // object to Vulkan clip space

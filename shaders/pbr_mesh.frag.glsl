@@ -7,7 +7,8 @@
 // metals), the usual metallic-roughness model; plus ambient x base colour. Lights are scaled so that a
 // Lambert surface of albedo a facing a light of radiance E shows a E, as the captured objects' textures
 // show the rig lamp's light. Linear RGB out; the readback encodes sRGB for PNG.
-layout(std430, set = 0, binding = 1) readonly buffer Shading { PbrShading shading; };
+// A uniform buffer: on lavapipe its reads are constant loads, where a storage buffer's are per lane.
+layout(std140, set = 0, binding = 1) uniform Shading { PbrShading shading; };
 #define BTFX_SHADOW_ATLAS_BINDING 2
 #include "shadow.h"
 
@@ -37,9 +38,11 @@ void main() {
     float visible = shadowVisibility(s, inWorld + s.params.z * n);
     vec3 h = normalize(l + v);
     float nh = max(dot(n, h), 0.0), vh = max(dot(v, h), 0.0);
-    float d = a2 / (PI * pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
+    float q = nh * nh * (a2 - 1.0) + 1.0;
+    float d = a2 / (PI * q * q);
     float visibility = 0.5 / (nl * sqrt(nv * nv * (1.0 - a2) + a2) + nv * sqrt(nl * nl * (1.0 - a2) + a2));
-    vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - vh, 5.0);
+    float m = 1.0 - vh, m2 = m * m;
+    vec3 fresnel = f0 + (1.0 - f0) * (m2 * m2 * m);
     vec3 specular = d * visibility * fresnel;
     // (diffuse / PI + specular) x E x cos, times PI so that albedo a under E shows a E.
     color += ((1.0 - fresnel) * diffuse + PI * specular) * shading.lights[i].radiance.rgb * nl * visible;

@@ -4,6 +4,6 @@
 
 // Shadow casters: the nearest surface's light-clip depth and its caster id (engine/render/shadow_map.h).
 layout(push_constant) uniform Constants { ShadowConstants pc; };
-layout(location = 0) out vec2 outDepthCaster;
+layout(location = 0) out vec4 outDepthCaster;
 
-void main() { outDepthCaster = vec2(gl_FragCoord.z, float(pc.casterId)); }
+void main() { outDepthCaster = vec4(gl_FragCoord.z, float(pc.casterId), 0.0, 0.0); }

@@ -5,7 +5,8 @@
 
 #include "layout.h"
 
-layout(std430, set = 0, binding = BTFX_SHADOW_ATLAS_BINDING) readonly buffer ShadowAtlas { vec2 shadowTexels[]; };
+// (depth, caster id, -, -) per texel, map after map: a uniform texel buffer (one gather per fetch on lavapipe).
+layout(set = 0, binding = BTFX_SHADOW_ATLAS_BINDING) uniform samplerBuffer shadowTexels;
 
 // The fraction of the light that reaches `p` (in the lookup's receiver frame): 3 x 3 percentage-closer
 // filtering of the map's depths, a texel counting as occluded when a caster other than the receiver
@@ -24,7 +25,7 @@ float shadowVisibility(ShadowLookup s, vec3 p) {
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       ivec2 q = clamp(base + ivec2(dx, dy), ivec2(0), ivec2(size - 1));
-      vec2 t = shadowTexels[first + uint(q.y * size + q.x)];
+      vec2 t = texelFetch(shadowTexels, int(first + uint(q.y * size + q.x))).xy;
       bool occluded = t.x < ndc.z - s.params.x && uint(t.y) != s.self && t.y > 0.5;
       lit += occluded ? 0.0 : 1.0;
     }

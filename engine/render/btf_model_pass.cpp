@@ -52,7 +52,7 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
                        MemoryUse::DeviceLocal, "the texture cache");
   const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
   coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
-  noAtlas_ = Buffer(device, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+  noAtlas_ = TexelBuffer(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas");
 }
 
 void BtfModelPass::upload(const void* data, size_t bytes) {
@@ -187,10 +187,10 @@ void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, const DrawO
   if (options.additive && !additivePipeline_)
     additivePipeline_.emplace(Pipeline::graphics(*device_, vertex_, fragment_, graphicsState(*source_, true), sizeof(gpu::BtfModelConstants)));
   const Pipeline& pipeline = options.additive ? *additivePipeline_ : pipeline_;
-  const bool shadowed = options.shadow && options.shadowAtlas.buffer;
+  const bool shadowed = options.shadow && options.shadowAtlas;
   const gpu::BtfShadow shadow{shadowed ? *options.shadow : ShadowAtlas::none()};
   const BufferRange lookup = frame.upload(&shadow, sizeof shadow);
-  const VkDescriptorBufferInfo atlas = shadowed ? options.shadowAtlas : noAtlas_.descriptor();
+  const VkBufferView atlas = shadowed ? options.shadowAtlas : noAtlas_.view();
   pipeline.bind(cmd);
   if (path_ == RenderPath::Decode)
     pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), samples_->descriptor(), cache_.view(), atlas,

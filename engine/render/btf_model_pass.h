@@ -62,7 +62,7 @@ public:
     glm::vec3 tint{1.0f};
     bool additive = false;
     std::optional<gpu::ShadowLookup> shadow;
-    VkDescriptorBufferInfo shadowAtlas{};
+    VkBufferView shadowAtlas = VK_NULL_HANDLE;
   };
   void draw(Frame& frame, const glm::mat4& objectToClip, bool alpha = true) const {
     draw(frame, objectToClip, DrawOptions{alpha, glm::vec3(1.0f), false});
@@ -100,7 +100,7 @@ private:
   mutable std::optional<Pipeline> additivePipeline_; // made on the first additive draw
   std::shared_ptr<Buffer> positions_;
   Buffer indexBuffer_, coefficients_;
-  Buffer noAtlas_; // bound where the draw has no shadow map
+  TexelBuffer noAtlas_; // bound where the draw has no shadow map
   // The per-triangle data of the last plan (samples or conditions), and the pool it comes from: a buffer
   // is free when only the pool holds it (frames keep what they draw with until they retire).
   std::shared_ptr<Buffer> samples_;

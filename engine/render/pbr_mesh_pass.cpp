@@ -20,7 +20,7 @@ PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh)
                                    sizeof(gpu::PbrMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
-      noAtlas_(device, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal), indexCount_(uint32_t(mesh.indices.size())) {
+      noAtlas_(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas"), indexCount_(uint32_t(mesh.indices.size())) {
   if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
 }
@@ -34,13 +34,13 @@ void PbrMeshPass::draw(Frame& frame, const PbrLighting& lighting, const glm::mat
   shading.lightCount = uint32_t(std::min<size_t>(lighting.lights.size(), BTFX_MAX_LIGHTS));
   for (uint32_t i = 0; i < shading.lightCount; ++i)
     shading.lights[i] = {glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f), glm::vec4(lighting.lights[i].radiance, 0.0f),
-                         lighting.shadowAtlas.buffer ? lighting.lights[i].shadow : ShadowAtlas::none()};
+                         lighting.shadowAtlas ? lighting.lights[i].shadow : ShadowAtlas::none()};
   const BufferRange range = frame.upload(&shading, sizeof shading);
   const gpu::PbrMeshConstants constants{lighting.worldToClip * objectToWorld, objectToWorld};
   const VkCommandBuffer cmd = frame.cmd();
   pipeline_.bind(cmd);
   pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor(),
-                              lighting.shadowAtlas.buffer ? lighting.shadowAtlas : noAtlas_.descriptor()});
+                              lighting.shadowAtlas ? lighting.shadowAtlas : noAtlas_.view()});
   pipeline_.pushConstants(cmd, constants);
   vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);

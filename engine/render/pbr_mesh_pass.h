@@ -11,6 +11,7 @@
 #include "engine/vk/frame_context.h"
 #include "engine/vk/pipeline.h"
 #include "engine/vk/shader.h"
+#include "engine/vk/texel_buffer.h"
 #include "shaders/layout.h"
 
 namespace btfx::engine {
@@ -37,8 +38,8 @@ struct PbrLighting {
   glm::vec3 cameraPosition{0.0f};
   glm::vec3 ambient{0.0f};
   std::vector<DirectionalLight> lights;
-  // The shadow atlas the lights' lookups read (ShadowAtlas::descriptor()); empty: no shadows.
-  VkDescriptorBufferInfo shadowAtlas{};
+  // The shadow atlas the lights' lookups read (ShadowAtlas::view()); null: no shadows.
+  VkBufferView shadowAtlas = VK_NULL_HANDLE;
 };
 
 class ShadowCasterPass;
@@ -56,7 +57,7 @@ private:
   Shader vertex_, fragment_;
   Pipeline pipeline_;
   Buffer vertices_, indices_;
-  Buffer noAtlas_; // bound where the frame has no shadow maps
+  TexelBuffer noAtlas_; // bound where the frame has no shadow maps
   uint32_t indexCount_;
 };
 

@@ -20,11 +20,10 @@ ShadowAtlas::ShadowAtlas(const Device& device, uint32_t size, uint32_t maps)
     : size_(size), maps_(std::max(maps, 1u)),
       color_(device, size, size, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
       depth_(device, size, size, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT),
-      texels_(device, VkDeviceSize(size) * size * 8 * maps_, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-              MemoryUse::DeviceLocal) {}
+      texels_(device, uint64_t(size) * size * maps_, MemoryUse::DeviceLocal, "the shadow maps") {}
 
 void ShadowAtlas::beginFrame(VkCommandBuffer cmd) {
-  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+  recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
 }
 
@@ -60,15 +59,15 @@ void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot) {
   vkCmdEndRendering(cmd);
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkBufferImageCopy region{};
-  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * 8;
+  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * 16;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {size_, size_, 1};
-  vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, texels_.handle(), 1, &region);
+  vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, texels_.buffer().handle(), 1, &region);
 }
 
 void ShadowAtlas::endFrame(VkCommandBuffer cmd) {
   recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 glm::dmat4 ShadowAtlas::lightViewProjection(const glm::dvec3& towardLight, const glm::dvec3& centre, double radius) {

@@ -1,7 +1,8 @@
 #pragma once
 // Shadow maps for directional lights. ShadowAtlas renders one map per shadowed light (orthographic, over a
-// sphere that holds the scene) into an R32G32 image of (light-clip depth, caster id) and copies it into
-// its slot of one storage buffer, the atlas, which receivers read (shaders/shadow.h): 3 x 3
+// sphere that holds the scene) into an RGBA32F image of (light-clip depth, caster id, -, -) and copies it
+// into its slot of one texel buffer, the atlas, which receivers fetch (shaders/shadow.h; a uniform texel
+// buffer: on lavapipe a storage-buffer read at a per-fragment offset is a loop over the lanes): 3 x 3
 // percentage-closer filtering, and a receiver ignores its own id, so that a captured object, whose
 // textures already hold its own shadows, is darkened only by others. ShadowCasterPass holds the
 // depth-only pipelines the casters draw with (PbrMeshPass::castShadow, BtfModelPass::castShadow).
@@ -11,6 +12,7 @@
 #include "engine/vk/image.h"
 #include "engine/vk/pipeline.h"
 #include "engine/vk/shader.h"
+#include "engine/vk/texel_buffer.h"
 #include "shaders/layout.h"
 
 namespace btfx::engine {
@@ -19,11 +21,11 @@ class Device;
 
 class ShadowAtlas {
 public:
-  static constexpr VkFormat kColorFormat = VK_FORMAT_R32G32_SFLOAT;
+  static constexpr VkFormat kColorFormat = TexelBuffer::kFormat;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static GraphicsState graphicsState();
 
-  // `maps` maps of size x size texels (8 bytes each).
+  // `maps` maps of size x size texels (16 bytes each).
   ShadowAtlas(const Device& device, uint32_t size, uint32_t maps);
 
   // Orders this frame's copies after the fragment reads of frames before it; once per frame, first.
@@ -35,10 +37,10 @@ public:
   // Makes the copies visible to the frame's fragment shaders; once per frame, after the last map.
   void endFrame(VkCommandBuffer cmd);
 
-  VkDescriptorBufferInfo descriptor() const { return texels_.descriptor(); }
+  VkBufferView view() const { return texels_.view(); }
   uint32_t size() const { return size_; }
   uint32_t maps() const { return maps_; }
-  VkDeviceSize bytes() const { return texels_.size(); }
+  VkDeviceSize bytes() const { return texels_.buffer().size(); }
 
   // World to the light's clip space: looking along -towardLight, x and y over the sphere's extent, depth
   // 0..1 over its diameter.
@@ -53,7 +55,7 @@ public:
 private:
   uint32_t size_, maps_;
   Image color_, depth_;
-  Buffer texels_;
+  TexelBuffer texels_;
 };
 
 class ShadowCasterPass {

@@ -37,7 +37,7 @@ VkDeviceSize UploadRing::capacity() const {
 }
 
 Frame::Frame(const Device& device, VkDeviceSize alignment)
-    : alignment_(alignment), ring_(device, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT) {}
+    : alignment_(alignment), ring_(device, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT) {}
 
 BufferRange Frame::allocate(VkDeviceSize bytes) { return ring_.allocate(bytes, alignment_); }
 
@@ -57,7 +57,9 @@ void Frame::runRetireList() {
 
 FrameContext::FrameContext(const Device& device, uint32_t framesInFlight) : device_(&device) {
   if (framesInFlight == 0) throw Failure(runtimeError("FrameContext: zero frames in flight"));
-  const VkDeviceSize alignment = std::max<VkDeviceSize>(16, device.properties().limits.minStorageBufferOffsetAlignment);
+  const VkPhysicalDeviceLimits& limits = device.properties().limits;
+  const VkDeviceSize alignment =
+      std::max<VkDeviceSize>({16, limits.minStorageBufferOffsetAlignment, limits.minUniformBufferOffsetAlignment});
   for (uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.push_back(std::unique_ptr<Frame>(new Frame(device, alignment)));
     Frame& f = *frames_.back();

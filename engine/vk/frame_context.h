@@ -57,7 +57,8 @@ class Frame {
 public:
   VkCommandBuffer cmd() const { return cmd_; }
   uint64_t index() const { return index_; } // 0, 1, 2, ... in order of begin()
-  // Copies `bytes` into this frame's ring (storage buffer and transfer source usage, aligned for both).
+  // Copies `bytes` into this frame's ring (storage buffer, uniform buffer and transfer source usage,
+  // aligned for each).
   BufferRange upload(const void* data, VkDeviceSize bytes);
   // Uninitialised space in this frame's ring, for the caller to fill before submit().
   BufferRange allocate(VkDeviceSize bytes);
