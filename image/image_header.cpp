@@ -4,6 +4,7 @@
 #include <optional>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace btfx::image {
@@ -40,6 +41,42 @@ Result<ImageHeader> parsePng(std::span<const std::byte> b, const std::string& fi
   return h;
 }
 
+// OpenEXR reads the value of an attribute of a type it knows by the type, not by the size the file
+// declares, so where the two disagree it reads on from a different place than a walk by sizes does (and
+// may then allocate what garbage declares). So a known type's declared size must be its value's: the
+// fixed sizes, a channel list parsed to its end, a preview's pixels. Empty if the value is consistent.
+std::string exrValueProblem(const std::string& type, std::span<const std::byte> v) {
+  static const std::pair<const char*, size_t> fixed[] = {
+      {"box2i", 16},  {"box2f", 16},    {"compression", 1}, {"lineOrder", 1}, {"envmap", 1},  {"deepImageState", 1},
+      {"float", 4},   {"int", 4},       {"double", 8},      {"v2i", 8},       {"v2f", 8},     {"v2d", 16},
+      {"v3i", 12},    {"v3f", 12},      {"v3d", 24},        {"m33f", 36},     {"m33d", 72},   {"m44f", 64},
+      {"m44d", 128},  {"rational", 8},  {"timecode", 8},    {"keycode", 28},  {"chromaticities", 32},
+      {"tiledesc", 9}};
+  for (const auto& [name, bytes] : fixed)
+    if (type == name) return v.size() == bytes ? "" : "a " + type + " of " + std::to_string(v.size()) + " bytes (it has " + std::to_string(bytes) + ")";
+  if (type == "chlist") {
+    // Channels: name\0, pixel type (int32), pLinear (1), reserved (3), x and y sampling (int32 each); a \0 ends them.
+    size_t at = 0;
+    while (true) {
+      const size_t start = at;
+      while (at < v.size() && v[at] != std::byte{0}) ++at;
+      if (at >= v.size()) return "a channel list without its end";
+      if (at - start > 255) return "a channel name longer than 255 bytes";
+      ++at;
+      if (at - start == 1) break; // the empty name that ends the list
+      if (at + 16 > v.size()) return "a truncated channel list";
+      at += 16;
+    }
+    return at == v.size() ? "" : "a channel list shorter than its attribute";
+  }
+  if (type == "preview") {
+    if (v.size() < 8) return "a truncated preview";
+    const uint64_t w = uint32_t(littleEndian32(&v[0])), h = uint32_t(littleEndian32(&v[4]));
+    return 8 + 4 * w * h == v.size() ? "" : "a preview whose size is not its pixels'";
+  }
+  return {};
+}
+
 Result<ImageHeader> parseExr(std::span<const std::byte> b, const std::string& file) {
   // magic (4), version and flags (4), then attributes: name\0 type\0 int32 size, value; an empty name ends them.
   // Every attribute is walked, not only up to dataWindow: OpenEXR allocates an attribute's declared size
@@ -68,6 +105,8 @@ Result<ImageHeader> parseExr(std::span<const std::byte> b, const std::string& fi
     const int32_t size = littleEndian32(&b[at]);
     at += 4;
     if (size < 0 || size_t(size) > b.size() - at) return inputError(file, "EXR header", "truncated attribute " + name);
+    if (const std::string problem = exrValueProblem(type, b.subspan(at, size_t(size))); !problem.empty())
+      return inputError(file, "EXR header", "attribute " + name + ": " + problem);
     if (name == "dataWindow") {
       if (type != "box2i" || size != 16) return inputError(file, "EXR header", "dataWindow is not a box2i");
       const int64_t x0 = littleEndian32(&b[at]), y0 = littleEndian32(&b[at + 4]);
