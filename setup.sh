@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libglm-dev libopenmesh-dev libopencv-dev libopenexr-dev
   doctest-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   xvfb
+  libtinygltf-dev # glTF 2.0 meshes in scenes (scene/gltf_mesh.cpp)
   clang-14 libfuzzer-14-dev # scripts/fuzz.sh only (fuzz/): libFuzzer targets with ASan + UBSan
 )
 

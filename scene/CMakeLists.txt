@@ -2,15 +2,17 @@
 # meshes rendered together by the engine.
 #   scene.h           the scene description (cameras, lights, objects, meshes, animation tracks: track.h)
 #   scene_reader.cpp  version 2 reading, every key checked; scene_v1.cpp: version 1
-#   mesh_assets.h     a mesh entry's drawable mesh (primitives; files through acquire's mesh reader)
+#   mesh_assets.h     a mesh entry's drawable mesh (primitives; files through acquire's mesh reader; glTF: gltf_mesh.h)
 #   scene_renderer.h  loads once, renders a frame at any time
 add_library(btfx_scene STATIC
   scene.cpp
   scene_reader.cpp
   scene_v1.cpp
   mesh_assets.cpp
+  gltf_mesh.cpp
   scene_renderer.cpp
 )
 target_include_directories(btfx_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_scene PUBLIC btfx_engine btfx_format btfx_image btfx_base PRIVATE btfx_acquire)
+find_package(TinyGLTF REQUIRED) # Debian's libtinygltf-dev: a shared library (README.Debian)
+target_link_libraries(btfx_scene PUBLIC btfx_engine btfx_format btfx_image btfx_base PRIVATE btfx_acquire TinyGLTF::TinyGLTF)
 btfx_target_defaults(btfx_scene)

@@ -1,18 +1,24 @@
 #include "scene/mesh_assets.h"
 
 #include "acquire/mesh_io.h"
+#include "scene/gltf_mesh.h"
 
 namespace btfx::scene {
 
-engine::Mesh loadMesh(const MeshObjectDesc& desc) {
+MeshAsset loadMesh(const MeshObjectDesc& desc) {
   using P = MeshObjectDesc::Primitive;
   const glm::vec3 s(desc.size);
   switch (desc.primitive) {
-  case P::Plane: return engine::makePlane(s.x, s.z);
-  case P::Box: return engine::makeBox(s.x, s.y, s.z);
-  case P::Sphere: return engine::makeSphere(s.x, 48, 24);
-  case P::Torus: return engine::makeTorus(s.x, s.y, 64, 32);
+  case P::Plane: return {engine::makePlane(s.x, s.z), desc.material};
+  case P::Box: return {engine::makeBox(s.x, s.y, s.z), desc.material};
+  case P::Sphere: return {engine::makeSphere(s.x, 48, 24), desc.material};
+  case P::Torus: return {engine::makeTorus(s.x, s.y, 64, 32), desc.material};
   case P::None: break;
+  }
+  const std::string extension = desc.file.extension().string();
+  if (extension == ".gltf" || extension == ".glb") {
+    GltfMesh g = readGltfMesh(desc.file);
+    return {std::move(g.mesh), desc.materialGiven || !g.material ? desc.material : *g.material};
   }
   const capture::Mesh read = acquire::readMesh(desc.file).take();
   engine::Mesh mesh;
@@ -21,7 +27,7 @@ engine::Mesh loadMesh(const MeshObjectDesc& desc) {
   mesh.indices.reserve(read.triangles.size() * 3);
   for (const auto& t : read.triangles) mesh.indices.insert(mesh.indices.end(), {t[0], t[1], t[2]});
   engine::addShadingNormals(mesh);
-  return mesh;
+  return {std::move(mesh), desc.material};
 }
 
 } // namespace btfx::scene

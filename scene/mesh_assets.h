@@ -1,12 +1,18 @@
 #pragma once
-// The drawable mesh of a scene's conventional mesh entry: a built-in primitive, or a file read through
-// acquire::readMesh (PLY, OBJ, OFF, STL) with smooth shading normals.
+// The drawable mesh of a scene's conventional mesh entry, and its material: a built-in primitive, a file
+// read through acquire::readMesh (PLY, OBJ, OFF, STL) with smooth shading normals, or a glTF 2.0 file
+// (gltf_mesh.h) with its own normals and material (the scene's "material" wins).
 #include "engine/render/mesh.h"
 #include "scene/scene.h"
 
 namespace btfx::scene {
 
+struct MeshAsset {
+  engine::Mesh mesh;
+  MaterialDesc material;
+};
+
 // Failure(Input) naming the file for a mesh that cannot be read or has no faces.
-engine::Mesh loadMesh(const MeshObjectDesc& desc);
+MeshAsset loadMesh(const MeshObjectDesc& desc);
 
 } // namespace btfx::scene

@@ -74,11 +74,12 @@ struct MaterialDesc {
 struct MeshObjectDesc {
   enum class Primitive { None, Plane, Box, Sphere, Torus };
   std::string name;
-  std::filesystem::path file;          // a mesh file (PLY, OBJ, OFF, STL); empty for a primitive
+  std::filesystem::path file;          // a mesh file (PLY, OBJ, OFF, STL; glTF 2.0 .gltf/.glb); empty for a primitive
   Primitive primitive = Primitive::None;
   glm::dvec3 size{1.0};                // plane: x, -, z; box: x, y, z; sphere: radius; torus: major, minor
   TransformDesc transform;
   MaterialDesc material;
+  bool materialGiven = false; // the scene gave "material" (else a glTF file's own, or the default)
 };
 
 struct Scene {

@@ -192,6 +192,7 @@ MeshObjectDesc meshObject(const JsonField& f, const std::filesystem::path& scene
   if (f.has("material")) {
     const JsonField g = f["material"];
     g.expectKeys({"base_color", "roughness", "metallic"});
+    m.materialGiven = true;
     if (g.has("base_color")) m.material.baseColor = vec3(g["base_color"], 0, 1);
     if (g.has("roughness")) m.material.roughness = g["roughness"].number(0, 1);
     if (g.has("metallic")) m.material.metallic = g["metallic"].number(0, 1);

@@ -129,8 +129,8 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     objects_.push_back(std::move(object));
   }
   for (const MeshObjectDesc& m : scene_.meshes) {
-    const engine::Mesh mesh = loadMesh(m);
-    meshes_.push_back({&m, boundsOf<Bounds>(mesh.positions), std::make_unique<engine::PbrMeshPass>(device, mesh)});
+    const MeshAsset asset = loadMesh(m);
+    meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh.positions), asset.material, std::make_unique<engine::PbrMeshPass>(device, asset.mesh)});
   }
   // Shadow maps where something can receive a foreign shadow: a mesh, or a second captured object.
   uint32_t shadowed = 0;
@@ -222,8 +222,7 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
   timer_.mark(frame.cmd(), 2);
   target_.begin(frame.cmd(), scene_.background);
   for (const MeshObject& m : meshes_) {
-    const engine::PbrMaterial material{glm::vec3(m.desc->material.baseColor), float(m.desc->material.roughness),
-                                       float(m.desc->material.metallic)};
+    const engine::PbrMaterial material{glm::vec3(m.material.baseColor), float(m.material.roughness), float(m.material.metallic)};
     m.pass->draw(frame, lighting, glm::mat4(m.desc->transform.at(t)), material);
   }
   timer_.mark(frame.cmd(), 3);

@@ -81,6 +81,7 @@ private:
   struct MeshObject {
     const MeshObjectDesc* desc;
     Bounds bounds;
+    MaterialDesc material;
     std::unique_ptr<engine::PbrMeshPass> pass;
   };
 

@@ -426,7 +426,7 @@ btfx_cli_test(scene_still_second_light_differs RC 1 STDOUT "FAIL" ARGS diff ${sc
 set_tests_properties(cli.scene_still_second_light_differs PROPERTIES FIXTURES_REQUIRED "scene_still_second_light;scene_still")
 # The shipped scenes (scenes/*.json, version 2) render as they are beside the model `btfx demo` makes.
 file(GLOB shipped_scenes ${PROJECT_SOURCE_DIR}/scenes/postbox_*.json)
-file(COPY ${shipped_scenes} DESTINATION ${scratch}/shipped/scenes)
+file(COPY ${shipped_scenes} ${PROJECT_SOURCE_DIR}/scenes/assets DESTINATION ${scratch}/shipped/scenes)
 add_test(NAME cli.scenes_shipped_model COMMAND ${CMAKE_COMMAND} -E copy ${scratch}/demo/post.btfm ${scratch}/shipped/btfx-demo/post.btfm)
 set_tests_properties(cli.scenes_shipped_model PROPERTIES LABELS cpu FIXTURES_REQUIRED demo_model FIXTURES_SETUP shipped_model)
 foreach(path ${shipped_scenes})

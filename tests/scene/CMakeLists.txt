@@ -1,5 +1,6 @@
 btfx_add_test_suite(btfx_scene_tests LABELS cpu SOURCES
   scene_reader_tests.cpp
+  gltf_mesh_tests.cpp
   LIBS btfx_scene)
 
 btfx_add_test_suite(btfx_scene_gpu_tests LABELS gpu SOURCES
