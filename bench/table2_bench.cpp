@@ -408,14 +408,22 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     choices.push_back(&found->second);
   }
   if (choices.size() == std::size(kBestOfInputs)) {
+    // The chosen method's whole result (terms, bytes, residual), the time of all three; where none meets
+    // the rule, the smallest, its unmet count kept.
     std::vector<TensorResult> units(choices[0]->size());
     for (size_t t = 0; t < units.size(); ++t) {
-      units[t].bytes = std::numeric_limits<double>::infinity();
+      const TensorResult* best = nullptr;
+      double seconds = 0, phaseSeconds[kPhaseCount] = {};
       for (const std::vector<TensorResult>* choice : choices) {
         const TensorResult& u = (*choice)[t];
-        if (u.unmet == 0) units[t].bytes = std::min(units[t].bytes, u.bytes);
-        units[t].seconds += u.seconds;
+        const bool better = !best || (u.unmet == 0 && best->unmet != 0) || ((u.unmet == 0) == (best->unmet == 0) && u.bytes < best->bytes);
+        if (better) best = &u;
+        seconds += u.seconds;
+        for (size_t ph = 0; ph < kPhaseCount; ++ph) phaseSeconds[ph] += u.phaseSeconds[ph];
       }
+      units[t] = *best;
+      units[t].seconds = seconds;
+      for (size_t ph = 0; ph < kPhaseCount; ++ph) units[t].phaseSeconds[ph] = phaseSeconds[ph];
     }
     rows.push_back(summariseRow("best-of", 0, units));
   }
