@@ -28,9 +28,12 @@ void writeImage(const std::filesystem::path& path, const ImageData& image) {
     for (int y = 0; y < image.height; ++y)
       for (int x = 0; x < image.width; ++x) {
         const float* p = image.pixel(x, y);
-        // OpenCV stores BGRA; alpha is linear coverage, not sRGB-encoded.
-        mat.at<cv::Vec4b>(y, x) = {linearToSrgb8(p[2]), linearToSrgb8(p[1]), linearToSrgb8(p[0]),
-                                   uint8_t(std::lround(std::clamp(p[3], 0.0f, 1.0f) * 255.0f))};
+        // PNG's alpha is straight (unassociated, the PNG specification): the colour is divided by the
+        // coverage the frame holds it multiplied by. OpenCV stores BGRA; alpha is linear, not sRGB-encoded.
+        const float a = std::clamp(p[3], 0.0f, 1.0f);
+        const float unassociate = a > 0.0f && a < 1.0f ? 1.0f / a : 1.0f;
+        mat.at<cv::Vec4b>(y, x) = {linearToSrgb8(p[2] * unassociate), linearToSrgb8(p[1] * unassociate),
+                                   linearToSrgb8(p[0] * unassociate), uint8_t(std::lround(a * 255.0f))};
       }
     writeViaTemporary(path, [&](const std::filesystem::path& temp) {
       if (!cv::imwrite(temp.string(), mat)) throw Failure(Error{ErrorKind::Runtime, path.string(), {}, "cannot write PNG"});
@@ -59,11 +62,13 @@ ImageData readImage(const std::filesystem::path& path) {
   if (ext != ".png" && ext != ".exr") throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
   const cv::Mat bgra = readLinear(path, Channels::Bgra).take();
   ImageData out(bgra.cols, bgra.rows);
+  const bool straight = ext == ".png"; // PNG's straight alpha back to the premultiplied colour of ImageData
   for (int y = 0; y < bgra.rows; ++y)
     for (int x = 0; x < bgra.cols; ++x) {
       const cv::Vec4f p = bgra.at<cv::Vec4f>(y, x);
       float* o = out.pixel(x, y);
-      o[0] = p[2], o[1] = p[1], o[2] = p[0], o[3] = p[3];
+      const float associate = straight && p[3] < 1.0f ? std::max(p[3], 0.0f) : 1.0f;
+      o[0] = p[2] * associate, o[1] = p[1] * associate, o[2] = p[0] * associate, o[3] = p[3];
     }
   return out;
 }

@@ -12,7 +12,7 @@ namespace btfx::image {
 
 struct ImageData {
   int width = 0, height = 0;
-  std::vector<float> rgba; // linear, 4 floats a pixel
+  std::vector<float> rgba; // linear, 4 floats a pixel; colour premultiplied by alpha (as blending leaves it)
 
   ImageData() = default;
   ImageData(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0.0f) {}
@@ -20,10 +20,12 @@ struct ImageData {
   const float* pixel(int x, int y) const { return &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
 };
 
-// Writes by extension: .png (8-bit sRGB, with alpha) or .exr (linear half RGBA). Other extensions are
-// an Input error. Throws Failure.
+// Writes by extension: .png (8-bit sRGB, with straight alpha as the PNG specification says: the colour
+// divided by alpha) or .exr (linear half RGBA, premultiplied as OpenEXR's convention is). Other
+// extensions are an Input error. Throws Failure.
 void writeImage(const std::filesystem::path& path, const ImageData& image);
-// Reads .png (8 or 16 bit, gray/RGB/RGBA) or .exr. Throws Failure(Input) naming the file.
+// Reads .png (8 or 16 bit, gray/RGB/RGBA; straight alpha, multiplied back in) or .exr. Throws
+// Failure(Input) naming the file.
 ImageData readImage(const std::filesystem::path& path);
 
 } // namespace btfx::image

@@ -7,6 +7,8 @@
 #include "base/error.h"
 #include "image/image_data.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 using namespace btfx;
 namespace fs = std::filesystem;
 
@@ -42,6 +44,29 @@ TEST_CASE("images round-trip through PNG (8-bit sRGB) and EXR (linear half)") {
     double worst = 0;
     for (size_t i = 0; i < img.rgba.size(); ++i) worst = std::max(worst, double(std::abs(back.rgba[i] - img.rgba[i])));
     CHECK(worst < 0.01); // half floats: 1e-3; 8-bit sRGB: under half a code
+  }
+}
+
+TEST_CASE("PNG holds straight alpha (the colour divided by coverage), EXR premultiplied; both read back premultiplied") {
+  image::ImageData img(2, 1);
+  // A half-covered pixel of linear 0.5 grey blended over a transparent frame: premultiplied 0.25, alpha 0.5.
+  for (int c = 0; c < 3; ++c) img.pixel(0, 0)[c] = 0.25f;
+  img.pixel(0, 0)[3] = 0.5f;
+  img.pixel(1, 0)[3] = 0.0f; // nothing drawn
+  const fs::path png = outDir() / "half.png", exr = outDir() / "half.exr";
+  image::writeImage(png, img);
+  image::writeImage(exr, img);
+  // The file's own bytes: sRGB of the straight colour 0.5 is code 188; alpha 128.
+  const cv::Mat raw = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+  REQUIRE(raw.type() == CV_8UC4);
+  CHECK(int(raw.at<cv::Vec4b>(0, 0)[0]) == int(image::linearToSrgb8(0.5f)));
+  CHECK(int(raw.at<cv::Vec4b>(0, 0)[3]) == 128);
+  for (const fs::path& p : {png, exr}) {
+    CAPTURE(p);
+    const image::ImageData back = image::readImage(p);
+    CHECK(back.pixel(0, 0)[0] == doctest::Approx(0.25).epsilon(0.02));
+    CHECK(back.pixel(0, 0)[3] == doctest::Approx(0.5).epsilon(0.01));
+    CHECK(back.pixel(1, 0)[0] == 0.0f);
   }
 }
 
