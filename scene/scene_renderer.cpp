@@ -170,16 +170,35 @@ size_t SceneRenderer::btfPolygons() const {
 
 image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  const engine::Camera camera = camera_->at(t, scene_.width, scene_.height);
+  engine::Frame& frame = frames_.begin();
+  record(frame, t, cameraAt(t), stats, stats != nullptr);
+  const engine::Readback readback = target_.recordReadback(frame);
+  const auto recorded = std::chrono::steady_clock::now();
+  frames_.submit();
+  frames_.wait();
+  image::ImageData image = readback.image();
+  if (stats) {
+    const std::vector<double> gpu = timer_.intervalsMs();
+    stats->planMs = std::chrono::duration<double, std::milli>(recorded - t0).count();
+    stats->decodeMs = gpu[0], stats->shadowMs = gpu[1], stats->meshMs = gpu[2], stats->btfMs = gpu[3];
+    stats->frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return image;
+}
+
+void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera& camera, SceneFrameStats* stats, bool timed) {
+  const auto t0 = std::chrono::steady_clock::now();
   engine::PbrLighting lighting;
   lighting.worldToClip = camera.viewProjection();
   lighting.cameraPosition = glm::vec3(camera.position());
   lighting.ambient = glm::vec3(scene_.ambient);
   for (const LightDesc& l : scene_.lights) lighting.lights.push_back({glm::vec3(l.directionAt(t)), glm::vec3(l.radianceAt(t))});
 
-  engine::Frame& frame = frames_.begin();
-  timer_.reset(frame.cmd());
-  timer_.mark(frame.cmd(), 0);
+  const auto mark = [&](uint32_t i) {
+    if (timed) timer_.mark(frame.cmd(), i);
+  };
+  if (timed) timer_.reset(frame.cmd());
+  mark(0);
   // Conditions and compute work first, outside the rendering: one plan per (object, light).
   std::vector<std::unique_ptr<engine::ViewFrame>> views;
   for (BtfObject& o : objects_) {
@@ -195,7 +214,7 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
       if (stats) stats->texturesUsed += s.texturesUsed, stats->texturesDecoded += s.texturesDecoded;
     }
   }
-  timer_.mark(frame.cmd(), 1);
+  mark(1);
   // Shadow maps: every object and mesh from each shadowed light. Caster ids: objects 1.., then meshes.
   std::vector<glm::mat4> lightClip(scene_.lights.size(), glm::mat4(1.0f));
   if (atlas_) {
@@ -219,13 +238,13 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
     lighting.shadowAtlas = atlas_->view();
   }
 
-  timer_.mark(frame.cmd(), 2);
+  mark(2);
   target_.begin(frame.cmd(), scene_.background);
   for (const MeshObject& m : meshes_) {
     const engine::PbrMaterial material{glm::vec3(m.material.baseColor), float(m.material.roughness), float(m.material.metallic)};
     m.pass->draw(frame, lighting, glm::mat4(m.desc->transform.at(t)), material);
   }
-  timer_.mark(frame.cmd(), 3);
+  mark(3);
   size_t v = 0;
   for (size_t i = 0; i < objects_.size(); ++i) {
     const BtfObject& o = objects_[i];
@@ -241,19 +260,8 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
     }
   }
   target_.end(frame.cmd());
-  timer_.mark(frame.cmd(), 4);
-  const engine::Readback readback = target_.recordReadback(frame);
-  const auto recorded = std::chrono::steady_clock::now();
-  frames_.submit();
-  frames_.wait();
-  image::ImageData image = readback.image();
-  if (stats) {
-    const std::vector<double> gpu = timer_.intervalsMs();
-    stats->planMs = std::chrono::duration<double, std::milli>(recorded - t0).count();
-    stats->decodeMs = gpu[0], stats->shadowMs = gpu[1], stats->meshMs = gpu[2], stats->btfMs = gpu[3];
-    stats->frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  }
-  return image;
+  mark(4);
+  if (stats) stats->planMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 } // namespace btfx::scene

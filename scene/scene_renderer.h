@@ -55,6 +55,23 @@ public:
 
   // The frame at time t (seconds), linear RGBA.
   image::ImageData render(double t, SceneFrameStats* stats = nullptr);
+  // Records the frame at time t, seen by `camera` (cameraAt(t), or a viewer's), into target(), in a
+  // frame of the caller's FrameContext (frames may be in flight): planning, decoding, shadow maps and
+  // drawing; no readback. stats gets the counts and planning time; `timed` also records GPU
+  // timestamps, which only render() reads (a viewer's frames reuse the timer before it could).
+  void record(engine::Frame& frame, double t, const engine::Camera& camera, SceneFrameStats* stats = nullptr, bool timed = false);
+  engine::Camera cameraAt(double t) const { return camera_->at(t, scene_.width, scene_.height); }
+  engine::RenderTarget& target() { return target_; }
+  // Which scene camera cameraAt() follows (by index into the scene's cameras), and the paper's alpha.
+  void setCamera(size_t index) { camera_ = &scene_.cameras.at(index); }
+  void setAlpha(bool alpha) { options_.alpha = alpha; }
+  bool alpha() const { return options_.alpha; }
+  const Scene& scene() const { return scene_; }
+  // The centre of the sphere that holds everything at time t: what a viewer's camera orbits.
+  glm::dvec3 focus(double t) const { return sceneBounds(t).centre; }
+  double extent(double t) const { return sceneBounds(t).radius; }
+  // Holds light `index` at `direction` (toward the light, world frame) from now on (a viewer's drag).
+  void setLightDirection(size_t index, const glm::dvec3& direction) { scene_.lights.at(index).direction = Track<glm::dvec3>(direction); }
 
   int width() const { return scene_.width; }
   int height() const { return scene_.height; }

@@ -3,6 +3,8 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <utility>
+
 #include <algorithm>
 
 #include "engine/vk/device.h"
@@ -46,7 +48,36 @@ void Window::create(int width, int height, const char* title) {
   VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device.physical(), device.queueFamily(), surface_, &supported));
   if (!supported) throw Failure(runtimeError(device.name() + " cannot present to this window"));
 
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+    static const std::pair<int, Key> keys[] = {{GLFW_KEY_SPACE, Key::Space}, {GLFW_KEY_RIGHT, Key::Right}, {GLFW_KEY_LEFT, Key::Left},
+                                               {GLFW_KEY_C, Key::C},         {GLFW_KEY_A, Key::A},         {GLFW_KEY_F, Key::F},
+                                               {GLFW_KEY_S, Key::S},         {GLFW_KEY_H, Key::H},         {GLFW_KEY_ESCAPE, Key::Escape}};
+    for (const auto& [code, k] : keys)
+      if (code == key) self->input_.keys.push_back(k);
+  });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double y) {
+    static_cast<Window*>(glfwGetWindowUserPointer(w))->input_.scroll += y;
+  });
+  glfwGetCursorPos(window_, &cursorX_, &cursorY_);
   createSwapchain();
+}
+
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+
+WindowInput Window::takeInput() {
+  WindowInput in = std::move(input_);
+  input_ = {};
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  in.left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  in.right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  in.shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  in.dx = x - cursorX_, in.dy = y - cursorY_;
+  cursorX_ = x, cursorY_ = y;
+  return in;
 }
 
 void Window::createSwapchain() {

@@ -3,6 +3,7 @@
 // RenderTarget (the same passes as headless rendering) and blitted onto the swapchain image.
 // Headless code never touches this file; without a display, openWindowSystem() fails cleanly.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -20,6 +21,16 @@ class RenderTarget;
 // when there is no display (DISPLAY unset, no X server) or no Vulkan support in GLFW.
 std::vector<const char*> openWindowSystem();
 
+// What the user did since the last takeInput(): cursor movement while a button is held, the wheel, the
+// keys pressed (the ones the viewer uses; others are dropped).
+enum class Key { Space, Right, Left, C, A, F, S, H, Escape };
+struct WindowInput {
+  double dx = 0, dy = 0; // cursor movement, pixels
+  double scroll = 0;     // wheel steps, up positive
+  bool left = false, right = false, shift = false; // buttons and modifier held now
+  std::vector<Key> keys;
+};
+
 class Window {
 public:
   // `device` must have been created with openWindowSystem()'s extensions.
@@ -29,6 +40,9 @@ public:
   Window& operator=(const Window&) = delete;
 
   bool shouldClose() const;
+  void setTitle(const std::string& title);
+  // Input since the last call (events are polled by frame()).
+  WindowInput takeInput();
   // One frame: polls events, begins a frame of `frames` (which waits only for the frame that last used
   // its slot), lets `record` draw into `target`, blits the result to the swapchain and presents it.
   void frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record);
@@ -47,6 +61,8 @@ private:
   std::vector<VkImage> images_;
   std::vector<VkSemaphore> renderDone_; // one per swapchain image: presentation may still hold the others
   std::vector<VkSemaphore> acquired_;   // one per frame slot: a slot's last wait on it has retired
+  WindowInput input_;                   // filled by the GLFW callbacks
+  double cursorX_ = 0, cursorY_ = 0;
 };
 
 } // namespace btfx::engine

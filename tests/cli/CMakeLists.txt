@@ -433,8 +433,23 @@ foreach(path ${shipped_scenes})
   get_filename_component(name ${path} NAME_WE)
   btfx_cli_test(scenes_${name} RC 0 STDOUT "rendered" LABELS gpu
                 ARGS render ${scratch}/shipped/scenes/${name}.json --time 1.5 -o ${scratch}/shipped/${name}.png --validate)
-  set_tests_properties(cli.scenes_${name} PROPERTIES FIXTURES_REQUIRED shipped_model)
+  set_tests_properties(cli.scenes_${name} PROPERTIES FIXTURES_REQUIRED shipped_model FIXTURES_SETUP shipped_${name})
 endforeach()
+# The viewer plays a shipped scene under Xvfb with frames in flight (synchronisation validation on) and,
+# stepped to the time the headless render above was made at, shows the same picture.
+add_test(NAME cli.view_scene_under_xvfb
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/shipped/scenes/postbox_table.json|--validate|--frames|4|--step|0.5|--screenshot|${scratch}/shipped/view_postbox_table.png"
+                 -DEXPECT_RC=0 "-DEXPECT_STDOUT=4 frames in" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.view_scene_under_xvfb PROPERTIES LABELS "gpu;window" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync"
+                     FIXTURES_REQUIRED shipped_model FIXTURES_SETUP view_screenshot)
+btfx_cli_test(view_scene_matches_render RC 0 STDOUT "pass"
+              ARGS diff ${scratch}/shipped/view_postbox_table.png ${scratch}/shipped/postbox_table.png)
+set_tests_properties(cli.view_scene_matches_render PROPERTIES FIXTURES_REQUIRED "view_screenshot;shipped_postbox_table")
+btfx_cli_test(bench_render_scene RC 0 STDOUT "playing: the scene takes [0-9.]+x the frame time of its captured objects alone" LABELS gpu
+              ARGS bench render ${scratch}/shipped/scenes/postbox_table.json --size 64 48 --frames 1 --warmup 0 --paths decode,factored
+                   --validate)
+set_tests_properties(cli.bench_render_scene PROPERTIES FIXTURES_REQUIRED shipped_model)
 btfx_cli_test(scene_unknown_camera RC 2 STDERR "no camera named \"side\"; the scene has: orbit"
               ARGS render ${scratch}/scenes/table.json --camera side -o ${scratch}/scene_nothing.png)
 set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_model)

@@ -54,6 +54,10 @@ render) # INPUTS: a scene, its model, its raw database
   for paths in decode factored decode,factored; do
     run bench render "$model" --paths "$paths" --size 64 48 --frames 2 --warmup 0 --terms 1 --validate
   done
+  for format in png exr; do
+    run render "$scene" --model "$model" --frames 2 --format "$format" -o "$scratch/frames-$format" --validate
+  done
+  run render "$scene" --model "$model" --time 0.5 --camera camera -o "$scratch/r.png" --validate
   ;;
 synth)
   for object in postbox can bear; do
