@@ -23,6 +23,11 @@ struct Readback {
   image::ImageData image() const;
 };
 
+// Begins dynamic rendering into a colour and a depth attachment (both already in attachment layouts),
+// clearing colour to `clear` and depth to 1, and sets viewport and scissor to the whole `size`: what
+// every offscreen pass shares (RenderTarget, the shadow maps).
+void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, std::array<float, 4> clear);
+
 class RenderTarget {
 public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
