@@ -47,12 +47,12 @@ Command addBenchRenderCommand(CLI::App& root) {
               auto device = engine::Device::create(options).take();
               std::vector<bench::SceneBenchRow> rows;
               for (const std::string& path : o->render.paths) {
-                bench::SceneBenchOptions b;
-                b.width = o->size[0], b.height = o->size[1];
-                b.frames = o->render.frames, b.warmup = o->render.warmup;
-                b.path = path == "factored" ? engine::RenderPath::Factored : engine::RenderPath::Decode;
-                std::printf("%s, %s path, %dx%d on %s:\n", o->model.c_str(), path.c_str(), b.width, b.height, device->name().c_str());
-                const std::vector<bench::SceneBenchRow> r = bench::runSceneBench(*device, scene, b, [](const bench::SceneBenchRow& row) {
+                bench::SceneBenchOptions sb;
+                sb.width = o->size[0], sb.height = o->size[1];
+                sb.frames = o->render.frames, sb.warmup = o->render.warmup;
+                sb.path = path == "factored" ? engine::RenderPath::Factored : engine::RenderPath::Decode;
+                std::printf("%s, %s path, %dx%d on %s:\n", o->model.c_str(), path.c_str(), sb.width, sb.height, device->name().c_str());
+                const std::vector<bench::SceneBenchRow> r = bench::runSceneBench(*device, scene, sb, [](const bench::SceneBenchRow& row) {
                   std::fputs(bench::formatSceneBenchRow(row).c_str(), stdout);
                   std::fflush(stdout);
                 });
