@@ -69,7 +69,10 @@ ShaderInterface reflectSpirv(const std::vector<uint32_t>& words, const std::stri
       return ids[w[i]];
     };
     switch (opcode) {
-    case kOpEntryPoint: out.stage = stageOf(w[1]); break;
+    case kOpEntryPoint:
+      if (count < 2) malformed(name, "instruction too short for its operands");
+      out.stage = stageOf(w[1]);
+      break;
     case kOpExecutionMode:
     case kOpExecutionModeId:
       if (count >= 6 && w[2] == kModeLocalSize) out.localSize = {w[3], w[4], w[5]};
