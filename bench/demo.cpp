@@ -44,15 +44,31 @@ void writeText(const fs::path& path, const std::string& text) {
 
 } // namespace
 
-DemoStage synthStage(const fs::path& out, int size) {
+std::filesystem::path DemoObjectFiles::image(const std::string& view) const {
+  return model.parent_path() / (stem + "_" + view + ".png");
+}
+
+DemoObjectFiles demoObjectFiles(const fs::path& out, const std::string& object) {
+  const bool post = object == "postbox";
+  DemoObjectFiles f;
+  f.object = object;
+  f.stem = post ? "post" : object;
+  f.capture = out / (post ? "capture" : "capture-" + object);
+  f.truth = f.capture.string() + "-truth";
+  f.database = out / (f.stem + ".btfdb");
+  f.model = out / (f.stem + ".btfm");
+  return f;
+}
+
+DemoStage synthStage(const DemoObjectFiles& f, int size) {
   capture::SynthOptions o;
-  o.object = "postbox";
-  o.output = out / "capture";
+  o.object = f.object;
+  o.output = f.capture;
   o.rig = "small";
   o.width = o.height = size;
   const auto t0 = Clock::now();
   const capture::SynthReport r = capture::runSynth(o);
-  return {"synth postbox, small rig, " + std::to_string(r.images) + " images " + std::to_string(size) + "px", msSince(t0),
+  return {"synth " + f.object + ", small rig, " + std::to_string(r.images) + " images " + std::to_string(size) + "px", msSince(t0),
           std::to_string(r.missing) + " slots missing as listed"};
 }
 
@@ -112,52 +128,52 @@ DemoStage modelDecodeStage(const engine::Device& device, uint32_t polygons) {
           ms, formatted("max |gpu - cpu| = %.2e (8-bit levels)", worst)};
 }
 
-DemoStage acquireStage(const fs::path& out, int polygons) {
+DemoStage acquireStage(const DemoObjectFiles& f, int polygons) {
   acquire::AcquireOptions o;
   o.geometry.targetPolygons = polygons;
-  o.truth = out / "capture-truth";
+  o.truth = f.truth;
   const auto t0 = Clock::now();
-  const acquire::AcquireReport r = acquire::runAcquire(out / "capture", out / "post.btfdb", o);
+  const acquire::AcquireReport r = acquire::runAcquire(f.capture, f.database, o);
   std::string error = "-";
   if (r.truth)
     error = formatted("mesh Chamfer %.2f%% of radius, texture RMS %.1f codes", r.truth->mesh.percent(), r.truth->textures.rmsCodes) +
             formatted(" (%.0f%% of textures missing)", 100 * r.truth->textures.missingFraction);
-  return {"acquire " + std::to_string(r.images) + " images -> " + std::to_string(r.textures.polygons) + " polygons (" +
+  return {"acquire " + f.object + ": " + std::to_string(r.images) + " images -> " + std::to_string(r.textures.polygons) + " polygons (" +
               formatted("peak %.0f MiB", r.peakMiB) + ")",
           msSince(t0), error};
 }
 
-DemoStage compressStage(const fs::path& out) {
+DemoStage compressStage(const DemoObjectFiles& f) {
   const auto t0 = Clock::now();
-  format::DatabaseReader db = format::DatabaseReader::open(out / "post.btfdb").take();
+  format::DatabaseReader db = format::DatabaseReader::open(f.database).take();
   compress::CompressOptions options;
   options.channel = compress::paperChannelOptions(format::Method::Tpe3);
   const format::Model model = compress::compressDatabase(db, options);
-  format::writeModel(out / "post.btfm", model);
+  format::writeModel(f.model, model);
   double terms = 0, bytes = 0, residual = 0, target = 0;
   for (const format::ModelChannel& c : model.tensors) {
     terms += double(c.terms.terms()) / double(model.tensors.size());
     bytes += double(compress::storedBytes(c)) / double(model.polygonCount());
     residual += c.residualSquared, target += c.targetSquared;
   }
-  return {"compress tpe3 " + std::to_string(model.polygonCount()) + " polygons: " +
+  return {"compress tpe3 " + (f.object == "postbox" ? std::string() : f.object + " ") + std::to_string(model.polygonCount()) + " polygons: " +
               formatted("%.1f terms, %.0f bytes/polygon", terms, bytes),
           msSince(t0), formatted("R^2/target = %.2f", target > 0 ? residual / target : 0)};
 }
 
-DemoStage renderTruthStage(const engine::Device& device, const fs::path& out, const std::string& view) {
-  const fs::path truth = out / "capture-truth" / "views";
+DemoStage renderTruthStage(const engine::Device& device, const DemoObjectFiles& f, const std::string& view) {
+  const fs::path truth = f.truth / "views";
   engine::BtfView btfView = scene::firstObjectView(scene::readScene(truth / (view + ".json")), 0.0);
   btfView.background[3] = 0.0f;
-  const format::Model model = format::readModel(out / "post.btfm").take();
+  const format::Model model = format::readModel(f.model).take();
   const auto t0 = Clock::now();
   const image::ImageData image = engine::renderBtfModel(device, model, btfView);
   const double ms = msSince(t0);
-  image::writeImage(out / ("post_" + view + ".png"), image);
+  image::writeImage(f.image(view), image);
   image::DiffTolerance covered;
   covered.coveredOnly = true;
   const image::DiffReport r = image::compareImages(image, image::readImage(truth / (view + ".png")), covered);
-  return {"render post box at " + view + " (" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")", ms,
+  return {"render " + (f.object == "postbox" ? std::string("post box") : f.object) + " at " + view + " (" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")", ms,
           formatted("PSNR %.1f dB vs ground truth over %.0f covered pixels", r.psnr, double(r.comparedPixels))};
 }
 
@@ -221,15 +237,21 @@ DemoReport runDemo(const DemoOptions& o, const std::function<void(const std::str
   auto device = engine::Device::create(options).take();
   stages.push_back({"vulkan device: " + device->name(), msSince(t0), "-"});
 
-  stages.push_back(synthStage(o.out, std::min(o.width, o.height) / 2));
-  stages.push_back(acquireStage(o.out, o.meshPolygons));
-  stages.push_back(compressStage(o.out));
-  stages.push_back(renderTruthStage(*device, o.out, "lattice_0"));
-  stages.push_back(renderTruthStage(*device, o.out, "novel_0"));
-  for (DemoStage& s : table2Stage(o.out, o.polygons, print)) stages.push_back(std::move(s));
-  stages.push_back(modelDecodeStage(*device, uint32_t(std::min<size_t>(o.polygons, 64))));
-  stages.push_back(litMeshStage(*device, o.out, o.width, o.height));
-  stages.push_back(composedSceneStage(*device, o.out, o.width, o.height));
+  for (const std::string& object : o.objects) {
+    const DemoObjectFiles f = demoObjectFiles(o.out, object);
+    stages.push_back(synthStage(f, std::min(o.width, o.height) / 2));
+    stages.push_back(acquireStage(f, o.meshPolygons));
+    stages.push_back(compressStage(f));
+    stages.push_back(renderTruthStage(*device, f, "lattice_0"));
+    stages.push_back(renderTruthStage(*device, f, "novel_0"));
+  }
+  if (!o.objectsOnly) {
+    for (DemoStage& s : table2Stage(o.out, o.polygons, print)) stages.push_back(std::move(s));
+    stages.push_back(modelDecodeStage(*device, uint32_t(std::min<size_t>(o.polygons, 64))));
+    stages.push_back(litMeshStage(*device, o.out, o.width, o.height));
+    if (std::find(o.objects.begin(), o.objects.end(), "postbox") != o.objects.end())
+      stages.push_back(composedSceneStage(*device, o.out, o.width, o.height));
+  }
 
   writeText(o.out / "report.csv", demoReportCsv(stages));
   report.validationMessages = device->validationMessageCount();

@@ -1,12 +1,14 @@
 // btfx demo: the main job on the embedded default. The whole pipeline on the built-in post box
 // (bench/demo.h): capture, acquisition, compression and rendering, each stage's speed against its error
 // (report.csv), with the paper's Table 2 on synthetic polygons beside it.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "bench/demo.h"
+#include "capture/objects/object.h"
 #include "cli/command.h"
 
 namespace btfx::cli {
@@ -25,6 +27,12 @@ Command addDemoCommand(CLI::App& root) {
       ->capture_default_str()->check(CLI::Range(1, 100000));
   app->add_option("--mesh-polygons", o->demo.meshPolygons, "Polygons of the acquired post box mesh (the paper used 5000)")
       ->capture_default_str()->check(CLI::Range(50, 100000));
+  app->add_option("--object", o->demo.objects,
+                  "Built-in objects to capture, acquire and compress, comma-separated (the scenes in scenes/ use all three)")
+      ->delimiter(',')->check(CLI::IsMember(capture::builtinObjectNames()))->capture_default_str();
+  app->add_flag("--objects-only", o->demo.objectsOnly,
+               "Only capture, acquire, compress and render the objects (the models scenes/ uses): no Table 2, GPU decode "
+               "check, lit mesh or composed scene");
   app->add_flag("--validate", o->demo.validation, "Run with the Vulkan validation layer");
   return {app, [o] {
             bench::DemoOptions options = o->demo;
@@ -34,8 +42,16 @@ Command addDemoCommand(CLI::App& root) {
             const bench::DemoReport report =
                 bench::runDemo(options, [](const std::string& text) { std::fputs(text.c_str(), stdout); });
             std::fputs(bench::formatDemoStages(report.stages).c_str(), stdout);
-            std::printf("wrote %s: capture/ (and capture-truth/), post.btfdb (+ .ply), post.btfm, post_lattice_0.png,\n"
-                        "post_novel_0.png, table2.csv, lit_mesh.png, report.csv\n", options.out.c_str());
+            std::string files;
+            for (const std::string& object : options.objects) {
+              const bench::DemoObjectFiles f = bench::demoObjectFiles("", object);
+              files += f.capture.string() + "/ (and " + f.truth.string() + "/), " + f.database.string() + " (+ .ply), " +
+                       f.model.string() + ", " + f.image("lattice_0").string() + ", " + f.image("novel_0").string() + ",\n";
+            }
+            const bool post = std::find(options.objects.begin(), options.objects.end(), "postbox") != options.objects.end();
+            std::printf("wrote %s:\n%s%s%sreport.csv\n", options.out.c_str(), files.c_str(),
+                        options.objectsOnly ? "" : "table2.csv, lit_mesh.png, ",
+                        post && !options.objectsOnly ? "scene.json, scene_0000.png, scene_0001.png, " : "");
             if (report.validationMessages != 0)
               throw Failure(runtimeError(std::to_string(report.validationMessages) + " Vulkan validation messages"));
           }};

@@ -7,6 +7,7 @@ add_library(btfx_compress STATIC
   power_method.cpp
   subspace.cpp
   svd_baseline.cpp
+  symmetric_eigen.cpp
   quantize.cpp
   packing.cpp
   colour_space.cpp

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
+
+#include "compress/symmetric_eigen.h"
 
 namespace btfx::compress {
 namespace {
@@ -77,8 +79,8 @@ double refineAls(const Tensor& a, Expansion& e, const RefineOptions& options) {
       Matrix gram = Matrix::Ones(Eigen::Index(k), Eigen::Index(k));
       for (size_t q = 0; q < d; ++q)
         if (q != m) gram = gram.cwiseProduct(x[q].transpose() * x[q]);
-      // Gram is symmetric positive semidefinite; a complete orthogonal decomposition handles rank loss.
-      x[m] = gram.completeOrthogonalDecomposition().solve(rhs.transpose()).transpose();
+      // Gram is symmetric positive semidefinite: the minimum-norm solution handles rank loss.
+      x[m] = solvePositiveSemidefinite(gram, rhs.transpose()).transpose();
       // Keep the scale in the last updated mode only: normalise the others.
       for (size_t q = 0; q < d; ++q)
         if (q != m)

@@ -5,7 +5,8 @@
 #include <numeric>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+
+#include "compress/symmetric_eigen.h"
 
 namespace btfx::compress {
 namespace {
@@ -68,23 +69,16 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   for (size_t m : order) {
     const size_t n = a.dims[m];
     if (n < 8) continue; // too small for a projection to pay
-    Eigen::SelfAdjointEigenSolver<Matrix> eig(modeGram(*current, m));
-    const Eigen::VectorXd& values = eig.eigenvalues(); // ascending
+    const SymmetricEigen eig = symmetricEigen(modeGram(*current, m)); // descending
+    const Eigen::VectorXd& values = eig.values;
     // Smallest rank whose discarded tail stays within the budget.
     size_t discard = 0;
     double tail = 0;
-    while (discard < n && tail + std::max(values(Eigen::Index(discard)), 0.0) <= perMode)
-      tail += std::max(values(Eigen::Index(discard++)), 0.0);
+    while (discard < n && tail + std::max(values(Eigen::Index(n - 1 - discard)), 0.0) <= perMode)
+      tail += std::max(values(Eigen::Index(n - 1 - discard++)), 0.0);
     const size_t rank = std::max<size_t>(n - discard, 1);
     if (double(rank) > keepFraction * double(n)) continue;
-    Matrix basis(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(rank));
-    for (size_t j = 0; j < rank; ++j) {
-      Eigen::VectorXd v = eig.eigenvectors().col(Eigen::Index(n - 1 - j)); // descending
-      Eigen::Index big;
-      v.cwiseAbs().maxCoeff(&big);
-      if (v(big) < 0) v = -v;
-      basis.col(Eigen::Index(j)) = v;
-    }
+    const Matrix basis = eig.vectors.leftCols(Eigen::Index(rank));
     p.truncationSquared += tail;
     p.core = projectMode(*current, m, basis);
     current = &p.core;

@@ -1,6 +1,7 @@
 #pragma once
 // The eigentexture baseline (paper section 4, Table 2 "SVD"): the texel x condition matrix
-// B (Nt x textures) approximated by its leading singular triplets, computed with Eigen's BDCSVD.
+// B (Nt x textures) approximated by its leading singular triplets, computed through the Gram matrix
+// of its smaller side (compress/symmetric_eigen.h).
 #include <cstddef>
 
 #include "compress/expansion.h"

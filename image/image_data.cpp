@@ -1,8 +1,13 @@
 #include "image/image_data.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -44,9 +49,28 @@ void writeImage(const std::filesystem::path& path, const ImageData& image) {
       for (size_t i = 0; i < pixels.size(); ++i)
         pixels[i] = Imf::Rgba(image.rgba[i * 4], image.rgba[i * 4 + 1], image.rgba[i * 4 + 2], image.rgba[i * 4 + 3]);
       try {
-        Imf::RgbaOutputFile file(temp.c_str(), image.width, image.height, Imf::WRITE_RGBA);
-        file.setFrameBuffer(pixels.data(), 1, size_t(image.width));
-        file.writePixels(image.height);
+        if (image.depth.empty()) {
+          Imf::RgbaOutputFile file(temp.c_str(), image.width, image.height, Imf::WRITE_RGBA);
+          file.setFrameBuffer(pixels.data(), 1, size_t(image.width));
+          file.writePixels(image.height);
+        } else { // RGBA as above plus Z, the depth, in 32-bit float as compositors expect
+          if (image.depth.size() != pixels.size()) throw std::runtime_error("the depth has not one value a pixel");
+          Imf::Header header(image.width, image.height);
+          for (const char* c : {"R", "G", "B", "A"}) header.channels().insert(c, Imf::Channel(Imf::HALF));
+          header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+          Imf::FrameBuffer frame;
+          const size_t stride = sizeof(Imf::Rgba) * size_t(image.width);
+          char* base = reinterpret_cast<char*>(pixels.data());
+          frame.insert("R", Imf::Slice(Imf::HALF, base + offsetof(Imf::Rgba, r), sizeof(Imf::Rgba), stride));
+          frame.insert("G", Imf::Slice(Imf::HALF, base + offsetof(Imf::Rgba, g), sizeof(Imf::Rgba), stride));
+          frame.insert("B", Imf::Slice(Imf::HALF, base + offsetof(Imf::Rgba, b), sizeof(Imf::Rgba), stride));
+          frame.insert("A", Imf::Slice(Imf::HALF, base + offsetof(Imf::Rgba, a), sizeof(Imf::Rgba), stride));
+          frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.depth.data())), sizeof(float),
+                                       sizeof(float) * size_t(image.width)));
+          Imf::OutputFile file(temp.c_str(), header);
+          file.setFrameBuffer(frame);
+          file.writePixels(image.height);
+        }
       } catch (const std::exception& e) {
         throw Failure(Error{ErrorKind::Runtime, path.string(), {}, std::string("cannot write EXR: ") + e.what()});
       }

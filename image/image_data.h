@@ -13,6 +13,9 @@ namespace btfx::image {
 struct ImageData {
   int width = 0, height = 0;
   std::vector<float> rgba; // linear, 4 floats a pixel; colour premultiplied by alpha (as blending leaves it)
+  // Optional, one a pixel: camera-space depth (along the optical axis, world units), +infinity where
+  // nothing is drawn. EXR writes it as the Z channel (32-bit float), for compositing elsewhere.
+  std::vector<float> depth;
 
   ImageData() = default;
   ImageData(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0.0f) {}

@@ -41,6 +41,12 @@ const CameraDesc* Scene::camera(const std::string& name) const {
   return nullptr;
 }
 
+bool BtfObjectDesc::analyticDeformation() const {
+  for (const Track<double>* d : {&squash, &bendDegPerUnit, &twistDegPerUnit})
+    if (d->animated() || d->at(0) != 0) return true;
+  return false;
+}
+
 double Scene::length() const {
   if (duration > 0) return duration;
   double end = 0;
@@ -49,7 +55,8 @@ double Scene::length() const {
     end = std::max({end, c.eye.end(), c.target.end(), c.radius.end(), c.elevationDeg.end(), c.azimuthDeg.end(), c.fovYDeg.end()});
   for (const LightDesc& l : lights) end = std::max({end, l.direction.end(), l.intensity.end()});
   for (const BtfObjectDesc& o : objects)
-    end = std::max({end, transformEnd(o.transform), o.turntableDeg.end(), o.twistDegPerUnit.end()});
+    end = std::max({end, transformEnd(o.transform), o.turntableDeg.end(), o.squash.end(), o.bendDegPerUnit.end(),
+                          o.twistDegPerUnit.end()});
   for (const MeshObjectDesc& m : meshes) end = std::max(end, transformEnd(m.transform));
   return end;
 }

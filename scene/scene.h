@@ -59,10 +59,12 @@ struct BtfObjectDesc {
   std::filesystem::path model, database; // exactly one set
   TransformDesc transform;
   Track<double> turntableDeg{0.0};
-  Track<double> twistDegPerUnit{0.0};      // an analytic twist about the object's +y
-  std::filesystem::path deformedMesh;      // or a mesh of the model's topology (not with a twist)
+  // Analytic deformations (engine/render/deformation.h): squash, then bend, then twist about the object's +y.
+  Track<double> squash{0.0}, bendDegPerUnit{0.0}, twistDegPerUnit{0.0};
+  std::filesystem::path deformedMesh;      // or a mesh of the model's topology (not with those)
   std::optional<double> viewElevationStart, lightElevationStart; // lattice overrides (v1)
   glm::dmat4 objectToWorld(double t) const; // transform x turntable
+  bool analyticDeformation() const;         // any of squash, bend, twist set (animated or not zero)
 };
 
 struct MaterialDesc {

@@ -141,8 +141,8 @@ std::filesystem::path file(const JsonField& f, const std::filesystem::path& scen
 }
 
 BtfObjectDesc btfObject(const JsonField& f, const std::filesystem::path& sceneFile, std::set<std::string>& names, size_t index) {
-  f.expectKeys({"name", "model", "database", "translation", "rotation_deg", "scale", "turntable_deg", "twist_deg_per_unit",
-                "deformed_mesh", "view_elevation_start_deg", "light_elevation_start_deg"});
+  f.expectKeys({"name", "model", "database", "translation", "rotation_deg", "scale", "turntable_deg", "squash", "bend_deg_per_unit",
+                "twist_deg_per_unit", "deformed_mesh", "view_elevation_start_deg", "light_elevation_start_deg"});
   BtfObjectDesc o;
   o.name = name(f, names, "object" + std::to_string(index));
   if (f.has("model") == f.has("database")) f.fail("expected exactly one of \"model\" (compressed) or \"database\" (raw)");
@@ -150,9 +150,12 @@ BtfObjectDesc btfObject(const JsonField& f, const std::filesystem::path& sceneFi
   else o.database = file(f["database"], sceneFile);
   o.transform = transform(f);
   if (f.has("turntable_deg")) o.turntableDeg = scalar(f["turntable_deg"], -kMaxAngle, kMaxAngle);
+  if (f.has("squash")) o.squash = scalar(f["squash"], -0.9, 0.9);
+  if (f.has("bend_deg_per_unit")) o.bendDegPerUnit = scalar(f["bend_deg_per_unit"], -3600, 3600);
   if (f.has("twist_deg_per_unit")) o.twistDegPerUnit = scalar(f["twist_deg_per_unit"], -3600, 3600);
   if (f.has("deformed_mesh")) {
-    if (f.has("twist_deg_per_unit")) f["deformed_mesh"].fail("give either twist_deg_per_unit or deformed_mesh, not both");
+    for (const char* key : {"squash", "bend_deg_per_unit", "twist_deg_per_unit"})
+      if (f.has(key)) f["deformed_mesh"].fail(std::string("give either ") + key + " or deformed_mesh, not both");
     o.deformedMesh = file(f["deformed_mesh"], sceneFile);
   }
   if (f.has("view_elevation_start_deg")) o.viewElevationStart = f["view_elevation_start_deg"].number(-90, 90);

@@ -36,6 +36,10 @@ std::vector<float> readDeformedPositions(const std::filesystem::path& path, cons
   return positions;
 }
 
+engine::Deformation deformationAt(const BtfObjectDesc& o, double t) {
+  return {o.squash.at(t), o.bendDegPerUnit.at(t), o.twistDegPerUnit.at(t)};
+}
+
 engine::BtfView viewOf(const BtfObjectDesc& o, const engine::Camera& camera, const glm::dvec3& light, double t) {
   engine::BtfView v;
   v.camera = camera;
@@ -73,7 +77,7 @@ engine::BtfView firstObjectView(const Scene& scene, double t) {
 
 SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, const RenderOptions& options)
     : device_(&device), scene_(scene), options_(options), camera_(&scene_.cameras.front()),
-      target_(device, uint32_t(scene.width), uint32_t(scene.height)), timer_(device, 5), frames_(device, 1) {
+      target_(device, uint32_t(scene.width), uint32_t(scene.height), options.depth), timer_(device, 5), frames_(device, 1) {
   const std::string file = scene_.file.string();
   if (!options.camera.empty()) {
     camera_ = scene_.camera(options.camera);
@@ -119,7 +123,7 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     BtfObject object{&o, {}, it->second.textures.get(), {}, {}};
     object.bounds = boundsOf<Bounds>(object.source->mesh().positions);
     if (!o.deformedMesh.empty()) object.deformedMesh = readDeformedPositions(o.deformedMesh, object.source->mesh());
-    const bool deformed = !object.deformedMesh.empty() || o.twistDegPerUnit.animated() || o.twistDegPerUnit.at(0) != 0;
+    const bool deformed = !object.deformedMesh.empty() || o.analyticDeformation();
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
       auto pass = std::make_unique<engine::BtfModelPass>(device, *object.source, options.path,
                                                          engine::cacheSlotsFor(*object.source, deformed));
@@ -150,7 +154,12 @@ SceneRenderer::Bounds SceneRenderer::sceneBounds(double t) const {
     const double scale = std::max({glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2]))});
     world.push_back({glm::dvec3(m * glm::dvec4(b.centre, 1.0)), b.radius * scale});
   };
-  for (const BtfObject& o : objects_) place(o.bounds, o.desc->objectToWorld(t));
+  for (const BtfObject& o : objects_) {
+    Bounds b = o.bounds;
+    const engine::Deformation d = deformationAt(*o.desc, t);
+    if (!d.identity()) b = boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d)); // it moves with its shape
+    place(b, o.desc->objectToWorld(t));
+  }
   for (const MeshObject& m : meshes_) place(m.bounds, m.desc->transform.at(t));
   glm::dvec3 lo(1e300), hi(-1e300);
   for (const Bounds& b : world) lo = glm::min(lo, b.centre - b.radius), hi = glm::max(hi, b.centre + b.radius);
@@ -171,12 +180,14 @@ size_t SceneRenderer::btfPolygons() const {
 image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   engine::Frame& frame = frames_.begin();
-  record(frame, t, cameraAt(t), stats, stats != nullptr);
+  const engine::Camera camera = cameraAt(t);
+  record(frame, t, camera, stats, stats != nullptr);
   const engine::Readback readback = target_.recordReadback(frame);
   const auto recorded = std::chrono::steady_clock::now();
   frames_.submit();
   frames_.wait();
   image::ImageData image = readback.image();
+  for (float& d : image.depth) d = float(camera.depthFromBuffer(d)); // the buffer's 0..1 to camera-space depth
   if (stats) {
     const std::vector<double> gpu = timer_.intervalsMs();
     stats->planMs = std::chrono::duration<double, std::milli>(recorded - t0).count();
@@ -202,13 +213,13 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
   // Conditions and compute work first, outside the rendering: one plan per (object, light).
   std::vector<std::unique_ptr<engine::ViewFrame>> views;
   for (BtfObject& o : objects_) {
-    const double twist = o.desc->twistDegPerUnit.at(t);
+    const engine::Deformation deformation = deformationAt(*o.desc, t);
     std::vector<float> positions = o.deformedMesh;
-    if (twist != 0) positions = engine::twistPositions(o.source->mesh().positions, twist);
+    if (!deformation.identity()) positions = engine::deformPositions(o.source->mesh().positions, deformation);
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
       engine::BtfView view = viewOf(*o.desc, camera, scene_.lights[l].directionAt(t), t);
       view.deformedPositions = positions;
-      if (twist != 0 || o.desc->twistDegPerUnit.animated()) o.passes[l]->setPositions(positions.empty() ? o.source->mesh().positions : positions);
+      if (o.desc->analyticDeformation()) o.passes[l]->setPositions(positions.empty() ? o.source->mesh().positions : positions);
       views.push_back(std::make_unique<engine::ViewFrame>(*o.source, view));
       const engine::FrameStats s = o.passes[l]->prepare(frame, views.back()->conditions);
       if (stats) stats->texturesUsed += s.texturesUsed, stats->texturesDecoded += s.texturesDecoded;

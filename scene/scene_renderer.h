@@ -36,6 +36,7 @@ struct RenderOptions {
   // compressed model, or a raw database (decode path only).
   std::filesystem::path model, database;
   bool transparent = false;      // background alpha 0
+  bool depth = false;            // render() also reads the depth back: ImageData::depth, EXR's Z channel
 };
 
 // What one frame asked of the captured objects' passes, and where its time went: CPU planning and

@@ -1,5 +1,7 @@
 #include "engine/render/camera.h"
 
+#include <limits>
+
 #include <cmath>
 #include <numbers>
 
@@ -21,6 +23,11 @@ glm::mat4 Camera::viewProjection() const {
 glm::dvec2 Camera::project(const glm::dvec3& world) const {
   const glm::dvec4 c = worldToCamera * glm::dvec4(world, 1.0);
   return {fx * c.x / c.z + cx, fy * c.y / c.z + cy};
+}
+
+double Camera::depthFromBuffer(double d) const {
+  if (d >= 1.0) return std::numeric_limits<double>::infinity();
+  return farPlane * nearPlane / (farPlane - d * (farPlane - nearPlane)); // inverts p[2][2] and p[3][2] above
 }
 
 glm::dvec3 Camera::position() const {

@@ -19,6 +19,9 @@ struct Camera {
   glm::dvec2 project(const glm::dvec3& world) const;
   // Camera centre in world coordinates.
   glm::dvec3 position() const;
+  // The camera-space depth (along the optical axis, world units) of a depth-buffer value viewProjection()
+  // wrote; +infinity for 1, the far plane a cleared buffer holds.
+  double depthFromBuffer(double d) const;
 };
 
 // A camera at `eye` looking at `target` with `up` roughly up in the image, vertical field of view in degrees,

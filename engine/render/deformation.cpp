@@ -1,5 +1,6 @@
 #include "engine/render/deformation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -49,6 +50,34 @@ std::vector<float> twistPositions(std::span<const float> positions, double degre
     out[i] = float(std::cos(a) * x + std::sin(a) * z);
     out[i + 2] = float(-std::sin(a) * x + std::cos(a) * z);
   }
+  return out;
+}
+
+std::vector<float> deformPositions(std::span<const float> positions, const Deformation& d) {
+  std::vector<float> out(positions.begin(), positions.end());
+  if (out.size() < 3) return out;
+  double base = out[1];
+  for (size_t i = 1; i < out.size(); i += 3) base = std::min(base, double(out[i]));
+  if (d.squash != 0) {
+    if (!(d.squash < 1)) throw Failure(runtimeError("deformPositions: squash " + std::to_string(d.squash) + " must be below 1"));
+    const double height = 1.0 - d.squash, width = 1.0 / std::sqrt(height);
+    for (size_t i = 0; i + 2 < out.size(); i += 3) {
+      out[i] = float(width * out[i]);
+      out[i + 1] = float(base + height * (out[i + 1] - base));
+      out[i + 2] = float(width * out[i + 2]);
+    }
+  }
+  if (d.bendDegPerUnit != 0) {
+    // The line x = 0 of height h becomes an arc of radius r = 1 / k about (r, base): a point at (x, h)
+    // goes to the arc's point at angle k h, x inward along the arc's normal. Lengths along y are kept.
+    const double k = d.bendDegPerUnit * std::numbers::pi / 180.0, r = 1.0 / k;
+    for (size_t i = 0; i + 2 < out.size(); i += 3) {
+      const double x = out[i], h = out[i + 1] - base, a = k * h;
+      out[i] = float(r - (r - x) * std::cos(a));
+      out[i + 1] = float(base + (r - x) * std::sin(a));
+    }
+  }
+  if (d.twistDegPerUnit != 0) out = twistPositions(out, d.twistDegPerUnit);
   return out;
 }
 

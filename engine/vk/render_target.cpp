@@ -8,7 +8,7 @@
 namespace btfx::engine {
 
 void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImageView depthView, VkExtent2D size,
-                             std::array<float, 4> clear) {
+                             std::array<float, 4> clear, bool storeDepth) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = colorView;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -19,7 +19,7 @@ void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImage
   depth.imageView = depthView;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.storeOp = storeDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
   info.renderArea = {{0, 0}, size};
@@ -34,30 +34,40 @@ void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImage
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-RenderTarget::RenderTarget(const Device& device, uint32_t width, uint32_t height)
+RenderTarget::RenderTarget(const Device& device, uint32_t width, uint32_t height, bool readableDepth)
     : device_(&device),
       color_(device, width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
-      depth_(device, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) {}
+      depth_(device, width, height, kDepthFormat,
+             VkImageUsageFlags(VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) | (readableDepth ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u)),
+      readableDepth_(readableDepth) {}
 
 void RenderTarget::begin(VkCommandBuffer cmd, std::array<float, 4> clear) {
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   colorLayout_ = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
 
-  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {width(), height()}, clear);
+  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {width(), height()}, clear, readableDepth_);
 }
 
 void RenderTarget::end(VkCommandBuffer cmd) { vkCmdEndRendering(cmd); }
 
 Readback RenderTarget::recordReadback(Frame& frame) {
   const VkDeviceSize bytes = VkDeviceSize(width()) * height() * 16;
-  Readback out{std::make_shared<Buffer>(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback), width(), height()};
+  Readback out{std::make_shared<Buffer>(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback), nullptr, width(), height()};
   frame.keep(out.buffer);
   transitionImage(frame.cmd(), color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {width(), height(), 1};
   vkCmdCopyImageToBuffer(frame.cmd(), color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.buffer->handle(), 1, &region);
+  if (readableDepth_) {
+    out.depth = std::make_shared<Buffer>(*device_, bytes / 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    frame.keep(out.depth);
+    // begin() leaves depth in the attachment layout; the next begin() starts again from UNDEFINED.
+    transitionImage(frame.cmd(), depth_, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    vkCmdCopyImageToBuffer(frame.cmd(), depth_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.depth->handle(), 1, &region);
+  }
   recordMemoryBarrier(frame.cmd(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
   colorLayout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
@@ -75,6 +85,10 @@ image::ImageData RenderTarget::readback() {
 image::ImageData Readback::image() const {
   image::ImageData out{int(width), int(height)};
   std::memcpy(out.rgba.data(), buffer->mapped(), out.rgba.size() * sizeof(float));
+  if (depth) {
+    out.depth.resize(size_t(width) * height);
+    std::memcpy(out.depth.data(), depth->mapped(), out.depth.size() * sizeof(float));
+  }
   return out;
 }
 

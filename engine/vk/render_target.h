@@ -1,7 +1,7 @@
 #pragma once
 // An offscreen frame: a linear RGBA32F colour image and a D32 depth image, drawn into with dynamic
 // rendering. Any pass (btfx models, conventional CG meshes) records between begin() and end() and
-// shares the depth buffer. recordReadback() copies the colour image to host memory in a frame;
+// shares the depth buffer. recordReadback() copies the colour image (and, where asked, the depth) to host memory in a frame;
 // readback() does so in a frame of its own and waits.
 #include <array>
 #include <memory>
@@ -19,21 +19,25 @@ class Device;
 // A colour image copied to host memory by a frame: image() is valid once that frame has retired.
 struct Readback {
   std::shared_ptr<Buffer> buffer;
+  std::shared_ptr<Buffer> depth; // the depth buffer's values (0..1) where the target's depth is readable; else null
   uint32_t width = 0, height = 0;
-  image::ImageData image() const;
+  image::ImageData image() const; // with ImageData::depth holding the buffer's values where depth was read
 };
 
 // Begins dynamic rendering into a colour and a depth attachment (both already in attachment layouts),
 // clearing colour to `clear` and depth to 1, and sets viewport and scissor to the whole `size`: what
 // every offscreen pass shares (RenderTarget, the shadow maps).
-void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, std::array<float, 4> clear);
+// `storeDepth` keeps the depth attachment's contents for a later copy (RenderTarget with readable depth).
+void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, std::array<float, 4> clear,
+                             bool storeDepth = false);
 
 class RenderTarget {
 public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-  RenderTarget(const Device& device, uint32_t width, uint32_t height);
+  // readableDepth: recordReadback() copies the depth buffer too (for EXR's Z channel).
+  RenderTarget(const Device& device, uint32_t width, uint32_t height, bool readableDepth = false);
   // The attachment formats every pass that draws into a RenderTarget builds its pipeline with.
   static GraphicsState graphicsState() {
     GraphicsState s;
@@ -60,6 +64,7 @@ private:
   const Device* device_;
   Image color_;
   Image depth_;
+  bool readableDepth_;
   VkImageLayout colorLayout_ = VK_IMAGE_LAYOUT_UNDEFINED;
 };
 

@@ -22,7 +22,7 @@ TEST_CASE("bench demo: the compression stage turns the folder's post.btfdb into 
   for (size_t i = 0; i < 2; ++i) writer.write(bench::syntheticPolygon(data, i));
   writer.commit();
 
-  const bench::DemoStage stage = bench::compressStage(out);
+  const bench::DemoStage stage = bench::compressStage(bench::demoObjectFiles(out, "postbox"));
   CHECK(stage.name.find("compress tpe3 2 polygons: ") == 0);
   CHECK(stage.name.find("bytes/polygon") != std::string::npos);
   CHECK(stage.error.find("R^2/target = ") == 0);
@@ -30,6 +30,18 @@ TEST_CASE("bench demo: the compression stage turns the folder's post.btfdb into 
   const format::Model model = format::readModel(out / "post.btfm").take();
   CHECK(model.polygonCount() == 2);
   CHECK(model.tensors.size() == 6);
+}
+
+TEST_CASE("bench demo: the post box keeps the demo's first file names, other objects get their own") {
+  const bench::DemoObjectFiles post = bench::demoObjectFiles("d", "postbox"), can = bench::demoObjectFiles("d", "can");
+  CHECK(post.capture == fs::path("d/capture"));
+  CHECK(post.truth == fs::path("d/capture-truth"));
+  CHECK(post.model == fs::path("d/post.btfm"));
+  CHECK(post.image("novel_0") == fs::path("d/post_novel_0.png"));
+  CHECK(can.capture == fs::path("d/capture-can"));
+  CHECK(can.truth == fs::path("d/capture-can-truth"));
+  CHECK(can.database == fs::path("d/can.btfdb"));
+  CHECK(can.model == fs::path("d/can.btfm"));
 }
 
 TEST_CASE("bench demo: the stages as the console table and as report.csv") {

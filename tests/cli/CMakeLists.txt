@@ -424,17 +424,42 @@ foreach(variant still_translated still_rotated still_two_half_lights)
 endforeach()
 btfx_cli_test(scene_still_second_light_differs RC 1 STDOUT "FAIL" ARGS diff ${scratch}/scene_still_second_light.png ${scratch}/scene_still.png)
 set_tests_properties(cli.scene_still_second_light_differs PROPERTIES FIXTURES_REQUIRED "scene_still_second_light;scene_still")
-# The shipped scenes (scenes/*.json, version 2) render as they are beside the model `btfx demo` makes.
-file(GLOB shipped_scenes ${PROJECT_SOURCE_DIR}/scenes/postbox_*.json)
+# The shipped scenes (scenes/*.json, version 2) render as they are beside the models `btfx demo --object
+# postbox,can,bear` makes (the can and the bear by a second demo run beside the first, on the other core),
+# each at two times of its animation, small, against golden images; postbox_table also at its own size
+# for the viewer below.
+btfx_cli_test(demo_objects RC 0 STDOUT "render bear at novel_0.*PSNR" LABELS gpu
+              ARGS demo --validate --size 192 144 --polygons 2 --mesh-polygons 300 --object can,bear --objects-only
+                   -o ${scratch}/demo-objects)
+set_tests_properties(cli.demo_objects PROPERTIES FIXTURES_SETUP demo_objects)
+file(GLOB shipped_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json)
+list(FILTER shipped_scenes EXCLUDE REGEX "synthetic_strip")
 file(COPY ${shipped_scenes} ${PROJECT_SOURCE_DIR}/scenes/assets DESTINATION ${scratch}/shipped/scenes)
-add_test(NAME cli.scenes_shipped_model COMMAND ${CMAKE_COMMAND} -E copy ${scratch}/demo/post.btfm ${scratch}/shipped/btfx-demo/post.btfm)
-set_tests_properties(cli.scenes_shipped_model PROPERTIES LABELS cpu FIXTURES_REQUIRED demo_model FIXTURES_SETUP shipped_model)
+file(MAKE_DIRECTORY ${scratch}/shipped/btfx-demo)
+add_test(NAME cli.scenes_shipped_model
+         COMMAND ${CMAKE_COMMAND} -E copy ${scratch}/demo/post.btfm ${scratch}/demo-objects/can.btfm ${scratch}/demo-objects/bear.btfm
+                 ${scratch}/shipped/btfx-demo/)
+set_tests_properties(cli.scenes_shipped_model PROPERTIES LABELS cpu FIXTURES_REQUIRED "demo_model;demo_objects"
+                     FIXTURES_SETUP shipped_model)
 foreach(path ${shipped_scenes})
   get_filename_component(name ${path} NAME_WE)
-  btfx_cli_test(scenes_${name} RC 0 STDOUT "rendered" LABELS gpu
-                ARGS render ${scratch}/shipped/scenes/${name}.json --time 1.5 -o ${scratch}/shipped/${name}.png --validate)
+  file(READ ${path} text)
+  string(JSON width GET "${text}" image_size 0)
+  string(JSON height GET "${text}" image_size 1)
+  math(EXPR height "160 * ${height} / ${width}") # 160 pixels wide, the scene's aspect
+  btfx_cli_test(scenes_${name} RC 0 STDOUT "rendered 2 frames" LABELS gpu
+                ARGS render ${scratch}/shipped/scenes/${name}.json --size 160 ${height} --frames 2 --start 1 --step 4
+                     -o ${scratch}/shipped/${name} --validate)
   set_tests_properties(cli.scenes_${name} PROPERTIES FIXTURES_REQUIRED shipped_model FIXTURES_SETUP shipped_${name})
+  foreach(frame 0000 0001)
+    btfx_cli_test(scenes_${name}_${frame}_matches RC 0 STDOUT "pass"
+                  ARGS diff ${scratch}/shipped/${name}/frame_${frame}.png ${PROJECT_SOURCE_DIR}/tests/references/scenes_${name}_${frame}.png)
+    set_tests_properties(cli.scenes_${name}_${frame}_matches PROPERTIES FIXTURES_REQUIRED shipped_${name})
+  endforeach()
 endforeach()
+btfx_cli_test(scenes_postbox_table_full RC 0 STDOUT "rendered" LABELS gpu
+              ARGS render ${scratch}/shipped/scenes/postbox_table.json --time 1.5 -o ${scratch}/shipped/postbox_table.png --validate)
+set_tests_properties(cli.scenes_postbox_table_full PROPERTIES FIXTURES_REQUIRED shipped_model FIXTURES_SETUP shipped_postbox_table_full)
 # The viewer plays a shipped scene under Xvfb with frames in flight (synchronisation validation on) and,
 # stepped to the time the headless render above was made at, shows the same picture.
 add_test(NAME cli.view_scene_under_xvfb
@@ -445,11 +470,18 @@ set_tests_properties(cli.view_scene_under_xvfb PROPERTIES LABELS "gpu;window" EN
                      FIXTURES_REQUIRED shipped_model FIXTURES_SETUP view_screenshot)
 btfx_cli_test(view_scene_matches_render RC 0 STDOUT "pass"
               ARGS diff ${scratch}/shipped/view_postbox_table.png ${scratch}/shipped/postbox_table.png)
-set_tests_properties(cli.view_scene_matches_render PROPERTIES FIXTURES_REQUIRED "view_screenshot;shipped_postbox_table")
+set_tests_properties(cli.view_scene_matches_render PROPERTIES FIXTURES_REQUIRED "view_screenshot;shipped_postbox_table_full")
 btfx_cli_test(bench_render_scene RC 0 STDOUT "playing: the scene takes [0-9.]+x the frame time of its captured objects alone" LABELS gpu
               ARGS bench render ${scratch}/shipped/scenes/postbox_table.json --size 64 48 --frames 1 --warmup 0 --paths decode,factored
                    --validate)
 set_tests_properties(cli.bench_render_scene PROPERTIES FIXTURES_REQUIRED shipped_model)
+# A sequence as EXR (colour and depth) and as a video, 64 x 36; a video the format cannot take is refused.
+btfx_cli_test(scene_exr_video RC 0 STDOUT "wrote 2 frames at 1 fps" LABELS gpu
+              ARGS render ${scratch}/scenes/table.json --size 64 36 --frames 2 --format exr --video ${scratch}/scene_video.avi
+                   -o ${scratch}/scene_exr --validate)
+btfx_cli_test(scene_video_bad_extension RC 2 STDERR "scene_video.gif: a video is written as .mp4, .mkv or .avi"
+              ARGS render ${scratch}/scenes/table.json --size 64 36 --frames 1 --video ${scratch}/scene_video.gif -o ${scratch}/scene_gif)
+set_tests_properties(cli.scene_exr_video cli.scene_video_bad_extension PROPERTIES FIXTURES_REQUIRED demo_model)
 btfx_cli_test(scene_unknown_camera RC 2 STDERR "no camera named \"side\"; the scene has: orbit"
               ARGS render ${scratch}/scenes/table.json --camera side -o ${scratch}/scene_nothing.png)
 set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_model)

@@ -1,12 +1,13 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include "compress/power_method.h"
 #include "compress/svd_baseline.h"
+#include "compress/symmetric_eigen.h"
 #include "test_tensors.h"
 
 using namespace btfx::compress;
@@ -175,10 +176,11 @@ TEST_CASE("the greedy error after K terms is never below the best rank-K error o
             if (q != mode) c = c * a.dims[q] + ix[q];
           m(Eigen::Index(ix[mode]), Eigen::Index(c)) = a.data[idx];
         }
-    const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(m).singularValues();
+    // The squared singular values of the unfolding: the eigenvalues of its (n x n) Gram matrix.
+    const Eigen::VectorXd s2 = symmetricEigen(m * m.transpose()).values;
     for (size_t k = 1; k <= e.terms(); ++k) {
       double tail = 0;
-      for (Eigen::Index q = Eigen::Index(k); q < sv.size(); ++q) tail += sv(q) * sv(q);
+      for (Eigen::Index q = Eigen::Index(k); q < s2.size(); ++q) tail += std::max(s2(q), 0.0);
       CAPTURE(mode);
       CAPTURE(k);
       CHECK(residualSquared(a, e, k) >= tail * (1 - 1e-9));

@@ -6,8 +6,14 @@
 
 #include "base/error.h"
 #include "image/image_data.h"
+#include "image/video_writer.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 using namespace btfx;
 namespace fs = std::filesystem;
@@ -112,5 +118,69 @@ TEST_CASE("bad image files are input errors that name the file") {
   }
   SUBCASE("an unknown extension") {
     CHECK_THROWS_WITH_AS(image::writeImage(dir / "x.bmp", pattern()), doctest::Contains("expected .png or .exr"), Failure);
+  }
+}
+
+TEST_CASE("EXR with depth: a Z channel in 32-bit float beside the colour, which reads back as before") {
+  image::ImageData img = pattern();
+  img.depth.resize(size_t(img.width) * size_t(img.height));
+  for (size_t i = 0; i < img.depth.size(); ++i) img.depth[i] = i == 3 ? INFINITY : 1.5f + 0.001f * float(i);
+  const fs::path path = outDir() / "depth.exr";
+  image::writeImage(path, img);
+  Imf::InputFile file(path.c_str());
+  REQUIRE(file.header().channels().findChannel("Z") != nullptr);
+  CHECK(file.header().channels().findChannel("Z")->type == Imf::FLOAT);
+  std::vector<float> z(img.depth.size());
+  Imf::FrameBuffer frame;
+  frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float), sizeof(float) * size_t(img.width)));
+  file.setFrameBuffer(frame);
+  file.readPixels(0, img.height - 1);
+  CHECK(z == img.depth); // exact: float in, float out
+  const image::ImageData back = image::readImage(path);
+  REQUIRE(back.rgba.size() == img.rgba.size());
+  for (size_t i = 0; i < img.rgba.size(); ++i) CHECK(back.rgba[i] == doctest::Approx(img.rgba[i]).epsilon(2e-3)); // half floats
+  img.depth.pop_back();
+  CHECK_THROWS_AS(image::writeImage(outDir() / "bad_depth.exr", img), Failure);
+  CHECK(!fs::exists(outDir() / "bad_depth.exr"));
+}
+
+TEST_CASE("videos: frames through OpenCV's VideoWriter, written under a temporary name until finished") {
+  const fs::path dir = outDir() / "video";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  image::ImageData img(16, 8); // video codecs want even sizes
+  for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = float(i % 7) / 6.0f;
+  CHECK_THROWS_AS(image::VideoWriter(dir / "odd.avi", 24.0, 17, 9), Failure);
+  {
+    image::VideoWriter video(dir / "clip.avi", 24.0, img.width, img.height);
+    for (int i = 0; i < 3; ++i) video.write(img);
+    CHECK(!fs::exists(dir / "clip.avi")); // not yet in place
+    CHECK_THROWS_AS(video.write(image::ImageData(4, 4)), Failure);
+    video.finish();
+    CHECK(video.frames() == 3);
+  }
+  std::ifstream in(dir / "clip.avi", std::ios::binary);
+  char head[12] = {};
+  in.read(head, 12);
+  CHECK(std::string(head, 4) == "RIFF");
+  CHECK(std::string(head + 8, 4) == "AVI ");
+  cv::VideoCapture capture((dir / "clip.avi").string());
+  REQUIRE(capture.isOpened());
+  int frames = 0;
+  for (cv::Mat m; capture.read(m);) {
+    ++frames;
+    CHECK(m.cols == img.width);
+  }
+  CHECK(frames == 3);
+  { image::VideoWriter unfinished(dir / "left.avi", 24.0, img.width, img.height); unfinished.write(img); }
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  CHECK(files == 1); // an unfinished video leaves nothing behind
+  try {
+    image::VideoWriter wrong(dir / "clip.gif", 24.0, img.width, img.height);
+    FAIL("a .gif video was accepted");
+  } catch (const Failure& f) {
+    CHECK(f.error().kind == ErrorKind::Input);
+    CHECK(f.error().file == (dir / "clip.gif").string());
   }
 }

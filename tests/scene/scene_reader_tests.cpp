@@ -56,7 +56,8 @@ TEST_CASE("a version 2 scene reads: cameras, lights, objects, meshes and keyed t
                 {"name": "front", "look_at": {"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0]}}],
     "lights": [{"azimuth_deg": 90, "elevation_deg": 0, "color": [1, 0.5, 0.25], "intensity": {"keys": [[0, 1], [1, 3]]}}],
     "objects": [{"name": "box", "model": "m.btfm", "translation": [1, 0, 0], "rotation_deg": [0, 90, 0], "scale": 2,
-                 "turntable_deg": {"keys": [[0, 0], [4, 360]]}}],
+                 "turntable_deg": {"keys": [[0, 0], [4, 360]]}},
+                {"name": "bear", "model": "m.btfm", "squash": {"keys": [[0, 0], [5, 0.5]]}, "bend_deg_per_unit": 10}],
     "meshes": [{"name": "floor", "primitive": {"plane": [10, 10]}, "material": {"base_color": [0.5, 0.5, 0.5], "roughness": 0.8}}],
     "animation": {"fps": 30}
   })");
@@ -67,7 +68,11 @@ TEST_CASE("a version 2 scene reads: cameras, lights, objects, meshes and keyed t
   REQUIRE(s.cameras.size() == 2);
   REQUIRE(s.camera("front") != nullptr);
   CHECK(s.camera("nobody") == nullptr);
-  CHECK(s.length() == doctest::Approx(4.0));
+  CHECK(s.length() == doctest::Approx(5.0)); // the squash's last key
+  CHECK(s.objects[1].squash.at(2.5) == doctest::Approx(0.25));
+  CHECK(s.objects[1].bendDegPerUnit.at(0) == 10.0);
+  CHECK(s.objects[1].analyticDeformation());
+  CHECK(!s.objects[0].analyticDeformation());
   // The orbit at t = 1 is at azimuth 90: on +x of its target.
   const engine::Camera c = s.cameras[0].at(1.0, s.width, s.height);
   CHECK(c.position().x > 3.5);
@@ -121,6 +126,15 @@ TEST_CASE("bad scenes are input errors naming the file and the key") {
     const Error k = errorOf(R"({"version": 2, "cameras": [{"K": [1e308, 0, 1, 0, 1, 1, 0, 0, 1],
         "world_to_camera": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}], "meshes": [{"primitive": {"sphere": 1}}]})");
     CHECK(k.field == "cameras[0].K[0]");
+  }
+  SUBCASE("deformations out of range, or an analytic one with a deformed mesh") {
+    CHECK(errorOf(sceneText(R"("objects": [{"model": "m.btfm", "squash": 0.95}])")).field == "objects[0].squash");
+    CHECK(errorOf(sceneText(R"("objects": [{"model": "m.btfm", "bend_deg_per_unit": {"keys": [[0, 0], [1, 1e9]]}}])")).field ==
+          "objects[0].bend_deg_per_unit.keys[1][1]");
+    write("d.ply", "x");
+    const Error e = errorOf(sceneText(R"("objects": [{"model": "m.btfm", "squash": 0.2, "deformed_mesh": "d.ply"}])"));
+    CHECK(e.field == "objects[0].deformed_mesh");
+    CHECK(e.message.find("squash") != std::string::npos);
   }
   SUBCASE("a camera in two forms, or none") {
     CHECK(errorOf(R"({"version": 2, "cameras": [{"look_at": {"eye": [0, 0, 1], "target": [0, 0, 0]}, "orbit": {"radius": 1}}],

@@ -83,3 +83,31 @@ TEST_CASE("shadows: CG on captured, captured on CG, and nothing else changes") {
   CHECK(luminanceAt(a, camera, rightSquareCentre) == doctest::Approx(luminanceAt(b, camera, rightSquareCentre)).epsilon(1e-4));
   CHECK(luminanceAt(b, camera, rightSquareCentre) > 0.3f); // the square is drawn: code 200 is 0.58 linear
 }
+
+TEST_CASE("depth read back with a frame: camera-space depth of captured and CG surfaces, infinity where nothing is drawn") {
+  const fs::path dir = test::freshDir("scene_depth");
+  format::writeModel(dir / "square.btfm", greySquare());
+  std::ofstream(dir / "scene.json") << sceneText(true);
+  test::GpuFixture gpu;
+  const scene::Scene s = scene::readScene(dir / "scene.json");
+  scene::RenderOptions options;
+  options.depth = true;
+  scene::SceneRenderer renderer(gpu.device(), s, options);
+  const image::ImageData image = renderer.render(0);
+  REQUIRE(image.depth.size() == size_t(image.width) * size_t(image.height));
+  const engine::Camera camera = s.cameras[0].at(0, s.width, s.height);
+  const auto depthAt = [&](glm::dvec3 world) {
+    const glm::dvec2 p = camera.project(world);
+    return double(image.depth[size_t(std::lround(p.y)) * size_t(image.width) + size_t(std::lround(p.x))]);
+  };
+  const auto cameraDepth = [&](glm::dvec3 world) { return (camera.worldToCamera * glm::dvec4(world, 1.0)).z; };
+  for (const glm::dvec3 p : {glm::dvec3(1.5, 0, 0), glm::dvec3(-1.5, 0, -0.42), glm::dvec3(3, -1, -2), glm::dvec3(-3, -1, 2)}) {
+    CAPTURE(p.x);
+    CAPTURE(p.y);
+    CAPTURE(p.z);
+    CHECK(depthAt(p) == doctest::Approx(cameraDepth(p)).epsilon(5e-3)); // the nearest pixel centre, on a slanted floor
+  }
+  CHECK(std::isinf(image.depth[0])); // the top-left corner sees past the floor
+  // Without the option, no depth is read.
+  CHECK(scene::SceneRenderer(gpu.device(), s, {}).render(0).depth.empty());
+}
