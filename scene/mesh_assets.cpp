@@ -9,10 +9,10 @@ MeshAsset loadMesh(const MeshObjectDesc& desc) {
   using P = MeshObjectDesc::Primitive;
   const glm::vec3 s(desc.size);
   switch (desc.primitive) {
-  case P::Plane: return {engine::makePlane(s.x, s.z), desc.material};
-  case P::Box: return {engine::makeBox(s.x, s.y, s.z), desc.material};
-  case P::Sphere: return {engine::makeSphere(s.x, 48, 24), desc.material};
-  case P::Torus: return {engine::makeTorus(s.x, s.y, 64, 32), desc.material};
+  case P::Plane: return {engine::makePlane(s.x, s.z), desc.material, false};
+  case P::Box: return {engine::makeBox(s.x, s.y, s.z), desc.material, true};
+  case P::Sphere: return {engine::makeSphere(s.x, 48, 24), desc.material, true};
+  case P::Torus: return {engine::makeTorus(s.x, s.y, 64, 32), desc.material, true};
   case P::None: break;
   }
   const std::string extension = desc.file.extension().string();

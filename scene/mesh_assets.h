@@ -10,6 +10,7 @@ namespace btfx::scene {
 struct MeshAsset {
   engine::Mesh mesh;
   MaterialDesc material;
+  bool closed = false; // a closed primitive wound outward (box, sphere, torus): drawn with back faces culled
 };
 
 // Failure(Input) naming the file for a mesh that cannot be read or has no faces.

@@ -9,12 +9,13 @@
 
 namespace btfx::engine {
 
-PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh)
+PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed)
     : vertex_(device, "pbr_mesh.vert"), fragment_(device, "pbr_mesh.frag"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_,
-                                   [] {
+                                   [closed] {
                                      GraphicsState s = RenderTarget::graphicsState();
-                                     s.cullMode = VK_CULL_MODE_NONE; // planes and open meshes from either side
+                                     // Culling saves shading what the front hides (llvmpipe shades before depth).
+                                     s.cullMode = closed ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
                                      return s;
                                    }(),
                                    sizeof(gpu::PbrMeshConstants))),

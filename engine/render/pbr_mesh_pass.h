@@ -46,8 +46,10 @@ class ShadowCasterPass;
 
 class PbrMeshPass {
 public:
-  // The mesh needs shading normals (addShadingNormals for one read from a file).
-  PbrMeshPass(const Device& device, const Mesh& mesh);
+  // The mesh needs shading normals (addShadingNormals for one read from a file). A closed mesh (the box,
+  // sphere and torus primitives) is drawn with its back faces culled, counter-clockwise seen from outside;
+  // any other (planes, files, which may be open or wound either way) from both sides.
+  PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
   // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap).
