@@ -9,5 +9,5 @@ add_library(btfx_image STATIC
   video_writer.cpp
 )
 target_include_directories(btfx_image PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_image PUBLIC btfx_base opencv_core PRIVATE opencv_imgcodecs opencv_videoio OpenEXR::OpenEXR)
+target_link_libraries(btfx_image PUBLIC btfx_base opencv_core PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio OpenEXR::OpenEXR)
 btfx_target_defaults(btfx_image)

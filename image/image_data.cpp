@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "base/atomic_file.h"
 #include "base/error.h"
@@ -78,6 +79,16 @@ void writeImage(const std::filesystem::path& path, const ImageData& image) {
   } else {
     throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
   }
+}
+
+ImageData resizeImage(const ImageData& image, int width, int height) {
+  if (image.width == width && image.height == height) return image;
+  ImageData out(width, height);
+  const cv::Mat in(image.height, image.width, CV_32FC4, const_cast<float*>(image.rgba.data()));
+  cv::Mat dst(height, width, CV_32FC4, out.rgba.data());
+  const bool shrink = width < image.width && height < image.height;
+  cv::resize(in, dst, cv::Size(width, height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return out;
 }
 
 ImageData readImage(const std::filesystem::path& path) {

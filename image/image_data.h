@@ -23,6 +23,10 @@ struct ImageData {
   const float* pixel(int x, int y) const { return &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
 };
 
+// The image resampled to width x height (OpenCV's area filter when shrinking, bilinear when growing), on
+// its premultiplied colour. Same size: a copy.
+ImageData resizeImage(const ImageData& image, int width, int height);
+
 // Writes by extension: .png (8-bit sRGB, with straight alpha as the PNG specification says: the colour
 // divided by alpha) or .exr (linear half RGBA, premultiplied as OpenEXR's convention is). Other
 // extensions are an Input error. Throws Failure.

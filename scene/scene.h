@@ -89,6 +89,7 @@ struct Scene {
   std::filesystem::path file;
   int width = 640, height = 480;
   std::array<float, 4> background{0, 0, 0, 1}; // linear RGBA; a = 0: transparent where nothing is drawn
+  std::filesystem::path backgroundImage;       // or a PNG/EXR image stretched over the frame; empty: none
   glm::dvec3 ambient{0.03, 0.03, 0.03};        // on CG meshes only (captured textures hold their lighting)
   int shadowMapSize = 1024;                    // texels along a side of each shadowed light's map
   std::vector<CameraDesc> cameras;             // at least one; the first is the default

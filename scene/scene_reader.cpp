@@ -212,7 +212,7 @@ std::array<float, 4> background(const JsonField& f) {
 }
 
 Scene readVersion2(const JsonField& root, const std::filesystem::path& path) {
-  root.expectKeys({"version", "image_size", "background", "ambient", "shadow_map_size", "cameras", "lights", "objects", "meshes",
+  root.expectKeys({"version", "image_size", "background", "background_image", "ambient", "shadow_map_size", "cameras", "lights", "objects", "meshes",
                    "animation"});
   Scene s;
   s.file = path;
@@ -222,6 +222,7 @@ Scene readVersion2(const JsonField& root, const std::filesystem::path& path) {
     s.height = int(root["image_size"][1].integer(1, 16384));
   }
   if (root.has("background")) s.background = background(root["background"]);
+  if (root.has("background_image")) s.backgroundImage = file(root["background_image"], path);
   if (root.has("ambient")) s.ambient = vec3(root["ambient"], 0, kMaxRadiance);
   if (root.has("shadow_map_size")) s.shadowMapSize = int(root["shadow_map_size"].integer(16, 8192));
   std::set<std::string> cameraNames, objectNames;

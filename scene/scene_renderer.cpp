@@ -100,6 +100,12 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     throw Failure(inputError(file, "lights", std::to_string(scene_.lights.size()) + " lights; at most " +
                                                  std::to_string(BTFX_MAX_LIGHTS) + " are drawn"));
   if (options.transparent) scene_.background[3] = 0.0f;
+  if (!scene_.backgroundImage.empty() && !options.transparent) { // --transparent leaves it out, for compositing
+    const image::ImageData pixels = image::resizeImage(image::readImage(scene_.backgroundImage), scene_.width, scene_.height);
+    background_ = std::make_unique<engine::Buffer>(device, pixels.rgba.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                   engine::MemoryUse::Upload);
+    background_->write(pixels.rgba.data(), pixels.rgba.size() * sizeof(float));
+  }
 
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     const BtfObjectDesc& o = scene_.objects[i];
@@ -250,7 +256,8 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
   }
 
   mark(2);
-  target_.begin(frame.cmd(), scene_.background);
+  if (background_) target_.begin(frame.cmd(), *background_);
+  else target_.begin(frame.cmd(), scene_.background);
   for (const MeshObject& m : meshes_) {
     const engine::PbrMaterial material{glm::vec3(m.material.baseColor), float(m.material.roughness), float(m.material.metallic)};
     m.pass->draw(frame, lighting, glm::mat4(m.desc->transform.at(t)), material);

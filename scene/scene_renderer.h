@@ -115,6 +115,7 @@ private:
   std::unique_ptr<engine::ShadowCasterPass> casters_;
   std::vector<uint32_t> shadowSlot_;           // per light: its map in the atlas, or BTFX_NO_SHADOW
   engine::RenderTarget target_;
+  std::unique_ptr<engine::Buffer> background_; // the background image at the frame's size; null: the colour
   engine::GpuTimer timer_; // marks: start, decoded, shadows, meshes, captured objects
   engine::FrameContext frames_; // last: destroyed first, so no frame outlives what it records with
 

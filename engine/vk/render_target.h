@@ -28,8 +28,9 @@ struct Readback {
 // clearing colour to `clear` and depth to 1, and sets viewport and scissor to the whole `size`: what
 // every offscreen pass shares (RenderTarget, the shadow maps).
 // `storeDepth` keeps the depth attachment's contents for a later copy (RenderTarget with readable depth).
+// `loadColor` keeps the colour attachment's contents instead of clearing them (a background copied in).
 void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, std::array<float, 4> clear,
-                             bool storeDepth = false);
+                             bool storeDepth = false, bool loadColor = false);
 
 class RenderTarget {
 public:
@@ -48,6 +49,9 @@ public:
 
   // Clears colour to `clear` (linear RGBA) and depth to 1, sets viewport and scissor to the whole frame.
   void begin(VkCommandBuffer cmd, std::array<float, 4> clear);
+  // The same, but the colour starts as `background`: width x height RGBA32F pixels (linear,
+  // premultiplied), row after row, copied in.
+  void begin(VkCommandBuffer cmd, const Buffer& background);
   void end(VkCommandBuffer cmd);
   // Records the copy of the colour image into host memory the frame keeps. Call after end().
   Readback recordReadback(Frame& frame);

@@ -111,3 +111,34 @@ TEST_CASE("depth read back with a frame: camera-space depth of captured and CG s
   // Without the option, no depth is read.
   CHECK(scene::SceneRenderer(gpu.device(), s, {}).render(0).depth.empty());
 }
+
+TEST_CASE("a background image is stretched over the frame, behind everything; --transparent leaves it out") {
+  const fs::path dir = test::freshDir("scene_background");
+  image::ImageData gradient(40, 30);
+  for (int y = 0; y < gradient.height; ++y)
+    for (int x = 0; x < gradient.width; ++x) {
+      float* p = gradient.pixel(x, y);
+      p[0] = float(x) / 39.0f, p[1] = float(y) / 29.0f, p[2] = 0.25f, p[3] = 1.0f;
+    }
+  image::writeImage(dir / "sky.exr", gradient);
+  std::ofstream(dir / "scene.json") << R"({"version": 2, "image_size": [80, 60], "background_image": "sky.exr",
+    "cameras": [{"look_at": {"eye": [0, 0, 4], "target": [0, 0, 0], "fov_y_deg": 40}}],
+    "lights": [{"direction": [0, 0, 1]}],
+    "meshes": [{"primitive": {"sphere": 0.5}, "material": {"base_color": [0.9, 0.1, 0.1], "roughness": 1}}]})";
+  test::GpuFixture gpu;
+  const scene::Scene s = scene::readScene(dir / "scene.json");
+  CHECK(s.backgroundImage == dir / "sky.exr");
+  const image::ImageData frame = scene::SceneRenderer(gpu.device(), s, {}).render(0);
+  const image::ImageData expected = image::resizeImage(image::readImage(dir / "sky.exr"), 80, 60);
+  for (const auto [x, y] : {std::pair{0, 0}, std::pair{79, 0}, std::pair{0, 59}, std::pair{79, 59}, std::pair{10, 30}})
+    for (int c = 0; c < 4; ++c) {
+      CAPTURE(x);
+      CAPTURE(y);
+      CHECK(frame.pixel(x, y)[c] == expected.pixel(x, y)[c]); // copied in as it is
+    }
+  CHECK(frame.pixel(40, 30)[0] > 2.0f * frame.pixel(40, 30)[1]); // the red sphere in front of it
+  CHECK(expected.pixel(79, 0)[0] > 0.9f);                         // the gradient reaches the right edge
+  scene::RenderOptions transparent;
+  transparent.transparent = true;
+  CHECK(scene::SceneRenderer(gpu.device(), s, transparent).render(0).pixel(0, 0)[3] == 0.0f);
+}
