@@ -130,7 +130,7 @@ TEST_CASE("a background image is stretched over the frame, behind everything; --
   CHECK(s.backgroundImage == dir / "sky.exr");
   const image::ImageData frame = scene::SceneRenderer(gpu.device(), s, {}).render(0);
   const image::ImageData expected = image::resizeImage(image::readImage(dir / "sky.exr"), 80, 60);
-  for (const auto [x, y] : {std::pair{0, 0}, std::pair{79, 0}, std::pair{0, 59}, std::pair{79, 59}, std::pair{10, 30}})
+  for (const auto& [x, y] : {std::pair{0, 0}, std::pair{79, 0}, std::pair{0, 59}, std::pair{79, 59}, std::pair{10, 30}})
     for (int c = 0; c < 4; ++c) {
       CAPTURE(x);
       CAPTURE(y);
