@@ -432,6 +432,9 @@ btfx_cli_test(demo_objects RC 0 STDOUT "render bear at novel_0.*PSNR" LABELS gpu
               ARGS demo --validate --size 192 144 --polygons 2 --mesh-polygons 300 --object can,bear --objects-only
                    -o ${scratch}/demo-objects)
 set_tests_properties(cli.demo_objects PROPERTIES FIXTURES_SETUP demo_objects)
+# The two demo runs are the longest tests and many wait on them: start them first, side by side (a fresh
+# clone has no CTestCostData.txt to order by).
+set_tests_properties(cli.demo cli.demo_objects PROPERTIES COST 10000)
 file(GLOB shipped_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json)
 list(FILTER shipped_scenes EXCLUDE REGEX "synthetic_strip")
 file(COPY ${shipped_scenes} ${PROJECT_SOURCE_DIR}/scenes/assets DESTINATION ${scratch}/shipped/scenes)
