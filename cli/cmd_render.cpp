@@ -10,6 +10,7 @@
 #include "base/progress.h"
 #include "cli/command.h"
 #include "engine/vk/device.h"
+#include "image/image_data.h"
 #include "image/video_writer.h"
 #include "scene/scene_renderer.h"
 
@@ -69,10 +70,7 @@ Command addRenderCommand(CLI::App& root) {
             options.database = o->database;
             options.transparent = o->transparent;
             // EXR carries depth (a Z channel) for compositing elsewhere; PNG has no room for it.
-            const auto isExr = [](const std::string& f) {
-              return f.size() >= 4 && (f.compare(f.size() - 4, 4, ".exr") == 0 || f.compare(f.size() - 4, 4, ".EXR") == 0);
-            };
-            options.depth = o->frames > 0 ? o->format == "exr" : isExr(o->out);
+            options.depth = o->frames > 0 ? o->format == "exr" : image::lowerExtension(o->out) == ".exr";
             engine::DeviceOptions device;
             device.validation = o->validate || engine::kValidationByDefault;
             auto vulkan = engine::Device::create(device).take();

@@ -17,15 +17,6 @@
 #include "image/linear_image.h"
 
 namespace btfx::image {
-namespace {
-
-std::string lowerExtension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return e;
-}
-
-} // namespace
 
 void writeImage(const std::filesystem::path& path, const ImageData& image) {
   const std::string ext = lowerExtension(path);
@@ -79,6 +70,12 @@ void writeImage(const std::filesystem::path& path, const ImageData& image) {
   } else {
     throw Failure(inputError(path.string(), "extension", "expected .png or .exr"));
   }
+}
+
+std::string lowerExtension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
 }
 
 ImageData resizeImage(const ImageData& image, int width, int height) {

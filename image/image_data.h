@@ -4,6 +4,7 @@
 // caught) and report Input errors naming the file; writers go through a temporary and a rename.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "image/srgb.h"
@@ -22,6 +23,9 @@ struct ImageData {
   float* pixel(int x, int y) { return &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
   const float* pixel(int x, int y) const { return &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
 };
+
+// A file's extension in lower case (".exr" for "shot.EXR"): how writeImage and VideoWriter pick a format.
+std::string lowerExtension(const std::filesystem::path& path);
 
 // The image resampled to width x height (OpenCV's area filter when shrinking, bilinear when growing), on
 // its premultiplied colour. Same size: a copy.

@@ -1,7 +1,5 @@
 #include "image/video_writer.h"
 
-#include <algorithm>
-#include <cmath>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -21,8 +19,7 @@ struct VideoWriter::Impl {
 };
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, int width, int height) : width_(width), height_(height) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const std::string ext = lowerExtension(path);
   int fourcc = 0;
   if (ext == ".mp4" || ext == ".mkv") fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
   else if (ext == ".avi") fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
