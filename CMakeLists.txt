@@ -38,15 +38,18 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(glfw3 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+set(MPI_CXX_SKIP_MPICXX ON) # the C API only (the C++ bindings are deprecated)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Dependency arrows point one way (the README's diagram; tests/layering checks every include):
-# base <- image, format; format <- compress; image <- capture <- acquire (+ format); format, image <- engine;
+# base <- image, format; format <- compress <- cluster (MPI); image <- capture <- acquire (+ format); format, image <- engine;
 # bench links the stages it measures (compress, acquire, capture, engine); the btfx command (cli/) links everything.
 add_subdirectory(shaders)
 add_subdirectory(base)
 add_subdirectory(image)
 add_subdirectory(format)
 add_subdirectory(compress)
+add_subdirectory(cluster)
 add_subdirectory(capture)
 add_subdirectory(acquire)
 add_subdirectory(engine)

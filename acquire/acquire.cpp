@@ -108,10 +108,12 @@ std::string formatReport(const AcquireReport& r) {
               g.scanUsed ? (", scan " + g.scanPath + line(" aligned, residual %.4f", g.icp.rmsInliers)).c_str() : "");
   out << line("  textures: %.1f%% present, %.1f%% missing slots, %.1f%% not seen (back-facing, hidden, off the "
               "silhouette; %zu partly seen polygon views counted missing); %zu with alpha; %zu batches, %zu images "
-              "decoded; %.1f MiB\n",
+              "decoded%s; %.1f MiB\n",
               100.0 * double(t.present) / double(t.textures), 100.0 * double(t.missingSlot) / double(t.textures),
               100.0 * double(t.unseen) / double(t.textures), t.partial, t.boundaryTextures, t.batches,
-              t.imagesDecoded, double(t.databaseBytes) / (1024.0 * 1024.0));
+              t.imagesDecoded,
+              t.spillBytes ? line(" (spill %.1f MiB)", double(t.spillBytes) / (1024.0 * 1024.0)).c_str() : "",
+              double(t.databaseBytes) / (1024.0 * 1024.0));
   if (r.truth) {
     const TruthReport& tr = *r.truth;
     out << line("  truth: hull Chamfer %.3f%% of the bounding radius, final mesh %.3f%%\n", tr.hull.percent(),

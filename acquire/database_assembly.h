@@ -1,9 +1,9 @@
 #pragma once
 // Assembling polygon-major database records from image-major sampling, in memory-bounded batches: a
 // batch holds every texture of polygons [first, first + count) as 8-bit codes (the database's sample
-// format), is filled by sampling every image once, then is written polygon by polygon with compress's
-// DatabaseWriter. The images are read again for each batch, so memory is bounded by the budget for any
-// capture size, at the cost of decoding every image once per batch.
+// format) and is written polygon by polygon with format's DatabaseWriter. When one batch holds every
+// polygon it is filled straight from the images; otherwise it is filled from the texture stage's spill
+// file (texture_spill.h), so that every image is decoded once whatever the budget.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -5,6 +5,7 @@
 
 #include "acquire/database_assembly.h"
 #include "acquire/reindex.h"
+#include "acquire/texture_spill.h"
 #include "base/parallel.h"
 
 namespace btfx::acquire {
@@ -30,6 +31,27 @@ size_t batchPolygons(const format::Grid& grid, const TextureOptions& o) {
   return PolygonBatch::polygonsForBudget(o.memoryBudgetBytes, grid, 3, o.alpha.enabled);
 }
 
+// Samples polygon k of vt from one image: its Nt codes per channel into r, g and b and, where alpha is
+// set, the alpha of its texels in the matte's band (others are left as they are). Returns whether any
+// texel was in the band.
+bool samplePolygon(const cv::Mat& image, const ViewTexels& vt, size_t k, ImageMatte* matte, uint8_t* r, uint8_t* g,
+                   uint8_t* b, uint8_t* alpha) {
+  bool anyMixed = false;
+  for (size_t t = 0; t < vt.texels; ++t) {
+    const Projected& q = vt.at[k * vt.texels + t];
+    const cv::Vec3f c = bilinear(image, q.u, q.v); // B, G, R
+    // Codes are in [0, 255]: adding a half and truncating rounds them.
+    r[t] = uint8_t(linearToCode(c[2]) + 0.5f);
+    g[t] = uint8_t(linearToCode(c[1]) + 0.5f);
+    b[t] = uint8_t(linearToCode(c[0]) + 0.5f);
+    if (alpha && vt.mixed[k * vt.texels + t]) {
+      alpha[t] = uint8_t(255.0f * matte->alpha(q.u, q.v, c) + 0.5f);
+      anyMixed = true;
+    }
+  }
+  return anyMixed;
+}
+
 // Samples one image into the batch: every texel of every polygon this view sees.
 size_t sampleImage(const cv::Mat& image, const ViewTexels& vt, BoundaryMatte* matte, size_t texture, PolygonBatch& batch) {
   std::unique_ptr<ImageMatte> imageMatte;
@@ -37,36 +59,56 @@ size_t sampleImage(const cv::Mat& image, const ViewTexels& vt, BoundaryMatte* ma
   size_t boundaryTextures = 0;
   for (size_t k = 0; k < vt.count; ++k) {
     if (!vt.usable[k]) continue;
-    uint8_t* r = batch.values(k, 0, texture);
-    uint8_t* g = batch.values(k, 1, texture);
-    uint8_t* b = batch.values(k, 2, texture);
-    uint8_t* alpha = matte ? batch.alpha(k, texture) : nullptr;
-    bool anyMixed = false;
-    for (size_t t = 0; t < vt.texels; ++t) {
-      const Projected& q = vt.at[k * vt.texels + t];
-      const cv::Vec3f c = bilinear(image, q.u, q.v); // B, G, R
-      // Codes are in [0, 255]: adding a half and truncating rounds them.
-      r[t] = uint8_t(linearToCode(c[2]) + 0.5f);
-      g[t] = uint8_t(linearToCode(c[1]) + 0.5f);
-      b[t] = uint8_t(linearToCode(c[0]) + 0.5f);
-      if (alpha && vt.mixed[k * vt.texels + t]) {
-        alpha[t] = uint8_t(255.0f * imageMatte->alpha(q.u, q.v, c) + 0.5f);
-        anyMixed = true;
-      }
-    }
+    const bool mixed = samplePolygon(image, vt, k, imageMatte.get(), batch.values(k, 0, texture),
+                                     batch.values(k, 1, texture), batch.values(k, 2, texture),
+                                     matte ? batch.alpha(k, texture) : nullptr);
     batch.setPresent(k, texture);
-    boundaryTextures += anyMixed ? 1 : 0;
+    boundaryTextures += mixed ? 1 : 0;
   }
   return boundaryTextures;
 }
 
+// Samples one image into spill records (vt covers every polygon): R, G, B codes then alpha codes (255
+// outside the band), for the view's usable polygons in order.
+size_t sampleImageRecords(const cv::Mat& image, const ViewTexels& vt, BoundaryMatte* matte, std::vector<uint8_t>& records) {
+  std::unique_ptr<ImageMatte> imageMatte;
+  if (matte) imageMatte = std::make_unique<ImageMatte>(*matte, image);
+  const size_t n = vt.texels, recordBytes = n * (matte ? 4 : 3);
+  size_t boundaryTextures = 0;
+  uint8_t* out = records.data();
+  for (size_t k = 0; k < vt.count; ++k) {
+    if (!vt.usable[k]) continue;
+    uint8_t* alpha = matte ? out + 3 * n : nullptr;
+    if (alpha) std::fill(alpha, alpha + n, uint8_t(255));
+    boundaryTextures += samplePolygon(image, vt, k, imageMatte.get(), out, out + n, out + 2 * n, alpha) ? 1 : 0;
+    out += recordBytes;
+  }
+  return boundaryTextures;
+}
+
+// What one view needs for sampling polygons [first, first + count): its projection, the polygons' texel
+// positions and, with alpha, the matte of its silhouette.
+struct ViewSampling {
+  std::unique_ptr<BoundaryMatte> matte;
+  ViewTexels texels;
+};
+
+ViewSampling prepareView(const capture::CaptureSet& set, const capture::Mesh& mesh, const std::vector<capture::Vec3>& normals,
+                         const std::vector<TexelCoord>& lattice, const cv::Mat1b& mask, int a, int b,
+                         const TextureOptions& options, size_t first, size_t count) {
+  const ViewProjection view(set.rig, a, b);
+  const DepthRaster depth(mesh, view);
+  ViewSampling s;
+  if (options.alpha.enabled)
+    s.matte = std::make_unique<BoundaryMatte>(mask, capture::loadBackgroundImage(set, b).take(), options.alpha);
+  s.texels = viewTexels(mesh, normals, lattice, view, depth, mask, s.matte.get(), first, count, options.sampling);
+  return s;
+}
+
 } // namespace
 
-size_t textureStageImageReads(const capture::CaptureSet& set, const capture::Mesh& mesh, const TextureOptions& options) {
-  const format::Grid grid = databaseGrid(set, options.texelsPerEdge);
-  const size_t per = batchPolygons(grid, options);
-  const size_t batches = (mesh.triangles.size() + per - 1) / per;
-  return batches * (set.rig.slotCount() - set.rig.missing.size());
+size_t textureStageImageReads(const capture::CaptureSet& set, const capture::Mesh&, const TextureOptions&) {
+  return set.rig.slotCount() - set.rig.missing.size(); // every present image once, in memory or through the spill
 }
 
 TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture::Mesh& mesh,
@@ -92,34 +134,70 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
   report.polygons = P;
   report.textures = P * grid.textures();
   std::atomic<size_t> boundaryTextures{0}, decoded{0};
+  // Through the spill, a batch's size no longer costs decodes (only reads of the spill), so it takes a
+  // quarter of the budget: the stage's peak stays well inside the budget with the silhouettes beside it.
+  const size_t capacity = per >= P ? P : std::max<size_t>(1, per / 4);
+  PolygonBatch batch(grid, 3, options.alpha.enabled, capacity);
+  const auto writeBatch = [&](size_t count) {
+    for (size_t k = 0; k < count; ++k) {
+      for (size_t t = 0; t < grid.textures(); ++t) report.present += batch.present(k, t) ? 1 : 0;
+      writer.write(batch.polygon(k));
+    }
+  };
 
-  PolygonBatch batch(grid, 3, options.alpha.enabled, std::min(per, P));
-  for (size_t first = 0; first < P; first += per) {
-    const size_t count = std::min(per, P - first);
-    batch.reset(first, count);
-    ++report.batches;
+  if (per >= P) { // one batch: sample every image straight into memory
+    batch.reset(0, P);
+    report.batches = 1;
     for (int a = 0; a < rig.turntableCount; ++a)
       for (int b = 0; b < int(rig.cameras.size()); ++b) {
         const cv::Mat1b& mask = silhouettes.at(a, b);
         if (mask.empty()) continue; // every slot of the view is missing: nothing to sample
-        const ViewProjection view(rig, a, b);
-        const DepthRaster depth(mesh, view);
-        std::unique_ptr<BoundaryMatte> matte;
-        if (options.alpha.enabled)
-          matte = std::make_unique<BoundaryMatte>(mask, capture::loadBackgroundImage(set, b).take(), options.alpha);
-        const ViewTexels vt = viewTexels(mesh, normals, lattice, view, depth, mask, matte.get(), first, count, options.sampling);
-        report.partial += vt.partial;
+        ViewSampling view = prepareView(set, mesh, normals, lattice, mask, a, b, options, 0, P);
+        report.partial += view.texels.partial;
         const std::vector<ViewImage> images = viewImages(set, grid, a, b);
         parallelFor(images.size(), options.threads, [&](size_t i) {
           const cv::Mat image = capture::loadCaptureImage(set, images[i].slot).take();
-          boundaryTextures += sampleImage(image, vt, matte.get(), images[i].texture, batch);
+          boundaryTextures += sampleImage(image, view.texels, view.matte.get(), images[i].texture, batch);
           ++decoded;
           if (progress) progress();
         });
       }
-    for (size_t k = 0; k < count; ++k) {
-      for (size_t t = 0; t < grid.textures(); ++t) report.present += batch.present(k, t) ? 1 : 0;
-      writer.write(batch.polygon(k));
+    writeBatch(P);
+  } else { // several batches: every image once into the spill file, then read back batch by batch
+    const size_t recordBytes = grid.texels * (options.alpha.enabled ? 4 : 3);
+    TextureSpill spill(path, P, recordBytes);
+    for (int a = 0; a < rig.turntableCount; ++a)
+      for (int b = 0; b < int(rig.cameras.size()); ++b) {
+        const cv::Mat1b& mask = silhouettes.at(a, b);
+        if (mask.empty()) continue;
+        ViewSampling view = prepareView(set, mesh, normals, lattice, mask, a, b, options, 0, P);
+        report.partial += view.texels.partial;
+        const std::vector<ViewImage> images = viewImages(set, grid, a, b);
+        std::vector<size_t> textures;
+        for (const ViewImage& im : images) textures.push_back(im.texture);
+        const size_t v = spill.reserveView(view.texels.usable, textures);
+        parallelFor(images.size(), options.threads, [&](size_t i) {
+          const cv::Mat image = capture::loadCaptureImage(set, images[i].slot).take();
+          std::vector<uint8_t> records(spill.viewPolygons(v) * recordBytes);
+          boundaryTextures += sampleImageRecords(image, view.texels, view.matte.get(), records);
+          spill.write(v, images[i].texture, records);
+          ++decoded;
+          if (progress) progress();
+        });
+      }
+    report.spillBytes = spill.bytesWritten();
+    const size_t n = grid.texels;
+    for (size_t first = 0; first < P; first += capacity) {
+      const size_t count = std::min(capacity, P - first);
+      batch.reset(first, count);
+      ++report.batches;
+      spill.readBatch(first, count, [&](size_t p, size_t texture, const uint8_t* record) {
+        const size_t k = p - first;
+        for (size_t c = 0; c < 3; ++c) std::copy(record + c * n, record + (c + 1) * n, batch.values(k, c, texture));
+        if (options.alpha.enabled) std::copy(record + 3 * n, record + 4 * n, batch.alpha(k, texture));
+        batch.setPresent(k, texture);
+      });
+      writeBatch(count);
     }
   }
   writer.commit();

@@ -16,7 +16,7 @@ namespace btfx::acquire {
 
 struct TextureOptions {
   size_t texelsPerEdge = 16;              // n: Nt = n(n+1)/2 texels per polygon (16: the paper's 136)
-  size_t memoryBudgetBytes = size_t(2) << 30; // polygon batch memory; more batches read the images again
+  size_t memoryBudgetBytes = size_t(2) << 30; // polygon batch memory; more batches go through a spill file
   int threads = 0;                        // images in parallel (0: one per core); output bytes do not depend on it
   SamplingOptions sampling;
   AlphaOptions alpha;
@@ -29,7 +29,8 @@ struct TextureReport {
   size_t unseen = 0;                      // missing because the polygon is back-facing, hidden or off the silhouette
   size_t partial = 0;                     // of those, (polygon, view)s with some texels seen (rule: missing)
   size_t boundaryTextures = 0;            // present textures with alpha estimated
-  size_t batches = 0, imagesDecoded = 0;
+  size_t batches = 0, imagesDecoded = 0; // batches written; each present image is decoded once
+  size_t spillBytes = 0;                  // written to the spill file (0: one batch, no spill)
   size_t databaseBytes = 0;
 };
 
@@ -40,7 +41,7 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
                                    const Silhouettes& silhouettes, const TextureOptions& options,
                                    const std::filesystem::path& path, const std::function<void()>& progress = {});
 
-// Images the stage decodes for these options (for a progress bar): present images x batches.
+// Images the stage decodes (for a progress bar): every present image once.
 size_t textureStageImageReads(const capture::CaptureSet& set, const capture::Mesh& mesh, const TextureOptions& options);
 
 } // namespace btfx::acquire

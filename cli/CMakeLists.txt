@@ -2,7 +2,7 @@
 # every library; no library links it.
 file(GLOB btfx_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(btfx main.cpp ${btfx_command_sources})
-target_link_libraries(btfx PRIVATE btfx_bench btfx_scene btfx_engine btfx_acquire btfx_capture btfx_compress btfx_format btfx_image
+target_link_libraries(btfx PRIVATE btfx_bench btfx_scene btfx_engine btfx_acquire btfx_capture btfx_cluster btfx_compress btfx_format btfx_image
                                    btfx_base CLI11::CLI11)
 btfx_target_defaults(btfx)
 # CLI11 2.1 is header-only and compiles its validators and helpers into every file that includes it

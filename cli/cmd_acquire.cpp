@@ -38,7 +38,7 @@ Command addAcquireCommand(CLI::App& root) {
   app->add_option("--scan", *scan, "range scan to align and use as the geometry (default: the capture's scan.ply)");
   app->add_flag("--no-scan", *noScan, "use the visual hull even if the capture has a scan");
   app->add_flag("--no-alpha", *noAlpha, "do not estimate alpha at the contour");
-  app->add_option("--memory-mb", *memoryMiB, "memory for a batch of polygons' textures; more batches re-read the images")
+  app->add_option("--memory-mb", *memoryMiB, "memory for a batch of polygons' textures; with more than one batch, every image is sampled once into a spill file beside the output (about the database's size) and read back batch by batch")
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
   app->add_option("--truth-polygons", o->truthPolygons, "polygons whose textures --truth recomputes from the material")

@@ -1,11 +1,14 @@
-// btfx compress DB -o MODEL: paper section 4 over a raw BTF database (compress/polygon_compressor.h).
+// btfx compress DB -o MODEL: paper section 4 over a raw BTF database (compress/polygon_compressor.h);
+// under mpirun, across ranks (cluster/mpi_compress.h), the same bytes.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "base/error.h"
 #include "base/progress.h"
 #include "base/temporary.h"
+#include "cluster/mpi_compress.h"
 #include "format/btf_database.h"
 #include "format/model_format.h"
 #include "compress/polygon_compressor.h"
@@ -60,15 +63,29 @@ Command addCompressCommand(CLI::App& root) {
               options.channel.rule.eps = o->eps;
             }
             options.threads = o->threads;
+            // Under mpirun every rank compresses its share and rank 0 alone merges, writes and reports.
+            std::optional<cluster::MpiSession> mpi;
+            if (cluster::launchedByMpi()) mpi.emplace();
             format::DatabaseReader db = format::DatabaseReader::open(o->database).take();
+            const size_t ranks = mpi ? size_t(mpi->size()) : 1, rank = mpi ? size_t(mpi->rank()) : 0;
             format::Model model;
             compress::CompressTimings timings;
             {
-              Progress progress("compress", db.info().polygonCount());
-              model = compress::compressDatabase(db, options, [&] {
-                progress.advance();
+              // Rank 0's bar counts its own share; the other ranks draw none.
+              const size_t share = (db.info().polygonCount() + ranks - 1 - rank) / ranks;
+              std::optional<Progress> progress;
+              if (rank == 0) progress.emplace("compress", share);
+              const auto onPolygon = [&] {
+                if (progress) progress->advance();
                 faultPoint("polygon");
-              }, &timings);
+              };
+              if (mpi) {
+                std::optional<format::Model> merged = cluster::compressAcrossRanks(*mpi, db, options, onPolygon, &timings);
+                if (!merged) return;
+                model = std::move(*merged);
+              } else {
+                model = compress::compressDatabase(db, options, onPolygon, &timings);
+              }
             }
             format::writeModel(o->output, model);
             size_t terms = 0, unmet = 0;
@@ -94,8 +111,9 @@ Command addCompressCommand(CLI::App& root) {
             // Timings are this run's report; the model's bytes depend only on the database and the options.
             double cpu = 0;
             for (double s : timings.polygonCpuSeconds) cpu += s;
-            std::printf("time: %.2f s wall, %.2f s CPU, %.2f ms CPU per channel tensor\n", timings.wallSeconds, cpu,
-                        1000.0 * cpu / double(model.tensors.size()));
+            std::printf("time: %.2f s wall, %.2f s CPU, %.2f ms CPU per channel tensor%s\n", timings.wallSeconds, cpu,
+                        1000.0 * cpu / double(model.tensors.size()),
+                        ranks > 1 ? (", " + std::to_string(ranks) + " MPI ranks").c_str() : "");
           }};
 }
 

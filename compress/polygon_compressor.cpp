@@ -107,6 +107,13 @@ std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const Ch
 
 Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const std::function<void()>& onPolygon,
                        CompressTimings* timings) {
+  std::vector<size_t> all(db.info().polygonCount());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return compressPolygons(db, options, all, onPolygon, timings);
+}
+
+Model compressPolygons(DatabaseReader& db, const CompressOptions& options, std::span<const size_t> polygons,
+                       const std::function<void()>& onPolygon, CompressTimings* timings) {
   const auto wallStart = std::chrono::steady_clock::now();
   const DatabaseInfo& info = db.info();
   Model model;
@@ -119,20 +126,26 @@ Model compressDatabase(DatabaseReader& db, const CompressOptions& options, const
   std::copy(std::begin(info.stepDegrees), std::end(info.stepDegrees), model.stepDegrees);
   model.viewElevationStartDeg = info.viewElevationStartDeg;
   model.lightElevationStartDeg = info.lightElevationStartDeg;
-  model.mesh = info.mesh;
-  model.tensors.resize(info.polygonCount() * info.channels);
+  model.mesh.positions = info.mesh.positions;
+  model.mesh.indices.reserve(polygons.size() * 3);
+  for (size_t i : polygons) {
+    if (i >= info.polygonCount()) throw Failure(runtimeError("compressPolygons: polygon " + std::to_string(i) + " beyond the database"));
+    model.mesh.indices.insert(model.mesh.indices.end(), info.mesh.indices.begin() + std::ptrdiff_t(3 * i),
+                              info.mesh.indices.begin() + std::ptrdiff_t(3 * i + 3));
+  }
+  model.tensors.resize(polygons.size() * info.channels);
   const size_t words = model.presenceWords();
-  model.presence.resize(info.polygonCount() * words);
-  if (info.hasAlpha) model.alpha.resize(info.polygonCount());
+  model.presence.resize(polygons.size() * words);
+  if (info.hasAlpha) model.alpha.resize(polygons.size());
   std::mutex readMutex; // one file stream; reading is a small share of the work
-  std::vector<double> cpuSeconds(info.polygonCount());
-  parallelFor(info.polygonCount(), options.threads, [&](size_t i) {
+  std::vector<double> cpuSeconds(polygons.size());
+  parallelFor(polygons.size(), options.threads, [&](size_t i) {
     const double cpuStart = threadCpuSeconds();
     PolygonTextures p = [&] {
       std::lock_guard lock(readMutex);
-      return db.read(i).take();
+      return db.read(polygons[i]).take();
     }();
-    const std::string where = "polygon " + std::to_string(i);
+    const std::string where = "polygon " + std::to_string(polygons[i]);
     if (model.colourSpace == ColourSpace::LumChroma) rgbToLumChroma(p.values, p.grid.textures() * p.grid.texels);
     std::vector<ModelChannel> channels =
         options.best ? compressPolygonBest(p, options.channel, where) : compressPolygon(p, options.channel, where);

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <span>
 
 #include "format/btf_database.h"
 #include "compress/channel_compressor.h"
@@ -66,6 +67,12 @@ struct CompressTimings {
 // Compresses every polygon of an open database into a model. `onPolygon` (may be empty) is called
 // once per finished polygon, from any thread; `timings` (may be null) receives the times.
 Model compressDatabase(DatabaseReader& db, const CompressOptions& options,
+                       const std::function<void()>& onPolygon = {}, CompressTimings* timings = nullptr);
+// The same for the listed polygons of the database (each below its polygon count): a model of just
+// those, in the order given, whose mesh keeps every vertex and the listed triangles. Their channels
+// are what compressDatabase gives them (a polygon's compression depends only on its own textures), so
+// a cluster run (cluster/) merges ranks' shares into the same bytes as one process.
+Model compressPolygons(DatabaseReader& db, const CompressOptions& options, std::span<const size_t> polygons,
                        const std::function<void()>& onPolygon = {}, CompressTimings* timings = nullptr);
 
 // The samples a channel decodes to, texture-major (for checks and tools).

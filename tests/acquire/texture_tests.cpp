@@ -177,6 +177,11 @@ TEST_CASE("small rig: same bytes for 1 and 2 threads and for one batch or many")
   small.memoryBudgetBytes = 200 * PolygonBatch::bytesPerPolygon(databaseGrid(run.set, 4), 3, true);
   const TextureReport r = writeTextureDatabase(run.set, run.mesh, run.silhouettes, small, batched);
   CHECK(r.batches > 2);
+  // Every present image decoded once, through the spill file, which is gone afterwards.
+  CHECK(r.imagesDecoded == run.set.rig.slotCount() - run.set.rig.missing.size());
+  CHECK(r.spillBytes > 0);
+  for (const auto& entry : fs::directory_iterator(batched.parent_path()))
+    CHECK(entry.path().filename().string().find(".spill") == std::string::npos);
   const std::string a = bytesOf(one);
   CHECK(!a.empty());
   CHECK(a == bytesOf(two));

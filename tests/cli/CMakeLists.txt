@@ -168,6 +168,22 @@ set_tests_properties(cli.compress_same_bytes_any_threads PROPERTIES LABELS cpu F
 set_tests_properties(cli.compress_tpe3_one_thread PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_model_1)
 btfx_cli_test(compress_best RC 0 STDOUT "3 polygons x 3 channels, best"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-best.btfm --method best --max-terms 64)
+# Across MPI ranks (cluster/): 2 and 3 ranks on this machine give the single-process bytes (CI runs as
+# root, hence --allow-run-as-root; --oversubscribe lets 3 ranks share 2 cores).
+foreach(run "mpi_two_ranks;2;tpe3;cz.btfm;256" "mpi_three_ranks_best;3;best;cz-best.btfm;64")
+  list(GET run 0 name)
+  list(GET run 1 ranks)
+  list(GET run 2 method)
+  list(GET run 3 single)
+  list(GET run 4 max_terms)
+  add_test(NAME cli.compress_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPIEXEC_EXECUTABLE}|--allow-run-as-root|--oversubscribe|${MPIEXEC_NUMPROC_FLAG}|${ranks}|$<TARGET_FILE:btfx>|compress|${scratch}/cz.btfdb|-o|${scratch}/cz-${name}.btfm|--method|${method}|--max-terms|${max_terms}"
+                   -DEXPECT_RC=0 "-DEXPECT_STDOUT=3 polygons x 3 channels, ${method}.*${ranks} MPI ranks" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  add_test(NAME cli.compress_${name}_same_bytes COMMAND ${CMAKE_COMMAND} -E compare_files ${scratch}/${single} ${scratch}/cz-${name}.btfm)
+  set_tests_properties(cli.compress_${name} PROPERTIES LABELS cpu ENVIRONMENT ASAN_OPTIONS=detect_leaks=0
+                       FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_${name})
+  set_tests_properties(cli.compress_${name}_same_bytes PROPERTIES LABELS cpu FIXTURES_REQUIRED "cz_${name};cz_model")
+endforeach()
 add_test(NAME cli.compress_make_truncated
          COMMAND sh -c "head -c 5000 '${scratch}/cz.btfdb' > '${scratch}/cz-cut.btfdb' && head -c 3000 '${scratch}/cz.btfm' > '${scratch}/cz-cut.btfm' && rm -f '${scratch}/cz-cut-out.btfm'")
 set_tests_properties(cli.compress_make_truncated PROPERTIES LABELS cpu)
