@@ -14,23 +14,29 @@ namespace {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Matrix = Eigen::MatrixXd;
 
-// Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T.
-Matrix modeGram(const Tensor& t, size_t m) {
+// Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T, formed in float
+// (twice the SIMD width of double) from a float copy of the data and returned in double. It only picks
+// the bases: their eigenvectors are orthonormalised in double, and the truncation is measured exactly,
+// in double, as ||A||^2 - ||core||^2 (projectLeadingSubspaces).
+Matrix modeGram(const Tensor& t, size_t m, std::vector<float>& single) {
   const size_t n = t.dims[m];
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
   for (size_t k = m + 1; k < t.order(); ++k) after *= t.dims[k];
-  Matrix g = Matrix::Zero(Eigen::Index(n), Eigen::Index(n));
+  single.assign(t.data.begin(), t.data.end());
+  using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::MatrixXf g = Eigen::MatrixXf::Zero(Eigen::Index(n), Eigen::Index(n));
   if (after == 1) { // the last mode: the unfolding is one (before x n) row-major matrix X, G = X^T X
-    Eigen::Map<const RowMatrix> x(t.data.data(), Eigen::Index(before), Eigen::Index(n));
+    Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
     g.selfadjointView<Eigen::Lower>().rankUpdate(x.transpose());
-    return g.selfadjointView<Eigen::Lower>();
+  } else {
+    for (size_t p = 0; p < before; ++p) {
+      Eigen::Map<const RowMatrixF> slice(single.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
+      g.selfadjointView<Eigen::Lower>().rankUpdate(slice);
+    }
   }
-  for (size_t p = 0; p < before; ++p) {
-    Eigen::Map<const RowMatrix> slice(t.data.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
-    g.selfadjointView<Eigen::Lower>().rankUpdate(slice);
-  }
-  return g.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXf full = g.selfadjointView<Eigen::Lower>();
+  return full.cast<double>();
 }
 
 // t x_m B^T: replaces mode m (size n) with r = B.cols() by contracting with the basis.
@@ -66,10 +72,12 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return a.dims[x] > a.dims[y]; });
   const double perMode = budgetSquared / double(a.order());
+  const double aSquared = squaredNorm(a.data);
+  std::vector<float> single;
   for (size_t m : order) {
     const size_t n = a.dims[m];
     if (n < 8) continue; // too small for a projection to pay
-    const SymmetricEigen eig = symmetricEigen(modeGram(*current, m)); // descending
+    const SymmetricEigen eig = symmetricEigen(modeGram(*current, m, single)); // descending
     const Eigen::VectorXd& values = eig.values;
     // Smallest rank whose discarded tail stays within the budget.
     size_t discard = 0;
@@ -86,6 +94,9 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
     Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = basis;
   }
   if (current == &a) p.core = a;
+  // The float Gram's eigenvalues estimate the discarded energy to about 1e-7 of the data's; the exact
+  // figure, since the bases are orthonormal, is ||A||^2 - ||P(A)||^2.
+  else p.truncationSquared = std::max(aSquared - squaredNorm(p.core.data), 0.0);
   return p;
 }
 
