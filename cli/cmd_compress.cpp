@@ -34,7 +34,10 @@ Command addCompressCommand(CLI::App& root) {
                               "stop at ||R|| <= RSS * sqrt(textures) per polygon (default 15, the paper's)");
   auto* eps = app->add_option("--eps", o->eps, "stop at (||R|| / ||A||)^2 < EPS");
   rss->excludes(eps);
-  app->add_option("--max-terms", o->maxTerms, "most terms per channel tensor")->check(CLI::Range(1, 4096));
+  app->add_option("--max-terms", o->maxTerms,
+                  "most terms per channel tensor; a TPE tensor it stops short of the rule is also compressed by svd, tpe3 and tpe4 and keeps "
+                  "whichever meets the rule in the fewest bytes")
+      ->check(CLI::Range(1, 4096));
   app->add_option("--threads", o->threads, "polygons in parallel (0 = all cores)");
   app->add_option("--missing", o->missing,
                   "missing textures: dc (the paper: zeros that count) | weighted (missing entries, EM-filled)")
@@ -88,10 +91,11 @@ Command addCompressCommand(CLI::App& root) {
               }
             }
             format::writeModel(o->output, model);
-            size_t terms = 0, unmet = 0;
+            size_t terms = 0, unmet = 0, switched = 0;
             for (const format::ModelChannel& t : model.tensors) {
               terms += t.method == format::Method::Tucker ? t.tucker.ranks[0] : t.terms.terms();
               unmet += t.residualSquared > t.targetSquared ? 1 : 0;
+              switched += !options.best && t.method != method ? 1 : 0;
             }
             size_t alphaTensors = 0, alphaTerms = 0;
             for (size_t p = 0; p < model.polygonCount(); ++p)
@@ -104,9 +108,11 @@ Command addCompressCommand(CLI::App& root) {
                 alphaTensors ? ", alpha on " + std::to_string(alphaTensors) + " polygons (" +
                                    std::to_string(double(alphaTerms) / double(alphaTensors)).substr(0, 5) + " terms)"
                              : "";
-            std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s%s\n", o->output.c_str(),
+            const std::string switchedNote =
+                switched ? ", " + std::to_string(switched) + " tensors switched method to meet the rule within --max-terms" : "";
+            std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s%s%s\n", o->output.c_str(),
                         model.polygonCount(), model.channels, o->method.c_str(),
-                        double(terms) / double(model.tensors.size()), alpha.c_str(),
+                        double(terms) / double(model.tensors.size()), alpha.c_str(), switchedNote.c_str(),
                         unmet ? (", " + std::to_string(unmet) + " tensors stopped by --max-terms").c_str() : "");
             // Timings are this run's report; the model's bytes depend only on the database and the options.
             double cpu = 0;

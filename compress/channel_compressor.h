@@ -42,6 +42,10 @@ struct ChannelOptions {
   // rule stay in double on the full data, so a float search meets the same rule with the same terms
   // (Table 2 data: 49.98 against 49.97 per tensor) at 1.2 times the speed; double is for comparison.
   bool doubleSearch = false;
+  // Where a TPE tensor stops at rule.maxTerms without meeting the rule, also try the other methods
+  // (svd, tpe3, tpe4) and keep whichever meets it in the fewest bytes (polygon_compressor.h). The
+  // model records each tensor's method, so the engine decodes it either way.
+  bool switchAtTermCap = true;
 };
 
 // Phases of compressPacked, timed on the thread's CPU clock (the speed profile of `btfx bench compress`).

@@ -49,13 +49,30 @@ ChannelOptions withMethod(const ChannelOptions& options, Method m) {
 
 constexpr Method kAllMethods[] = {Method::Svd, Method::Tpe3, Method::Tpe4};
 
+bool meetsRule(const ModelChannel& c) { return c.residualSquared <= c.targetSquared; }
+
+// compressOne, and where a TPE method stops at the term cap without meeting the rule (glossy data:
+// sharp highlights are far from a few rank-1 terms), the other methods too, keeping whichever meets the
+// rule in the fewest bytes. The SVD needs at most min(texels, textures) terms to meet any rule, so it
+// always does where the cap allows that many.
+ModelChannel compressMeetingRule(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
+                                 const std::string& label, std::span<const uint8_t> present) {
+  ModelChannel chosen = compressOne(grid, values, options, label, present);
+  if (meetsRule(chosen) || options.method == Method::Svd || options.method == Method::Tucker ||
+      !options.switchAtTermCap)
+    return chosen;
+  for (Method m : kAllMethods)
+    if (m != options.method) keepBetter(chosen, compressOne(grid, values, withMethod(options, m), label, present));
+  return chosen;
+}
+
 } // namespace
 
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
                                           const std::string& where) {
   std::vector<ModelChannel> out;
   for (size_t c = 0; c < p.channels; ++c)
-    out.push_back(compressOne(p.grid, p.channel(c), options, where + " channel " + std::to_string(c), p.present));
+    out.push_back(compressMeetingRule(p.grid, p.channel(c), options, where + " channel " + std::to_string(c), p.present));
   return out;
 }
 
@@ -81,7 +98,7 @@ std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const Channe
   // Alpha is in [0, 1]: the per-texture RSS target is read in 8-bit units, as for u8 colour samples.
   if (o.rule.rssPerTexture) *o.rule.rssPerTexture /= 255.0;
   const std::string label = where + " alpha";
-  if (!best) return compressOne(p.grid, a, o, label, p.present);
+  if (!best) return compressMeetingRule(p.grid, a, o, label, p.present);
   ModelChannel chosen = compressOne(p.grid, a, withMethod(o, kAllMethods[0]), label, p.present);
   for (size_t k = 1; k < std::size(kAllMethods); ++k)
     keepBetter(chosen, compressOne(p.grid, a, withMethod(o, kAllMethods[k]), label, p.present));

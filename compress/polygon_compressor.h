@@ -28,7 +28,8 @@ struct CompressOptions {
   ColourSpace colourSpace = ColourSpace::Rgb;
 };
 
-// The model channels of one polygon, channel by channel.
+// The model channels of one polygon, channel by channel. A TPE channel that the term cap stops short
+// of the rule switches to the method that meets it in the fewest bytes (ChannelOptions::switchAtTermCap).
 // Throws Failure(Input) for non-finite samples.
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
                                           const std::string& where);

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "format/btf_database.h"
 #include "format/model_format.h"
 #include "compress/polygon_compressor.h"
@@ -74,4 +76,48 @@ TEST_CASE("a database with alpha and missing textures gives a model with presenc
   }
   CHECK(translucent > 0);
   CHECK(translucent < 6);
+}
+
+TEST_CASE("a TPE tensor the term cap stops short of the rule switches to the method that meets it") {
+  // Rank 2 as a texel x texture matrix, but the texture vectors are random over (view, light), so as a
+  // texel x view x light tensor every component needs about min(12, 18) rank-1 terms: 3D TPE cannot
+  // meet the rule in 8 terms, the SVD meets it in 3 (the constant, which it does not separate, and two).
+  PolygonTextures p;
+  p.grid = test::smallBtf().grid;
+  p.channels = 1;
+  const size_t T = p.grid.textures(), n = p.grid.texels;
+  p.present.assign(T, 1);
+  p.values.resize(T * n);
+  uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(state >> 11) * 0x1.0p-53;
+  };
+  std::vector<double> b(T), d(T);
+  for (size_t t = 0; t < T; ++t) {
+    b[t] = uniform() - 0.5;
+    d[t] = uniform() - 0.5;
+  }
+  for (size_t t = 0; t < T; ++t)
+    for (size_t i = 0; i < n; ++i)
+      p.values[t * n + i] = float(120 + 150 * b[t] * std::sin(0.3 * double(i)) + 150 * d[t] * std::cos(0.7 * double(i)));
+  ChannelOptions o = paperChannelOptions(Method::Tpe3);
+  o.rule.maxTerms = 8;
+
+  o.switchAtTermCap = false;
+  const ModelChannel capped = compressPolygon(p, o, "p")[0];
+  CHECK(capped.method == Method::Tpe3);
+  CHECK(capped.terms.terms() == 8);
+  CHECK(capped.residualSquared > capped.targetSquared);
+
+  o.switchAtTermCap = true;
+  const ModelChannel switched = compressPolygon(p, o, "p")[0];
+  CHECK(switched.method == Method::Svd);
+  CHECK(switched.terms.terms() <= 8);
+  CHECK(switched.residualSquared <= switched.targetSquared);
+  // What the model records decodes to within the rule.
+  const std::vector<double> got = decodeModelChannel(p.grid, switched);
+  double rss = 0;
+  for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - p.values[k]) * (got[k] - p.values[k]);
+  CHECK(rss <= switched.targetSquared * 1.0001);
 }
