@@ -11,6 +11,7 @@ packages=(
   doctest-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   xvfb
   libtinygltf-dev # glTF 2.0 meshes in scenes (scene/gltf_mesh.cpp)
+  zlib1g-dev # CRC-32 of the file formats (format/crc32.cpp)
   libopenmpi-dev openmpi-bin # mpirun -np N btfx compress (cluster/): polygons split across ranks
   clang-14 libfuzzer-14-dev # scripts/fuzz.sh only (fuzz/): libFuzzer targets with ASan + UBSan
 )

@@ -18,22 +18,10 @@ void PolygonBatch::reset(size_t first, size_t count) {
   std::fill(present_.begin(), present_.begin() + ptrdiff_t(count * T), uint8_t(0));
 }
 
-format::PolygonTextures PolygonBatch::polygon(size_t k) const {
-  format::PolygonTextures p;
-  p.grid = grid_;
-  p.channels = channels_;
+void PolygonBatch::write(size_t k, format::DatabaseWriter& writer) const {
   const size_t T = grid_.textures(), n = grid_.texels;
-  p.values.resize(channels_ * T * n);
-  p.present.assign(present_.begin() + ptrdiff_t(k * T), present_.begin() + ptrdiff_t((k + 1) * T));
-  const uint8_t* v = values_.data() + k * channels_ * T * n;
-  for (size_t i = 0; i < p.values.size(); ++i) p.values[i] = float(v[i]);
-  if (hasAlpha_) {
-    p.alpha.resize(T * n);
-    const uint8_t* a = alpha_.data() + k * T * n;
-    for (size_t t = 0; t < T; ++t)
-      for (size_t i = 0; i < n; ++i) p.alpha[t * n + i] = p.present[t] ? float(a[t * n + i]) / 255.0f : 0.0f;
-  }
-  return p;
+  writer.writeCodes(std::span(present_.data() + k * T, T), std::span(values_.data() + k * channels_ * T * n, channels_ * T * n),
+                    hasAlpha_ ? std::span(alpha_.data() + k * T * n, T * n) : std::span<const uint8_t>());
 }
 
 size_t PolygonBatch::bytesPerPolygon(const format::Grid& grid, size_t channels, bool alpha) {

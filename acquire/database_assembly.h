@@ -29,8 +29,9 @@ public:
   uint8_t* alpha(size_t k, size_t texture) { return alpha_.data() + (k * grid_.textures() + texture) * grid_.texels; }
   void setPresent(size_t k, size_t texture) { present_[k * grid_.textures() + texture] = 1; }
   bool present(size_t k, size_t texture) const { return present_[k * grid_.textures() + texture] != 0; }
-  // Polygon first + k as the database stores it (missing textures' samples 0, their alpha 0).
-  format::PolygonTextures polygon(size_t k) const;
+  // Writes polygon first + k to the (U8) database straight from the batch's codes: missing textures'
+  // samples and alpha are stored as 0.
+  void write(size_t k, format::DatabaseWriter& writer) const;
 
   // Bytes a batch needs per polygon, and the polygons a budget holds (at least 1).
   static size_t bytesPerPolygon(const format::Grid& grid, size_t channels, bool alpha);

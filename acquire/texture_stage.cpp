@@ -141,7 +141,7 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
   const auto writeBatch = [&](size_t count) {
     for (size_t k = 0; k < count; ++k) {
       for (size_t t = 0; t < grid.textures(); ++t) report.present += batch.present(k, t) ? 1 : 0;
-      writer.write(batch.polygon(k));
+      batch.write(k, writer);
     }
   };
 

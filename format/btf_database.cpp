@@ -107,6 +107,34 @@ void DatabaseWriter::write(const PolygonTextures& p) {
   ++written_;
 }
 
+void DatabaseWriter::writeCodes(std::span<const uint8_t> present, std::span<const uint8_t> codes,
+                                std::span<const uint8_t> alpha) {
+  const Grid& g = info_.grid;
+  const size_t T = g.textures(), n = g.texels, C = info_.channels;
+  const std::string where = "polygon " + std::to_string(written_);
+  if (written_ >= info_.polygonCount()) throw Failure(inputError({}, where, "more polygons than the mesh has"));
+  if (info_.format != SampleFormat::U8 || present.size() != T || codes.size() != C * T * n ||
+      alpha.size() != (info_.hasAlpha ? T * n : 0))
+    throw Failure(inputError({}, where, "codes do not match the database's grid, sample format or alpha"));
+  const auto padded = [](size_t bytes) { return (bytes + 3) / 4 * 4; };
+  const size_t presentBytes = padded(T), sampleBytes = padded(C * T * n + alpha.size());
+  std::vector<std::byte> record(presentBytes + sampleBytes + 4, std::byte{0});
+  auto* out = reinterpret_cast<uint8_t*>(record.data());
+  for (size_t t = 0; t < T; ++t) out[t] = present[t] ? 1 : 0;
+  uint8_t* samples = out + presentBytes;
+  for (size_t c = 0; c < C; ++c)
+    for (size_t t = 0; t < T; ++t)
+      if (present[t]) std::memcpy(samples + (c * T + t) * n, codes.data() + (c * T + t) * n, n);
+  uint8_t* a = samples + C * T * n;
+  if (!alpha.empty())
+    for (size_t t = 0; t < T; ++t)
+      if (present[t]) std::memcpy(a + t * n, alpha.data() + t * n, n);
+  const uint32_t crc = crc32(std::span(record.data(), record.size() - 4));
+  std::memcpy(record.data() + record.size() - 4, &crc, 4);
+  file_.write(record);
+  ++written_;
+}
+
 void DatabaseWriter::commit() {
   if (written_ != info_.polygonCount())
     throw Failure(inputError({}, "polygons", "wrote " + std::to_string(written_) + " of " +

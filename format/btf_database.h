@@ -54,6 +54,10 @@ public:
   DatabaseWriter(const std::filesystem::path& path, DatabaseInfo info);
   // Polygons must come in order 0, 1, ...; p's grid and channels must match the info.
   void write(const PolygonTextures& p);
+  // The same record from 8-bit codes, for a U8 database, without the float round trip (acquisition's
+  // batches hold codes): codes[(channel * textures + texture) * texels + texel], alpha[texture * texels +
+  // texel] (empty without alpha). A missing texture is stored as 0 codes and 0 alpha, whatever it holds.
+  void writeCodes(std::span<const uint8_t> present, std::span<const uint8_t> codes, std::span<const uint8_t> alpha);
   // Throws Failure(Input) unless every polygon was written.
   void commit();
 

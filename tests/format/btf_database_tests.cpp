@@ -72,6 +72,46 @@ TEST_CASE("a raw database round-trips, missing textures stay marked missing") {
     }
 }
 
+TEST_CASE("a U8 record written from codes has the bytes of the same record written from floats") {
+  const fs::path dir = test::freshDir("btf_database_codes");
+  for (bool alpha : {false, true}) {
+    // From floats, with a missing texture's alpha 0 (the float writer stores alpha as given).
+    const fs::path fromFloats = dir / "floats.btfdb";
+    {
+      DatabaseWriter w(fromFloats, smallInfo(3, SampleFormat::U8, alpha));
+      for (size_t i = 0; i < 3; ++i) {
+        PolygonTextures p = polygon(i, alpha);
+        for (size_t t = 0; alpha && t < p.grid.textures(); ++t)
+          if (!p.present[t]) std::fill_n(p.alpha.begin() + std::ptrdiff_t(t * p.grid.texels), p.grid.texels, 0.0f);
+        w.write(p);
+      }
+      w.commit();
+    }
+    {
+      DatabaseWriter w(dir / "codes.btfdb", smallInfo(3, SampleFormat::U8, alpha));
+      for (size_t i = 0; i < 3; ++i) {
+        const PolygonTextures p = polygon(i, alpha);
+        std::vector<uint8_t> codes(p.values.size()), a(p.alpha.size());
+        for (size_t k = 0; k < codes.size(); ++k) codes[k] = uint8_t(p.values[k] + 0.5f);
+        for (size_t k = 0; k < a.size(); ++k) a[k] = uint8_t(p.alpha[k] * 255.0f + 0.5f);
+        // A missing texture is stored as zeros, whatever its codes hold.
+        const size_t T = p.grid.textures(), n = p.grid.texels;
+        for (size_t t = 0; t < T; ++t)
+          if (!p.present[t]) {
+            for (size_t c = 0; c < p.channels; ++c) std::fill_n(codes.begin() + std::ptrdiff_t((c * T + t) * n), n, uint8_t(77));
+            if (alpha) std::fill_n(a.begin() + std::ptrdiff_t(t * n), n, uint8_t(200));
+          }
+        w.writeCodes(p.present, codes, a);
+      }
+      w.commit();
+    }
+    CHECK(slurp(dir / "codes.btfdb") == slurp(fromFloats));
+  }
+  DatabaseWriter f32(dir / "f32.btfdb", smallInfo(1, SampleFormat::F32, false));
+  const PolygonTextures p = polygon(0, false);
+  CHECK_THROWS_AS(f32.writeCodes(p.present, std::vector<uint8_t>(p.values.size()), {}), Failure);
+}
+
 TEST_CASE("every truncated prefix of a raw database is rejected on open") {
   const fs::path dir = test::freshDir("btf_database_truncated");
   const std::string bytes = slurp(writeDb(dir / "db.btfdb", 2, SampleFormat::U8, false));
