@@ -109,7 +109,7 @@ Command addCompressCommand(CLI::App& root) {
                                    std::to_string(double(alphaTerms) / double(alphaTensors)).substr(0, 5) + " terms)"
                              : "";
             const std::string switchedNote =
-                switched ? ", " + std::to_string(switched) + " tensors switched method to meet the rule within --max-terms" : "";
+                switched ? ", " + std::to_string(switched) + " tensors switched method at the --max-terms cap" : "";
             std::printf("%s: %zu polygons x %u channels, %s, %.2f terms per tensor%s%s%s\n", o->output.c_str(),
                         model.polygonCount(), model.channels, o->method.c_str(),
                         double(terms) / double(model.tensors.size()), alpha.c_str(), switchedNote.c_str(),

@@ -33,11 +33,14 @@ ModelChannel compressOne(const Grid& grid, std::span<const float> values, const 
   return m;
 }
 
-// Keeps whichever of the two meets the rule in fewer stored bytes.
+// Keeps whichever of the two meets the rule in fewer stored bytes; where neither does, whichever comes
+// closer to it (the term cap stopped both: bytes are then the cap's, and the error is what differs).
 void keepBetter(ModelChannel& best, ModelChannel&& got) {
   const bool met = got.residualSquared <= got.targetSquared;
   const bool bestMet = best.residualSquared <= best.targetSquared;
-  if ((met && !bestMet) || (met == bestMet && storedBytes(got) < storedBytes(best))) best = std::move(got);
+  const bool better = met ? !bestMet || storedBytes(got) < storedBytes(best)
+                          : !bestMet && got.residualSquared / got.targetSquared < best.residualSquared / best.targetSquared;
+  if (better) best = std::move(got);
 }
 
 ChannelOptions withMethod(const ChannelOptions& options, Method m) {
