@@ -64,7 +64,7 @@ AcquireReport runAcquire(const std::filesystem::path& capturePath, const std::fi
     ply.write(plyBytes);
     TextureOptions textureOptions = options.textures;
     textureOptions.threads = options.threads;
-    if (progress.start) progress.start("textures", textureStageImageReads(set, geometry.mesh, textureOptions));
+    if (progress.start) progress.start("textures", textureStageImageReads(set));
     report.textures = writeTextureDatabase(set, geometry.mesh, silhouettes, textureOptions, database, progress.step);
     if (progress.finish) progress.finish();
     ply.commit();

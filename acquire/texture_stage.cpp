@@ -86,8 +86,8 @@ size_t sampleImageRecords(const cv::Mat& image, const ViewTexels& vt, BoundaryMa
   return boundaryTextures;
 }
 
-// What one view needs for sampling polygons [first, first + count): its projection, the polygons' texel
-// positions and, with alpha, the matte of its silhouette.
+// What one view needs for sampling every polygon: the polygons' texel positions (projection, depth test,
+// silhouette) and, with alpha, the matte of its silhouette.
 struct ViewSampling {
   std::unique_ptr<BoundaryMatte> matte;
   ViewTexels texels;
@@ -95,19 +95,19 @@ struct ViewSampling {
 
 ViewSampling prepareView(const capture::CaptureSet& set, const capture::Mesh& mesh, const std::vector<capture::Vec3>& normals,
                          const std::vector<TexelCoord>& lattice, const cv::Mat1b& mask, int a, int b,
-                         const TextureOptions& options, size_t first, size_t count) {
+                         const TextureOptions& options) {
   const ViewProjection view(set.rig, a, b);
   const DepthRaster depth(mesh, view);
   ViewSampling s;
   if (options.alpha.enabled)
     s.matte = std::make_unique<BoundaryMatte>(mask, capture::loadBackgroundImage(set, b).take(), options.alpha);
-  s.texels = viewTexels(mesh, normals, lattice, view, depth, mask, s.matte.get(), first, count, options.sampling);
+  s.texels = viewTexels(mesh, normals, lattice, view, depth, mask, s.matte.get(), 0, mesh.triangles.size(), options.sampling);
   return s;
 }
 
 } // namespace
 
-size_t textureStageImageReads(const capture::CaptureSet& set, const capture::Mesh&, const TextureOptions&) {
+size_t textureStageImageReads(const capture::CaptureSet& set) {
   return set.rig.slotCount() - set.rig.missing.size(); // every present image once, in memory or through the spill
 }
 
@@ -152,7 +152,7 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
       for (int b = 0; b < int(rig.cameras.size()); ++b) {
         const cv::Mat1b& mask = silhouettes.at(a, b);
         if (mask.empty()) continue; // every slot of the view is missing: nothing to sample
-        ViewSampling view = prepareView(set, mesh, normals, lattice, mask, a, b, options, 0, P);
+        ViewSampling view = prepareView(set, mesh, normals, lattice, mask, a, b, options);
         report.partial += view.texels.partial;
         const std::vector<ViewImage> images = viewImages(set, grid, a, b);
         parallelFor(images.size(), options.threads, [&](size_t i) {
@@ -170,7 +170,7 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
       for (int b = 0; b < int(rig.cameras.size()); ++b) {
         const cv::Mat1b& mask = silhouettes.at(a, b);
         if (mask.empty()) continue;
-        ViewSampling view = prepareView(set, mesh, normals, lattice, mask, a, b, options, 0, P);
+        ViewSampling view = prepareView(set, mesh, normals, lattice, mask, a, b, options);
         report.partial += view.texels.partial;
         const std::vector<ViewImage> images = viewImages(set, grid, a, b);
         std::vector<size_t> textures;

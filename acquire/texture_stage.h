@@ -42,6 +42,6 @@ TextureReport writeTextureDatabase(const capture::CaptureSet& set, const capture
                                    const std::filesystem::path& path, const std::function<void()>& progress = {});
 
 // Images the stage decodes (for a progress bar): every present image once.
-size_t textureStageImageReads(const capture::CaptureSet& set, const capture::Mesh& mesh, const TextureOptions& options);
+size_t textureStageImageReads(const capture::CaptureSet& set);
 
 } // namespace btfx::acquire
