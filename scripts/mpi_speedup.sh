@@ -4,6 +4,10 @@
 # bytes against the first.
 #   scripts/mpi_speedup.sh DB [REPEATS] [BTFX] [-- extra compress options]
 set -euo pipefail
+if [ "${1:-}" = "-h" ] || [ "${1:-}" = "--help" ] || [ $# -eq 0 ]; then
+  sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'
+  exit 0
+fi
 db=${1:?usage: scripts/mpi_speedup.sh DB [REPEATS] [BTFX] [-- compress options]}
 repeats=${2:-3}
 btfx=${3:-./build/btfx}
