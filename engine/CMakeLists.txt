@@ -14,6 +14,7 @@ add_library(btfx_engine STATIC
   vk/frame_context.cpp
   vk/gpu_timer.cpp
   vk/window.cpp
+  vk/window_input.cpp
   render/mesh.cpp
   render/sampling.cpp
   render/rotation_fit.cpp

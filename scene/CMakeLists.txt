@@ -4,6 +4,8 @@
 #   scene_reader.cpp  version 2 reading, every key checked; scene_v1.cpp: version 1
 #   mesh_assets.h     a mesh entry's drawable mesh (primitives; files through acquire's mesh reader; glTF: gltf_mesh.h)
 #   scene_renderer.h  loads once, renders a frame at any time
+#   viewer.h          interactive playback: what input does to camera, light, time and options
+#   view_script.h     `btfx view --script` files: input and screenshots frame by frame
 add_library(btfx_scene STATIC
   scene.cpp
   scene_reader.cpp
@@ -11,6 +13,8 @@ add_library(btfx_scene STATIC
   mesh_assets.cpp
   gltf_mesh.cpp
   scene_renderer.cpp
+  viewer.cpp
+  view_script.cpp
 )
 target_include_directories(btfx_scene PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(TinyGLTF REQUIRED) # Debian's libtinygltf-dev: a shared library (README.Debian)

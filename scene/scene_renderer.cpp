@@ -100,12 +100,7 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     throw Failure(inputError(file, "lights", std::to_string(scene_.lights.size()) + " lights; at most " +
                                                  std::to_string(BTFX_MAX_LIGHTS) + " are drawn"));
   if (options.transparent) scene_.background[3] = 0.0f;
-  if (!scene_.backgroundImage.empty() && !options.transparent) { // --transparent leaves it out, for compositing
-    const image::ImageData pixels = image::resizeImage(image::readImage(scene_.backgroundImage), scene_.width, scene_.height);
-    background_ = std::make_unique<engine::Buffer>(device, pixels.rgba.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                                   engine::MemoryUse::Upload);
-    background_->write(pixels.rgba.data(), pixels.rgba.size() * sizeof(float));
-  }
+  makeBackground();
 
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     const BtfObjectDesc& o = scene_.objects[i];
@@ -152,6 +147,48 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     atlas_ = std::make_unique<engine::ShadowAtlas>(device, uint32_t(scene_.shadowMapSize), shadowed);
     casters_ = std::make_unique<engine::ShadowCasterPass>(device);
   }
+}
+
+void SceneRenderer::makeBackground() {
+  background_.reset();
+  if (scene_.backgroundImage.empty() || options_.transparent) return; // --transparent leaves it out, for compositing
+  const image::ImageData pixels = image::resizeImage(image::readImage(scene_.backgroundImage), scene_.width, scene_.height);
+  background_ = std::make_unique<engine::Buffer>(*device_, pixels.rgba.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                 engine::MemoryUse::Upload);
+  background_->write(pixels.rgba.data(), pixels.rgba.size() * sizeof(float));
+}
+
+void SceneRenderer::resize(int width, int height) {
+  if (width == scene_.width && height == scene_.height) return;
+  frames_.wait(); // render()'s own frames (the caller's are the caller's to wait for)
+  scene_.width = width, scene_.height = height;
+  target_ = engine::RenderTarget(*device_, uint32_t(width), uint32_t(height), options_.depth);
+  makeBackground();
+}
+
+SceneRenderer::CacheFill SceneRenderer::cacheFill() const {
+  CacheFill fill;
+  for (const BtfObject& o : objects_)
+    for (const auto& pass : o.passes) fill.textures += pass->cachedTextures(), fill.slots += pass->cacheSlots();
+  return fill;
+}
+
+SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
+  SourceSummary summary;
+  size_t tensors = 0, terms = 0;
+  for (const std::filesystem::path& path : sourcePaths_) {
+    std::error_code ec;
+    const uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec) summary.bytes += bytes;
+    const Source& s = sourcesByPath_.at(path);
+    if (!s.model) continue;
+    for (const format::ModelChannel& t : s.model->tensors) {
+      ++tensors;
+      terms += t.method == format::Method::Tucker ? (t.tucker.ranks.empty() ? 0 : t.tucker.ranks[0]) : t.terms.terms();
+    }
+  }
+  summary.meanTerms = tensors ? double(terms) / double(tensors) : 0.0;
+  return summary;
 }
 
 SceneRenderer::Bounds SceneRenderer::sceneBounds(double t) const {

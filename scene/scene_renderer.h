@@ -76,7 +76,25 @@ public:
 
   int width() const { return scene_.width; }
   int height() const { return scene_.height; }
+  // Renders at width x height from now on (a viewer's window was resized): a new target, the background
+  // image stretched anew, the scene's cameras evaluated at the new size (a calibrated camera keeps its K,
+  // as `btfx render --size` does). The old target is destroyed at once, so no frame of a caller's
+  // FrameContext may still be in flight (FrameContext::wait() first).
+  void resize(int width, int height);
   size_t btfPolygons() const; // triangles of every captured object, summed
+  // The decode path's texture caches, every (object, light) pass summed: textures held and slots.
+  struct CacheFill {
+    size_t textures = 0, slots = 0;
+  };
+  CacheFill cacheFill() const;
+  // The captured objects' sources: file bytes summed, and the mean terms per colour tensor of the
+  // compressed models among them (Tucker: its texel basis size, as `btfx inspect` counts; 0 when every
+  // source is a raw database).
+  struct SourceSummary {
+    uintmax_t bytes = 0;
+    double meanTerms = 0;
+  };
+  SourceSummary sourceSummary() const;
   const std::vector<std::filesystem::path>& sources() const { return sourcePaths_; }
 
 private:
@@ -119,6 +137,8 @@ private:
   engine::GpuTimer timer_; // marks: start, decoded, shadows, meshes, captured objects
   engine::FrameContext frames_; // last: destroyed first, so no frame outlives what it records with
 
+  // The background image stretched to the frame's size, or none (a colour, or --transparent).
+  void makeBackground();
   // The sphere that holds every object and mesh at time t, world frame.
   Bounds sceneBounds(double t) const;
 };

@@ -75,6 +75,9 @@ public:
   void castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
 
   RenderPath path() const { return path_; }
+  // The decode path's texture cache: textures it holds now, and its slots (both 0 on the factored path).
+  size_t cachedTextures() const { return path_ == RenderPath::Decode ? textureCache_.resident() : 0; }
+  uint32_t cacheSlots() const { return path_ == RenderPath::Decode ? textureCache_.slots() : 0; }
   // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
   VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.buffer().size() : coefficients_.size(); }
 

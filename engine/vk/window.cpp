@@ -61,8 +61,39 @@ void Window::create(int width, int height, const char* title) {
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double y) {
     static_cast<Window*>(glfwGetWindowUserPointer(w))->input_.scroll += y;
   });
+  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) {
+    static_cast<Window*>(glfwGetWindowUserPointer(w))->resized_ = true;
+  });
   glfwGetCursorPos(window_, &cursorX_, &cursorY_);
   createSwapchain();
+}
+
+void Window::poll() {
+  glfwPollEvents();
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  // A minimised window has no size: wait until it has one again rather than make an empty swapchain.
+  while ((w == 0 || h == 0) && !glfwWindowShouldClose(window_)) {
+    glfwWaitEvents();
+    glfwGetFramebufferSize(window_, &w, &h);
+  }
+  if (resized_) {
+    resized_ = false;
+    createSwapchain();
+  }
+}
+
+void Window::resize(int width, int height) {
+  glfwSetWindowSize(window_, width, height);
+  // X applies the request asynchronously: wait for it, so a scripted run sees the new size at the frame
+  // it asked for it.
+  for (int i = 0; i < 100; ++i) {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    if (w == width && h == height) break;
+    glfwWaitEventsTimeout(0.01);
+  }
+  resized_ = true; // whether or not its event has arrived yet
 }
 
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
@@ -151,7 +182,6 @@ void Window::release() {
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 
 void Window::frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record) {
-  glfwPollEvents();
   while (acquired_.size() < frames.framesInFlight()) {
     VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VK_CHECK(vkCreateSemaphore(device_.handle(), &semaphoreInfo, nullptr, &acquired_.emplace_back()));

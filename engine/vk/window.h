@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "engine/vk/frame_context.h"
+#include "engine/vk/window_input.h"
 
 struct GLFWwindow;
 
@@ -21,16 +22,6 @@ class RenderTarget;
 // when there is no display (DISPLAY unset, no X server) or no Vulkan support in GLFW.
 std::vector<const char*> openWindowSystem();
 
-// What the user did since the last takeInput(): cursor movement while a button is held, the wheel, the
-// keys pressed (the ones the viewer uses; others are dropped).
-enum class Key { Space, Right, Left, C, A, F, S, H, Escape };
-struct WindowInput {
-  double dx = 0, dy = 0; // cursor movement, pixels
-  double scroll = 0;     // wheel steps, up positive
-  bool left = false, right = false, shift = false; // buttons and modifier held now
-  std::vector<Key> keys;
-};
-
 class Window {
 public:
   // `device` must have been created with openWindowSystem()'s extensions.
@@ -41,10 +32,20 @@ public:
 
   bool shouldClose() const;
   void setTitle(const std::string& title);
-  // Input since the last call (events are polled by frame()).
+  // Processes window events (input, resizes); when the window's size changed, the swapchain follows it.
+  // Call once before each frame().
+  void poll();
+  // The swapchain's size: what a frame is shown at (a caller's target of this size is blitted 1:1).
+  VkExtent2D extent() const { return extent_; }
+  // Asks for a new client size, as a user's drag of the window's border would, and waits (up to a
+  // second) until the window system has applied it; poll() then recreates the swapchain. A window
+  // manager may refuse or change the size: extent() says what it became.
+  void resize(int width, int height);
+  // Input since the last call (events are processed by poll()).
   WindowInput takeInput();
-  // One frame: polls events, begins a frame of `frames` (which waits only for the frame that last used
-  // its slot), lets `record` draw into `target`, blits the result to the swapchain and presents it.
+  // One frame: begins a frame of `frames` (which waits only for the frame that last used its slot),
+  // lets `record` draw into `target`, blits the result to the swapchain (scaled, where the target's
+  // size is not extent()) and presents it.
   void frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record);
 
 private:
@@ -63,6 +64,7 @@ private:
   std::vector<VkSemaphore> acquired_;   // one per frame slot: a slot's last wait on it has retired
   WindowInput input_;                   // filled by the GLFW callbacks
   double cursorX_ = 0, cursorY_ = 0;
+  bool resized_ = false;                // set by the framebuffer-size callback; poll() recreates the swapchain
 };
 
 } // namespace btfx::engine

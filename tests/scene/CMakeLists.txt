@@ -1,6 +1,7 @@
 btfx_add_test_suite(btfx_scene_tests LABELS cpu SOURCES
   scene_reader_tests.cpp
   gltf_mesh_tests.cpp
+  view_script_tests.cpp
   LIBS btfx_scene)
 
 btfx_add_test_suite(btfx_scene_gpu_tests LABELS gpu SOURCES
