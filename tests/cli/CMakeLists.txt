@@ -490,6 +490,48 @@ set_tests_properties(cli.view_scene_under_xvfb PROPERTIES LABELS "gpu;window" EN
 btfx_cli_test(view_scene_matches_render RC 0 STDOUT "pass"
               ARGS diff ${scratch}/shipped/view_postbox_table.png ${scratch}/shipped/postbox_table.png)
 set_tests_properties(cli.view_scene_matches_render PROPERTIES FIXTURES_REQUIRED "view_screenshot;shipped_postbox_table_full")
+# A scripted run (tests/cli/view/switches.json, scenes/README.md "View scripts") of the same scene at
+# 160 x 90 under Xvfb with synchronisation validation: the keys, drags and wheel go through the viewer's
+# input handler as the window's do. Its screenshots match references (the paused frame the headless
+# render's golden image at the same time), and each switch (alpha, camera, a step, the mouse's orbit /
+# pan / zoom, the path, the light drag) changes the picture from the paused frame, while switching alpha
+# off and on again gives it back. The window is resized at the end: the frame renders at the new size.
+set(view_script_dir ${scratch}/view-script)
+file(MAKE_DIRECTORY ${view_script_dir})
+add_test(NAME cli.view_script_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${view_script_dir}/base.png ${view_script_dir}/base_again.png
+         ${view_script_dir}/alpha.png ${view_script_dir}/camera.png ${view_script_dir}/step.png ${view_script_dir}/mouse.png
+         ${view_script_dir}/path.png ${view_script_dir}/light.png ${view_script_dir}/resized.png)
+set_tests_properties(cli.view_script_clean PROPERTIES LABELS cpu FIXTURES_SETUP view_script_clean)
+add_test(NAME cli.view_script_under_xvfb
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/shipped/scenes/postbox_table.json|--validate|--size|160|90|--script|${CMAKE_CURRENT_SOURCE_DIR}/view/switches.json"
+                 -DEXPECT_RC=0
+                 "-DEXPECT_STDOUT=alpha off.*camera front.*factored path.*decode path.*screenshot at [0-9.]+ s: resized\\.png.*title: .*textures decoded, cache [0-9]+% of [0-9]+, [0-9]+ polygons, [0-9.]+ MB [0-9.]+ terms, decode path.*.*10 frames in"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.view_script_under_xvfb PROPERTIES LABELS "gpu;window" WORKING_DIRECTORY ${view_script_dir}
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync"
+                     FIXTURES_REQUIRED "shipped_model;view_script_clean" FIXTURES_SETUP view_script_shots)
+btfx_cli_test(view_script_base_matches_render RC 0 STDOUT "pass"
+              ARGS diff ${view_script_dir}/base.png ${PROJECT_SOURCE_DIR}/tests/references/scenes_postbox_table_0000.png)
+btfx_cli_test(view_script_alpha_back_same RC 0 STDOUT "pass" ARGS diff ${view_script_dir}/base_again.png ${view_script_dir}/base.png)
+set_tests_properties(cli.view_script_base_matches_render cli.view_script_alpha_back_same PROPERTIES FIXTURES_REQUIRED view_script_shots)
+foreach(shot alpha camera step mouse path light)
+  btfx_cli_test(view_script_${shot}_matches RC 0 STDOUT "pass"
+                ARGS diff ${view_script_dir}/${shot}.png ${PROJECT_SOURCE_DIR}/tests/references/view_script_${shot}.png)
+  btfx_cli_test(view_script_${shot}_changes_picture RC 1 STDOUT "FAIL" ARGS diff ${view_script_dir}/${shot}.png ${view_script_dir}/base.png)
+  set_tests_properties(cli.view_script_${shot}_matches cli.view_script_${shot}_changes_picture PROPERTIES FIXTURES_REQUIRED view_script_shots)
+endforeach()
+btfx_cli_test(view_script_resized_matches RC 0 STDOUT "pass"
+              ARGS diff ${view_script_dir}/resized.png ${PROJECT_SOURCE_DIR}/tests/references/view_script_resized.png)
+set_tests_properties(cli.view_script_resized_matches PROPERTIES FIXTURES_REQUIRED view_script_shots)
+# A bad script is refused before any window opens (no display needed): exit 2, the file and the key named.
+file(WRITE ${scratch}/view_bad_script.json "{\"events\": [{\"frame\": 0, \"kees\": [\"a\"]}]}")
+btfx_cli_test(view_script_unknown_key RC 2 STDERR "view_bad_script\\.json: events\\[0\\]\\.kees: unknown key \\(did you mean \"keys\"\\?\\)"
+              ARGS view ${PROJECT_SOURCE_DIR}/scenes/postbox_table.json --script ${scratch}/view_bad_script.json)
+btfx_cli_test(view_script_missing RC 2 STDERR "no-such-script\\.json: cannot open the file"
+              ARGS view ${PROJECT_SOURCE_DIR}/scenes/postbox_table.json --script ${scratch}/no-such-script.json)
+btfx_cli_test(view_script_without_scene RC 2 STDERR "--script: a script drives a scene"
+              ARGS view --script ${PROJECT_SOURCE_DIR}/tests/cli/view/switches.json)
 btfx_cli_test(bench_render_scene RC 0 STDOUT "playing: the scene takes [0-9.]+x the frame time of its captured objects alone" LABELS gpu
               ARGS bench render ${scratch}/shipped/scenes/postbox_table.json --size 64 48 --frames 1 --warmup 0 --paths decode,factored
                    --validate)
