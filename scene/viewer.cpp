@@ -155,7 +155,7 @@ std::string Viewer::title(const std::string& name, double medianMs, double worst
   const SceneRenderer::CacheFill fill = renderer_->cacheFill();
   const SceneRenderer::SourceSummary sources = renderer_->sourceSummary();
   char cache[64] = "no cache";
-  if (fill.slots > 0) std::snprintf(cache, sizeof cache, "cache %.0f%% of %zu", 100.0 * double(fill.textures) / double(fill.slots), fill.slots);
+  if (fill.slots > 0) std::snprintf(cache, sizeof cache, "cache %zu/%zu textures", fill.textures, fill.slots);
   char terms[32] = "raw";
   if (sources.meanTerms > 0) std::snprintf(terms, sizeof terms, "%.1f terms", sources.meanTerms);
   char title[384];

@@ -6,37 +6,16 @@
 
 #include <fstream>
 
-#include "compress/polygon_compressor.h"
 #include "format/model_format.h"
 #include "scene/scene_renderer.h"
 #include "support/gpu_fixture.h"
 #include "support/test_data.h"
+#include "grey_square.h"
 
 using namespace btfx;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A 1 x 1 square in y = 0 facing +y, its textures all code 200 (4 x 2 views, 4 x 3 lights, 6 texels).
-format::Model greySquare() {
-  format::PolygonTextures p;
-  p.grid = {6, 4, 2, 4, 3};
-  p.channels = 3;
-  p.values.assign(3 * p.grid.textures() * p.grid.texels, 200.0f);
-  p.present.assign(p.grid.textures(), 1);
-  format::Model m;
-  m.grid = p.grid;
-  m.channels = 3;
-  m.stepDegrees[0] = 90, m.stepDegrees[1] = 30, m.stepDegrees[2] = 90, m.stepDegrees[3] = 30;
-  m.viewElevationStartDeg = 0;
-  m.lightElevationStartDeg = -30;
-  m.mesh.positions = {-0.5f, 0, -0.5f, -0.5f, 0, 0.5f, 0.5f, 0, 0.5f, 0.5f, 0, -0.5f};
-  m.mesh.indices = {0, 1, 2, 0, 2, 3}; // counter-clockwise seen from +y
-  const compress::ChannelOptions options = compress::paperChannelOptions(format::Method::Tpe3);
-  for (int polygon = 0; polygon < 2; ++polygon)
-    for (format::ModelChannel& c : compress::compressPolygon(p, options, "square")) m.tensors.push_back(std::move(c));
-  return m;
-}
 
 std::string sceneText(bool shadows) {
   return std::string(R"({"version": 2, "image_size": [320, 240], "background": [0, 0, 0], "ambient": [0.1, 0.1, 0.1],
@@ -62,7 +41,7 @@ float luminanceAt(const image::ImageData& image, const engine::Camera& camera, g
 
 TEST_CASE("shadows: CG on captured, captured on CG, and nothing else changes") {
   const fs::path dir = test::freshDir("scene_shadows");
-  format::writeModel(dir / "square.btfm", greySquare());
+  format::writeModel(dir / "square.btfm", test::greySquare());
   std::ofstream(dir / "on.json") << sceneText(true);
   std::ofstream(dir / "off.json") << sceneText(false);
   test::GpuFixture gpu;
@@ -86,7 +65,7 @@ TEST_CASE("shadows: CG on captured, captured on CG, and nothing else changes") {
 
 TEST_CASE("depth read back with a frame: camera-space depth of captured and CG surfaces, infinity where nothing is drawn") {
   const fs::path dir = test::freshDir("scene_depth");
-  format::writeModel(dir / "square.btfm", greySquare());
+  format::writeModel(dir / "square.btfm", test::greySquare());
   std::ofstream(dir / "scene.json") << sceneText(true);
   test::GpuFixture gpu;
   const scene::Scene s = scene::readScene(dir / "scene.json");

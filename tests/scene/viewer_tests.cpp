@@ -1,0 +1,147 @@
+// Interactive playback without a window (scene/viewer.h): what keys, drags and resizes do to the time,
+// the camera, the light, the path and the size of what is drawn; the title's statistics.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "image/image_data.h"
+#include "image/image_diff.h"
+#include "scene/viewer.h"
+#include "support/gpu_fixture.h"
+#include "support/test_data.h"
+#include "grey_square.h"
+
+using namespace btfx;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The grey square on a CG floor that shows where the light is, two cameras, 4 frames/s for 2 s.
+constexpr const char* kScene = R"({"version": 2, "image_size": [64, 48], "background": [0, 0, 0],
+  "cameras": [{"name": "top", "look_at": {"eye": [0, 3, 3], "target": [0, 0, 0]}},
+              {"name": "side", "look_at": {"eye": [3, 1, 0], "target": [0, 0, 0]}}],
+  "lights": [{"azimuth_deg": 0, "elevation_deg": 40, "shadows": false}],
+  "objects": [{"name": "square", "model": "square.btfm"}],
+  "meshes": [{"primitive": {"plane": [6, 6]}, "translation": [0, -0.2, 0], "material": {"roughness": 0.3}}],
+  "animation": {"fps": 4, "duration_s": 2}})";
+
+struct Playback {
+  fs::path dir;
+  test::GpuFixture gpu;
+  scene::Scene scene;
+  engine::FrameContext frames;
+  std::FILE* log = std::tmpfile();
+  scene::Viewer viewer;
+
+  explicit Playback(const char* name, const scene::RenderOptions& options = {})
+      : dir(prepare(name)), scene(scene::readScene(dir / "scene.json")), frames(gpu.device()),
+        viewer(gpu.device(), scene, options, log) {}
+  ~Playback() {
+    frames.wait();
+    std::fclose(log);
+  }
+  static fs::path prepare(const char* name) {
+    const fs::path d = test::freshDir(name);
+    format::writeModel(d / "square.btfm", test::greySquare());
+    std::ofstream(d / "scene.json") << kScene;
+    return d;
+  }
+  bool press(engine::Key key) {
+    engine::WindowInput in;
+    in.keys = {key};
+    return viewer.handle(in, frames);
+  }
+  void drag(double dx, double dy, bool shift) {
+    engine::WindowInput in;
+    in.dx = dx, in.dy = dy, in.left = true, in.shift = shift;
+    viewer.handle(in, frames);
+  }
+  // Draws a frame and reads it back through a screenshot file.
+  image::ImageData draw(const std::string& name) {
+    viewer.record(frames.begin());
+    frames.submit();
+    viewer.screenshot(dir / (name + ".png"), frames);
+    return image::readImage(dir / (name + ".png"));
+  }
+};
+
+bool same(const image::ImageData& a, const image::ImageData& b) { return image::compareImages(a, b, {}).passed; }
+
+} // namespace
+
+TEST_CASE("viewer keys: space pauses, right and left step a scene frame, the animation loops, escape quits") {
+  Playback p("viewer_keys");
+  CHECK(p.viewer.playing());
+  p.viewer.advance(0.5);
+  CHECK(p.viewer.time() == doctest::Approx(0.5));
+  CHECK(p.press(engine::Key::Space));
+  CHECK_FALSE(p.viewer.playing());
+  p.viewer.advance(1.0);
+  CHECK(p.viewer.time() == doctest::Approx(0.5)); // paused
+  p.press(engine::Key::Right);
+  CHECK(p.viewer.time() == doctest::Approx(0.75)); // 1 / fps
+  p.press(engine::Key::Left);
+  p.press(engine::Key::Left);
+  p.press(engine::Key::Left);
+  CHECK(p.viewer.time() == 0.0); // not before the start
+  p.press(engine::Key::Space);
+  p.viewer.advance(2.25);
+  CHECK(p.viewer.time() == doctest::Approx(0.25)); // 2 s long: loops
+  CHECK_FALSE(p.press(engine::Key::Escape));
+}
+
+TEST_CASE("viewer switches: the next camera, a light drag (which accumulates) and the path change the picture") {
+  Playback p("viewer_switches");
+  p.press(engine::Key::Space); // a still frame
+  const image::ImageData base = p.draw("base");
+  REQUIRE(base.width == 64);
+
+  p.press(engine::Key::C);
+  CHECK_FALSE(same(p.draw("side"), base));
+  p.press(engine::Key::C); // back to the first camera
+  CHECK(same(p.draw("top"), base));
+
+  p.drag(100, 0, true);
+  const image::ImageData oneDrag = p.draw("one_drag");
+  CHECK_FALSE(same(oneDrag, base));
+  p.drag(-50, 0, true);
+  p.drag(-50, 0, true); // two halves back: where it started
+  CHECK(same(p.draw("dragged_back"), base));
+
+  p.drag(40, 0, false); // an orbit
+  CHECK_FALSE(same(p.draw("orbit"), base));
+
+  p.press(engine::Key::F);
+  CHECK(p.viewer.title("s", 0, 0).find("factored path") != std::string::npos);
+  p.press(engine::Key::F);
+  CHECK(p.viewer.title("s", 0, 0).find("decode path") != std::string::npos);
+}
+
+TEST_CASE("viewer resize: the frame is drawn at the new size, and the camera still sees the scene") {
+  Playback p("viewer_resize");
+  p.press(engine::Key::Space);
+  const image::ImageData before = p.draw("before");
+  p.viewer.resize(32, 24, p.frames);
+  const image::ImageData after = p.draw("after");
+  CHECK(after.width == 32);
+  CHECK(after.height == 24);
+  // The camera follows the size: the square is still in the middle of the frame (code 200: 0.58 linear).
+  CHECK(after.rgba[4 * (12 * 32 + 16)] > 0.3f);
+  CHECK(before.rgba[4 * (24 * 64 + 32)] > 0.3f);
+  p.viewer.resize(64, 48, p.frames);
+  CHECK(same(p.draw("back"), before));
+}
+
+TEST_CASE("viewer title: frame times, textures decoded, cache fill, polygons, the model's size and terms") {
+  Playback p("viewer_title");
+  p.draw("first");
+  const std::string title = p.viewer.title("scene.json", 12.5, 20.0);
+  CAPTURE(title);
+  CHECK(title.find("btfx view scene.json: 12.5 ms (worst 20.0)") == 0);
+  CHECK(title.find("textures decoded, cache ") != std::string::npos);
+  CHECK(title.find("cache 0/") == std::string::npos); // the first frame filled some
+  CHECK(title.find("2 polygons") != std::string::npos);
+  CHECK(title.find(" MB ") != std::string::npos);
+  CHECK(title.find(" terms, decode path") != std::string::npos);
+}
