@@ -182,6 +182,7 @@ SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
     if (!ec) summary.bytes += bytes;
     const Source& s = sourcesByPath_.at(path);
     if (!s.model) continue;
+    ++summary.models;
     for (const format::ModelChannel& t : s.model->tensors) {
       ++tensors;
       terms += t.method == format::Method::Tucker ? (t.tucker.ranks.empty() ? 0 : t.tucker.ranks[0]) : t.terms.terms();

@@ -88,11 +88,11 @@ public:
   };
   CacheFill cacheFill() const;
   // The captured objects' sources: file bytes summed, and the mean terms per colour tensor of the
-  // compressed models among them (Tucker: its texel basis size, as `btfx inspect` counts; 0 when every
-  // source is a raw database).
+  // compressed models among them (Tucker: its texel basis size, as `btfx inspect` counts).
   struct SourceSummary {
     uintmax_t bytes = 0;
-    double meanTerms = 0;
+    size_t models = 0;    // compressed models among the sources (the others are raw databases)
+    double meanTerms = 0; // over the models' colour tensors
   };
   SourceSummary sourceSummary() const;
   const std::vector<std::filesystem::path>& sources() const { return sourcePaths_; }

@@ -157,7 +157,7 @@ std::string Viewer::title(const std::string& name, double medianMs, double worst
   char cache[64] = "no cache";
   if (fill.slots > 0) std::snprintf(cache, sizeof cache, "cache %zu/%zu textures", fill.textures, fill.slots);
   char terms[32] = "raw";
-  if (sources.meanTerms > 0) std::snprintf(terms, sizeof terms, "%.1f terms", sources.meanTerms);
+  if (sources.models > 0) std::snprintf(terms, sizeof terms, "%.1f terms", sources.meanTerms);
   char title[384];
   std::snprintf(title, sizeof title,
                 "btfx view %s: %.1f ms (worst %.1f), %zu textures decoded, %s, %zu polygons, %.1f MB %s, %s path, t %.2f s%s",

@@ -36,7 +36,8 @@ void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImage
 
 RenderTarget::RenderTarget(const Device& device, uint32_t width, uint32_t height, bool readableDepth)
     : device_(&device),
-      color_(device, width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+      color_(device, width, height, kColorFormat,
+             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT), // DST: a background copied in
       depth_(device, width, height, kDepthFormat,
              VkImageUsageFlags(VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) | (readableDepth ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u)),
       readableDepth_(readableDepth) {}

@@ -125,7 +125,7 @@ TEST_CASE("bad view scripts are Input errors naming the file and the key") {
       {R"({"events": [{"frame": 0, "resize": [8, 100]}]})", "events[0].resize[0]", "expected an integer in [16, 8192]"},
       {R"({"events": [{"frame": 0, "camera": {"eye": [0, 0, 1], "target": [0, 0, 1]}}]})", "events[0].camera.target", "at the eye"},
       {R"({"events": [{"frame": 0, "camera": {"eye": [0, 0, 1]}}]})", "events[0].camera.target", "missing field"},
-      {R"({"events": [{"frame": 0, "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 3}}]})", "events[0].camera.fov",
+      {R"({"events": [{"frame": 0, "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov_y_dg": 3}}]})", "events[0].camera.fov_y_dg",
        "did you mean \"fov_y_deg\""},
       {R"({"events": [{"frame": 0}]})", "events[0]", "does nothing"},
       {R"({"events": []})", "events", "at least one event"},
@@ -135,8 +135,10 @@ TEST_CASE("bad view scripts are Input errors naming the file and the key") {
       {R"({"step_s": 0, "events": [{"frame": 0, "keys": ["a"]}]})", "step_s", "expected a number in"},
   };
   for (const Case& c : cases) {
-    CAPTURE(c.text);
+    const std::string text = c.text;
+    CAPTURE(text);
     const Error e = errorOf(c.text);
+    CAPTURE(e.describe());
     CHECK(e.field == c.field);
     CHECK(e.message.find(c.message) != std::string::npos);
   }

@@ -102,11 +102,11 @@ TEST_CASE("viewer switches: the next camera, a light drag (which accumulates) an
   p.press(engine::Key::C); // back to the first camera
   CHECK(same(p.draw("top"), base));
 
-  p.drag(100, 0, true);
+  p.drag(0, 60, true); // 18 degrees higher: the floor is lit more
   const image::ImageData oneDrag = p.draw("one_drag");
   CHECK_FALSE(same(oneDrag, base));
-  p.drag(-50, 0, true);
-  p.drag(-50, 0, true); // two halves back: where it started
+  p.drag(0, -30, true);
+  p.drag(0, -30, true); // two halves back: where it started
   CHECK(same(p.draw("dragged_back"), base));
 
   p.drag(40, 0, false); // an orbit
