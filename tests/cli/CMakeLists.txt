@@ -514,7 +514,11 @@ set_tests_properties(cli.view_script_under_xvfb PROPERTIES LABELS "gpu;window" W
 btfx_cli_test(view_script_base_matches_render RC 0 STDOUT "pass"
               ARGS diff ${view_script_dir}/base.png ${PROJECT_SOURCE_DIR}/tests/references/scenes_postbox_table_0000.png)
 btfx_cli_test(view_script_alpha_back_same RC 0 STDOUT "pass" ARGS diff ${view_script_dir}/base_again.png ${view_script_dir}/base.png)
-set_tests_properties(cli.view_script_base_matches_render cli.view_script_alpha_back_same PROPERTIES FIXTURES_REQUIRED view_script_shots)
+# The factored path draws the decode path's picture, opaque: with alpha off, exactly.
+btfx_cli_test(view_script_path_is_decode_opaque RC 0 STDOUT "pass"
+              ARGS diff ${view_script_dir}/path.png ${view_script_dir}/alpha.png --tolerance 0 --max-failing 0)
+set_tests_properties(cli.view_script_base_matches_render cli.view_script_alpha_back_same cli.view_script_path_is_decode_opaque
+                     PROPERTIES FIXTURES_REQUIRED view_script_shots)
 foreach(shot alpha camera step mouse path light)
   btfx_cli_test(view_script_${shot}_matches RC 0 STDOUT "pass"
                 ARGS diff ${view_script_dir}/${shot}.png ${PROJECT_SOURCE_DIR}/tests/references/view_script_${shot}.png)
