@@ -1,5 +1,6 @@
 // btfx view: real-time playback in a window. With a scene (scenes/README.md), its captured objects and
-// meshes, played over its animation, with a camera the mouse drives; without one, the built-in lit mesh.
+// meshes, played over its animation, with a camera the mouse drives; with a model or database alone,
+// that object orbited (scene/model_scene.h); without either, the built-in lit mesh.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,8 @@
 #include "engine/vk/device.h"
 #include "engine/vk/render_target.h"
 #include "engine/vk/window.h"
+#include "image/image_data.h"
+#include "scene/model_scene.h"
 #include "scene/view_script.h"
 #include "scene/viewer.h"
 
@@ -66,7 +69,10 @@ void viewLitMesh(const engine::Device& device, int width, int height, int frameL
 
 struct ViewOptions {
   std::string scene, camera, screenshot, scriptFile;
-  std::optional<scene::ViewScript> script; // read from scriptFile before the window system is opened
+  // Read from `scene` and scriptFile before the window system is opened.
+  std::optional<scene::Scene> sceneData;
+  bool bareModel = false; // sceneData is a modelScene()
+  std::optional<scene::ViewScript> script;
   std::vector<int> size;
   engine::RenderPath path = engine::RenderPath::Decode;
   int frames = 0;
@@ -75,13 +81,14 @@ struct ViewOptions {
 };
 
 void viewScene(const engine::Device& device, const ViewOptions& o) {
-  const scene::Scene scene = scene::readScene(o.scene);
+  const scene::Scene& scene = *o.sceneData;
   const std::optional<scene::ViewScript>& script = o.script;
   scene::RenderOptions options;
   options.path = o.path;
   options.camera = o.camera;
   options.alpha = !o.noAlpha;
   scene::Viewer viewer(device, scene, options);
+  if (o.bareModel) viewer.frameModel();
   const int width = o.size.empty() ? scene.width : o.size[0], height = o.size.empty() ? scene.height : o.size[1];
   engine::Window window(device, width, height, "btfx view");
   engine::FrameContext frames(device); // two frames in flight: frame N + 1 is planned while the GPU draws frame N
@@ -140,14 +147,17 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
 } // namespace
 
 Command addViewCommand(CLI::App& root) {
-  CLI::App* app = root.add_subcommand("view", "Play back a scene in a window (needs a display; use xvfb-run on a headless machine)");
+  CLI::App* app = root.add_subcommand(
+      "view", "Play back a scene or a model in a window (needs a display; use xvfb-run on a headless machine)");
   struct Options {
     ViewOptions view;
     bool validate = false;
   };
   auto o = std::make_shared<Options>();
   ViewOptions& v = o->view;
-  app->add_option("scene", v.scene, "Scene file (scenes/README.md); none: the built-in lit mesh");
+  app->add_option("scene", v.scene,
+                  "Scene file (.json, scenes/README.md), or a compressed model (.btfm) or raw database (.btfdb) alone, "
+                  "orbited once in 10 s; none: the built-in lit mesh");
   app->add_option("--size", v.size, "Window width and height (default: the scene's size, 800 600 without one)")->expected(2)
       ->check(CLI::Range(16, 8192));
   app->add_option("--frames", v.frames, "Close after this many frames (0: when the window is closed)")
@@ -164,11 +174,16 @@ Command addViewCommand(CLI::App& root) {
   app->add_flag("--no-alpha", v.noAlpha, "Start with the paper's alpha blend off (the a key switches)");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
-            // Read before the window system and the device: a bad script fails at once (exit 2, naming the
-            // file and the key), display or not.
-            if (!o->view.scriptFile.empty()) {
-              if (o->view.scene.empty()) throw Failure(inputError("", "--script", "a script drives a scene: give SCENE"));
-              o->view.script = scene::readViewScript(o->view.scriptFile);
+            // Read before the window system and the device: a bad scene or script fails at once (exit 2,
+            // naming the file and the key), display or not.
+            ViewOptions& view = o->view;
+            if (!view.scriptFile.empty()) {
+              if (view.scene.empty()) throw Failure(inputError("", "--script", "a script drives a scene: give SCENE"));
+              view.script = scene::readViewScript(view.scriptFile);
+            }
+            if (!view.scene.empty()) {
+              view.bareModel = image::lowerExtension(view.scene) != ".json";
+              view.sceneData = view.bareModel ? scene::modelScene(view.scene) : scene::readScene(view.scene);
             }
             engine::DeviceOptions options;
             options.validation = o->validate || engine::kValidationByDefault;

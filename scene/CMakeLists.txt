@@ -4,6 +4,7 @@
 #   scene_reader.cpp  version 2 reading, every key checked; scene_v1.cpp: version 1
 #   mesh_assets.h     a mesh entry's drawable mesh (primitives; files through acquire's mesh reader; glTF: gltf_mesh.h)
 #   scene_renderer.h  loads once, renders a frame at any time
+#   model_scene.h     the scene around a bare model (btfx view MODEL)
 #   viewer.h          interactive playback: what input does to camera, light, time and options
 #   view_script.h     `btfx view --script` files: input and screenshots frame by frame
 add_library(btfx_scene STATIC
@@ -13,6 +14,7 @@ add_library(btfx_scene STATIC
   mesh_assets.cpp
   gltf_mesh.cpp
   scene_renderer.cpp
+  model_scene.cpp
   viewer.cpp
   view_script.cpp
 )

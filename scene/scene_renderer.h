@@ -65,6 +65,8 @@ public:
   engine::RenderTarget& target() { return target_; }
   // Which scene camera cameraAt() follows (by index into the scene's cameras), and the paper's alpha.
   void setCamera(size_t index) { camera_ = &scene_.cameras.at(index); }
+  // Replaces the description of camera `index` (a viewer framing a bare model: scene/model_scene.h).
+  void replaceCamera(size_t index, const CameraDesc& camera) { scene_.cameras.at(index) = camera; }
   void setAlpha(bool alpha) { options_.alpha = alpha; }
   bool alpha() const { return options_.alpha; }
   const Scene& scene() const { return scene_; }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/vk/device.h"
+#include "scene/model_scene.h"
 
 namespace btfx::scene {
 namespace {
@@ -120,6 +121,11 @@ void Viewer::switchPath(engine::FrameContext& frames) {
   } catch (const Failure& f) {
     std::fprintf(log_, "cannot switch path: %s\n", f.error().describe().c_str());
   }
+}
+
+void Viewer::frameModel() {
+  frameModelScene(scene_, renderer_->focus(0), renderer_->extent(0));
+  renderer_->replaceCamera(0, scene_.cameras[0]);
 }
 
 void Viewer::setCamera(const ScriptCamera& camera) {

@@ -36,6 +36,8 @@ public:
   // a alpha, f decode/factored path, s a screenshot (btfx-view-NNNN.png), h the controls. Returns false
   // for escape (quit). `frames` is waited for where a switch replaces what frames in flight use.
   bool handle(const engine::WindowInput& in, engine::FrameContext& frames);
+  // For a scene::modelScene(): fits its orbit camera to the loaded object (frameModelScene()).
+  void frameModel();
   // Puts the mouse's camera at a script's explicit camera.
   void setCamera(const ScriptCamera& camera);
   // Advances the scene time by `seconds` while playing (the animation loops).

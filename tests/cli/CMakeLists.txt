@@ -534,6 +534,17 @@ btfx_cli_test(view_script_unknown_key RC 2 STDERR "view_bad_script\\.json: event
               ARGS view ${PROJECT_SOURCE_DIR}/scenes/postbox_table.json --script ${scratch}/view_bad_script.json)
 btfx_cli_test(view_script_missing RC 2 STDERR "no-such-script\\.json: cannot open the file"
               ARGS view ${PROJECT_SOURCE_DIR}/scenes/postbox_table.json --script ${scratch}/no-such-script.json)
+# A model alone: orbited, framed by its bounds (4 frames, 64 x 36, synchronisation validation on).
+add_test(NAME cli.view_model_under_xvfb
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/demo/post.btfm|--validate|--size|64|36|--frames|4|--step|2"
+                 -DEXPECT_RC=0 "-DEXPECT_STDOUT=title: .*post\\.btfm: .*300 polygons, [0-9.]+ MB [0-9.]+ terms.*4 frames in"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.view_model_under_xvfb PROPERTIES LABELS "gpu;window" FIXTURES_REQUIRED demo_model
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync")
+btfx_cli_test(view_not_a_scene_or_model RC 2 STDERR "view_bad_script\\.json\\.txt: expected a scene \\(\\.json\\), a compressed model"
+              ARGS view ${scratch}/view_bad_script.json.txt)
+file(WRITE ${scratch}/view_bad_script.json.txt "")
 btfx_cli_test(view_script_without_scene RC 2 STDERR "--script: a script drives a scene"
               ARGS view --script ${PROJECT_SOURCE_DIR}/tests/cli/view/switches.json)
 btfx_cli_test(bench_render_scene RC 0 STDOUT "playing: the scene takes [0-9.]+x the frame time of its captured objects alone" LABELS gpu
