@@ -519,15 +519,16 @@ btfx_cli_test(view_script_path_is_decode_opaque RC 0 STDOUT "pass"
               ARGS diff ${view_script_dir}/path.png ${view_script_dir}/alpha.png --tolerance 0 --max-failing 0)
 set_tests_properties(cli.view_script_base_matches_render cli.view_script_alpha_back_same cli.view_script_path_is_decode_opaque
                      PROPERTIES FIXTURES_REQUIRED view_script_shots)
-foreach(shot alpha camera step mouse path light)
+# (path.png needs no reference of its own: it equals alpha.png, which has one.)
+foreach(shot alpha camera step mouse light resized)
   btfx_cli_test(view_script_${shot}_matches RC 0 STDOUT "pass"
                 ARGS diff ${view_script_dir}/${shot}.png ${PROJECT_SOURCE_DIR}/tests/references/view_script_${shot}.png)
-  btfx_cli_test(view_script_${shot}_changes_picture RC 1 STDOUT "FAIL" ARGS diff ${view_script_dir}/${shot}.png ${view_script_dir}/base.png)
-  set_tests_properties(cli.view_script_${shot}_matches cli.view_script_${shot}_changes_picture PROPERTIES FIXTURES_REQUIRED view_script_shots)
+  set_tests_properties(cli.view_script_${shot}_matches PROPERTIES FIXTURES_REQUIRED view_script_shots)
 endforeach()
-btfx_cli_test(view_script_resized_matches RC 0 STDOUT "pass"
-              ARGS diff ${view_script_dir}/resized.png ${PROJECT_SOURCE_DIR}/tests/references/view_script_resized.png)
-set_tests_properties(cli.view_script_resized_matches PROPERTIES FIXTURES_REQUIRED view_script_shots)
+foreach(shot alpha camera step mouse path light)
+  btfx_cli_test(view_script_${shot}_changes_picture RC 1 STDOUT "FAIL" ARGS diff ${view_script_dir}/${shot}.png ${view_script_dir}/base.png)
+  set_tests_properties(cli.view_script_${shot}_changes_picture PROPERTIES FIXTURES_REQUIRED view_script_shots)
+endforeach()
 # A bad script is refused before any window opens (no display needed): exit 2, the file and the key named.
 file(WRITE ${scratch}/view_bad_script.json "{\"events\": [{\"frame\": 0, \"kees\": [\"a\"]}]}")
 btfx_cli_test(view_script_unknown_key RC 2 STDERR "view_bad_script\\.json: events\\[0\\]\\.kees: unknown key \\(did you mean \"keys\"\\?\\)"
