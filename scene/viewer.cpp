@@ -141,7 +141,9 @@ void Viewer::advance(double seconds) {
 
 void Viewer::resize(int width, int height, engine::FrameContext& frames) {
   if (width == renderer_->width() && height == renderer_->height()) return;
-  frames.wait(); // the frames in flight draw into the target about to be replaced
+  // The frames in flight draw into the target about to be replaced. Resizes come one per user drag, not
+  // per frame: waiting is simpler than keeping old targets alive on the frames' retire lists.
+  frames.wait();
   renderer_->resize(width, height);
 }
 
