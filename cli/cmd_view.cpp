@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "cli/command.h"
 #include "engine/render/lit_mesh_pass.h"
@@ -104,14 +105,14 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto last = start, titled = start;
   FrameClock clock;
-  double worstOfRun = 0;
+  std::vector<double> runMs; // every frame after the first frame's loading
   int frame = 0;
   for (; !window.shouldClose() && (frameLimit == 0 || frame < frameLimit); ++frame) {
     const auto now = std::chrono::steady_clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - last).count();
     last = now;
     if (frame > 0) clock.add(std::chrono::duration<double>(now - start).count(), ms);
-    if (frame > 1) worstOfRun = std::max(worstOfRun, ms); // frame 1's time holds the first frame's loading
+    if (frame > 1) runMs.push_back(ms); // frame 1's time holds the first frame's loading
     if (frame > 0) viewer.advance(step > 0 ? step : ms / 1000.0);
 
     window.poll();
@@ -142,9 +143,12 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto [median, worst] = clock.medianWorst();
   std::printf("title: %s\n", viewer.title(o.scene, median, worst).c_str());
-  std::printf("%d frames in %.2f s (%.1f frames/s; last second: median %.1f ms, worst %.1f ms; worst after the first frame "
-              "%.1f ms) on %s\n",
-              frame, seconds, frame / seconds, median, worst, worstOfRun, device.name().c_str());
+  std::sort(runMs.begin(), runMs.end());
+  const auto rank = [&](double q) { return runMs.empty() ? 0.0 : runMs[std::min(runMs.size() - 1, size_t(q * double(runMs.size())))]; };
+  std::printf("%d frames in %.2f s (%.1f frames/s; last second: median %.1f ms, worst %.1f ms; after the first frame: "
+              "median %.1f ms, p99 %.1f ms, worst %.1f ms) on %s\n",
+              frame, seconds, frame / seconds, median, worst, rank(0.5), rank(0.99), runMs.empty() ? 0.0 : runMs.back(),
+              device.name().c_str());
 }
 
 } // namespace
