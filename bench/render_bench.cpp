@@ -62,6 +62,7 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   engine::RenderTarget target(device, uint32_t(o.width), uint32_t(o.height));
   engine::FrameContext frames(device, 1); // one frame at a time: planning and GPU timed apart
   std::vector<double> ms, planMs, gpuMs, used, decoded;
+  double coldMs = 0, coldDecoded = 0;
   for (int f = 0; f < o.warmup + o.frames; ++f) {
     const engine::BtfView view = orbit.view(o.azimuth + (moving ? o.degreesPerFrame * f : 0), o.elevation, o.width, o.height);
     const auto t0 = std::chrono::steady_clock::now();
@@ -77,6 +78,7 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
     frames.submit();
     frames.wait();
     const auto t1 = std::chrono::steady_clock::now();
+    if (f == 0) coldMs = std::chrono::duration<double, std::milli>(t1 - t0).count(), coldDecoded = double(stats.texturesDecoded);
     if (f < o.warmup) continue;
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     planMs.push_back(std::chrono::duration<double, std::milli>(recorded - t0).count());
@@ -95,6 +97,7 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   r.texturesUsed = percentile(used, 0.5);
   for (double d : decoded) r.texturesDecoded += d / double(decoded.size());
   r.workingMiB = double(pass.workingBytes()) / (1 << 20);
+  r.coldMs = coldMs, r.coldDecoded = coldDecoded;
   return r;
 }
 
@@ -139,9 +142,9 @@ std::string formatRenderBenchRow(const RenderBenchRow& r) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f; plan %.1f, gpu %.1f)  %6.1f fps  textures used %.0f "
-                "decoded %.1f/frame  working %.1f MiB\n",
+                "decoded %.1f/frame  working %.1f MiB  cold first frame %.1f ms (%.0f decoded)\n",
                 r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs,
-                r.texturesUsed, r.texturesDecoded, r.workingMiB);
+                r.texturesUsed, r.texturesDecoded, r.workingMiB, r.coldMs, r.coldDecoded);
   return line;
 }
 
@@ -158,12 +161,12 @@ std::string formatRenderBenchSummary(const std::string& modelName, const format:
 }
 
 std::string formatRenderBenchCsv(const std::vector<RenderBenchRow>& rows) {
-  std::string csv = "path,camera,mean_terms,median_ms,p90_ms,plan_ms,gpu_ms,fps,textures_used,textures_decoded,working_mib\n";
+  std::string csv = "path,camera,mean_terms,median_ms,p90_ms,plan_ms,gpu_ms,fps,textures_used,textures_decoded,working_mib,cold_ms,cold_decoded\n";
   char line[256];
   for (const RenderBenchRow& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.3f\n", r.path.c_str(), r.camera.c_str(),
-                  r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded,
-                  r.workingMiB);
+    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.3f,%.3f,%.0f\n", r.path.c_str(),
+                  r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs, r.texturesUsed,
+                  r.texturesDecoded, r.workingMiB, r.coldMs, r.coldDecoded);
     csv += line;
   }
   return csv;

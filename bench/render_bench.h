@@ -34,6 +34,9 @@ struct RenderBenchRow {
   double texturesUsed = 0;      // median per frame
   double texturesDecoded = 0;   // mean per frame: decodes come in bursts
   double workingMiB = 0;        // GPU memory the path keeps for decoded data
+  // The row's first frame, with an empty cache: every texture it uses is decoded (the first frame of a
+  // viewer, and the worst case of a lattice-cell crossing): ms from planning to completion, textures.
+  double coldMs = 0, coldDecoded = 0;
 };
 
 struct RenderBenchResult {

@@ -9,8 +9,11 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
+#include "base/atomic_file.h"
 #include "cli/command.h"
 #include "engine/render/lit_mesh_pass.h"
 #include "engine/vk/device.h"
@@ -23,6 +26,8 @@
 
 namespace btfx::cli {
 namespace {
+
+constexpr double kMaxAdvanceSeconds = 0.1; // of scene time a frame on the wall clock advances
 
 // Frame times of the last second: median and worst.
 struct FrameClock {
@@ -69,7 +74,7 @@ void viewLitMesh(const engine::Device& device, int width, int height, int frameL
 }
 
 struct ViewOptions {
-  std::string scene, camera, screenshot, scriptFile;
+  std::string scene, camera, screenshot, scriptFile, frameTimes;
   // Read from `scene` and scriptFile before the window system is opened.
   std::optional<scene::Scene> sceneData;
   bool bareModel = false; // sceneData is a modelScene()
@@ -106,6 +111,7 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
   auto last = start, titled = start;
   FrameClock clock;
   std::vector<double> runMs; // every frame after the first frame's loading
+  std::string timesCsv = "frame,ms,scene_s\n"; // --frame-times: the time since the previous frame, the scene time
   int frame = 0;
   for (; !window.shouldClose() && (frameLimit == 0 || frame < frameLimit); ++frame) {
     const auto now = std::chrono::steady_clock::now();
@@ -113,7 +119,11 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
     last = now;
     if (frame > 0) clock.add(std::chrono::duration<double>(now - start).count(), ms);
     if (frame > 1) runMs.push_back(ms); // frame 1's time holds the first frame's loading
-    if (frame > 0) viewer.advance(step > 0 ? step : ms / 1000.0);
+    // On the wall clock a slow frame (the first frame's loading, a burst of decoding) advances the scene by
+    // at most kMaxAdvance: a hitch holds the animation rather than jumping the camera to where every
+    // texture is new, which would make the next frame slow too.
+    if (frame > 0) viewer.advance(step > 0 ? step : std::min(ms / 1000.0, kMaxAdvanceSeconds));
+    if (!o.frameTimes.empty()) timesCsv += std::to_string(frame) + "," + std::to_string(ms) + "," + std::to_string(viewer.time()) + "\n";
 
     window.poll();
     bool quit = !viewer.handle(window.takeInput(), frames);
@@ -139,6 +149,7 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
     }
   }
   if (!o.screenshot.empty()) viewer.screenshot(o.screenshot, frames);
+  if (!o.frameTimes.empty()) writeFileAtomic(o.frameTimes, std::as_bytes(std::span(timesCsv.data(), timesCsv.size())));
   frames.wait();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto [median, worst] = clock.medianWorst();
@@ -178,6 +189,9 @@ Command addViewCommand(CLI::App& root) {
   app->add_option("--script", v.scriptFile,
                   "Drive the viewer from a JSON script (scenes/README.md, View scripts): mouse drags, wheel, keys, "
                   "cameras, window sizes and screenshots at given frames; closes after the script's last frame");
+  app->add_option("--frame-times", v.frameTimes,
+                  "Write every frame's time here when the viewer closes (CSV: frame, ms since the previous frame, scene "
+                  "seconds)");
   app->add_flag("--no-alpha", v.noAlpha, "Start with the paper's alpha blend off (the a key switches)");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {

@@ -49,9 +49,12 @@ float conditionFactor(Int16Array q, TermModes m, uint k) {
   return v;
 }
 
+// The scale of term k's texel vector.
+float texelFactorScale(ModelTensor e, uint k) { return f[e.scaleOffset + e.terms + k]; }
+
 // Term k's texel value at texel t: scale times the int16 value.
 float texelFactor(Int16Array q, ModelTensor e, uint texels, uint k, uint t) {
-  return f[e.scaleOffset + e.terms + k] * float(q.v[e.factorOffset + k * texels + t]) * kInvQuant;
+  return texelFactorScale(e, k) * float(q.v[e.factorOffset + k * texels + t]) * kInvQuant;
 }
 
 // The texture's DC (its mean over texels; 0 when the tensor has none) plus the tensor's constant.

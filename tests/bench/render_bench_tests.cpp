@@ -62,6 +62,8 @@ TEST_CASE("bench render: one row per term count, path and camera, in order, each
     CHECK(r.camera == (i % 2 == 0 ? "still" : "moving"));
     CHECK(r.medianMs > 0);
     CHECK(r.texturesUsed > 0);
+    CHECK(r.coldMs > 0);
+    if (r.path == "decode" && r.camera == "still") CHECK(r.coldDecoded == r.texturesUsed); // what its cold frame decoded
     if (i >= 4) CHECK(r.terms == 1);
   }
   CHECK(bench::formatRenderBenchRow(result.rows[0]).find("decode   still  K ") == 0);

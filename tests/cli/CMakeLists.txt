@@ -538,11 +538,17 @@ btfx_cli_test(view_script_missing RC 2 STDERR "no-such-script\\.json: cannot ope
 # A model alone: orbited, framed by its bounds (4 frames, 64 x 36, synchronisation validation on).
 add_test(NAME cli.view_model_under_xvfb
          COMMAND ${CMAKE_COMMAND}
-                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/demo/post.btfm|--validate|--size|64|36|--frames|4|--step|2"
+                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/demo/post.btfm|--validate|--size|64|36|--frames|4|--step|2|--frame-times|${scratch}/view_model_times.csv"
                  -DEXPECT_RC=0 "-DEXPECT_STDOUT=title: .*post\\.btfm: .*300 polygons, [0-9.]+ MB [0-9.]+ terms.*4 frames in"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.view_model_under_xvfb PROPERTIES LABELS "gpu;window" FIXTURES_REQUIRED demo_model
-                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync")
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync" FIXTURES_SETUP view_model_times)
+# --frame-times: a row a frame (its lines joined by / for the check), the scene advancing by --step.
+add_test(NAME cli.view_model_frame_times
+         COMMAND ${CMAKE_COMMAND} -DFILE=${scratch}/view_model_times.csv
+                 "-DMATCH=^frame,ms,scene_s/0,[0-9.]+,0\\.0+/1,[0-9.]+,2\\.0+/2,[0-9.]+,4\\.0+/3,[0-9.]+,6\\.0+/$"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_file.cmake)
+set_tests_properties(cli.view_model_frame_times PROPERTIES LABELS cpu FIXTURES_REQUIRED view_model_times)
 btfx_cli_test(view_not_a_scene_or_model RC 2 STDERR "view_bad_script\\.json\\.txt: expected a scene \\(\\.json\\), a compressed model"
               ARGS view ${scratch}/view_bad_script.json.txt)
 file(WRITE ${scratch}/view_bad_script.json.txt "")
