@@ -57,6 +57,9 @@ struct TransformDesc {
 struct BtfObjectDesc {
   std::string name;
   std::filesystem::path model, database; // exactly one set
+  // Every model the scene names for the object ("model": [a, b, ...], e.g. one per compression method):
+  // `model` is the one drawn (the first; btfx view's m key steps through them). Empty for a database.
+  std::vector<std::filesystem::path> models;
   TransformDesc transform;
   Track<double> turntableDeg{0.0};
   // Analytic deformations (engine/render/deformation.h): squash, then bend, then twist about the object's +y.

@@ -146,8 +146,18 @@ BtfObjectDesc btfObject(const JsonField& f, const std::filesystem::path& sceneFi
   BtfObjectDesc o;
   o.name = name(f, names, "object" + std::to_string(index));
   if (f.has("model") == f.has("database")) f.fail("expected exactly one of \"model\" (compressed) or \"database\" (raw)");
-  if (f.has("model")) o.model = file(f["model"], sceneFile);
-  else o.database = file(f["database"], sceneFile);
+  if (f.has("model")) {
+    const JsonField m = f["model"];
+    if (m.isArray()) {
+      if (m.size() == 0) m.fail("expected a file name or a non-empty list of file names");
+      for (size_t i = 0; i < m.size(); ++i) o.models.push_back(file(m[i], sceneFile));
+    } else {
+      o.models.push_back(file(m, sceneFile));
+    }
+    o.model = o.models.front();
+  } else {
+    o.database = file(f["database"], sceneFile);
+  }
   o.transform = transform(f);
   if (f.has("turntable_deg")) o.turntableDeg = scalar(f["turntable_deg"], -kMaxAngle, kMaxAngle);
   if (f.has("squash")) o.squash = scalar(f["squash"], -0.9, 0.9);

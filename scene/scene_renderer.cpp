@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <span>
 
 #include "acquire/mesh_io.h"
@@ -176,6 +177,7 @@ SceneRenderer::CacheFill SceneRenderer::cacheFill() const {
 SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
   SourceSummary summary;
   size_t tensors = 0, terms = 0;
+  std::set<format::Method> methods;
   for (const std::filesystem::path& path : sourcePaths_) {
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
@@ -186,9 +188,14 @@ SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
     for (const format::ModelChannel& t : s.model->tensors) {
       ++tensors;
       terms += t.method == format::Method::Tucker ? (t.tucker.ranks.empty() ? 0 : t.tucker.ranks[0]) : t.terms.terms();
+      methods.insert(t.method);
     }
   }
   summary.meanTerms = tensors ? double(terms) / double(tensors) : 0.0;
+  for (const format::Method m : methods) {
+    if (!summary.methods.empty()) summary.methods += '+';
+    summary.methods += format::methodName(m);
+  }
   return summary;
 }
 

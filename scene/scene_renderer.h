@@ -95,6 +95,7 @@ public:
     uintmax_t bytes = 0;
     size_t models = 0;    // compressed models among the sources (the others are raw databases)
     double meanTerms = 0; // over the models' colour tensors
+    std::string methods;  // the models' methods (format::methodName), each once, "+" between
   };
   SourceSummary sourceSummary() const;
   const std::vector<std::filesystem::path>& sources() const { return sourcePaths_; }

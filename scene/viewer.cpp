@@ -43,8 +43,8 @@ Viewer::Viewer(const engine::Device& device, const Scene& scene, const RenderOpt
 
 const char* Viewer::controls() {
   return "controls: left drag orbit, right drag pan, wheel zoom, shift + left drag moves the first light; space play/pause, "
-         "right/left step a frame, c next scene camera, a alpha on/off, f decode/factored path, s screenshot, h this help, "
-         "escape quit\n";
+         "right/left step a frame, c next scene camera, a alpha on/off, f decode/factored path, m next model (where the scene "
+         "names several), s screenshot, h this help, escape quit\n";
 }
 
 bool Viewer::handle(const engine::WindowInput& in, engine::FrameContext& frames) {
@@ -65,6 +65,7 @@ bool Viewer::handle(const engine::WindowInput& in, engine::FrameContext& frames)
       std::fprintf(log_, "alpha %s\n", renderer_->alpha() ? "on" : "off");
       break;
     case engine::Key::F: switchPath(frames); break;
+    case engine::Key::M: switchModels(frames); break;
     case engine::Key::S: {
       char name[64];
       std::snprintf(name, sizeof name, "btfx-view-%04zu.png", screenshots_++);
@@ -111,16 +112,47 @@ void Viewer::switchPath(engine::FrameContext& frames) {
   next.path = options_.path == engine::RenderPath::Decode ? engine::RenderPath::Factored : engine::RenderPath::Decode;
   next.alpha = renderer_->alpha();
   try {
-    auto renderer = std::make_unique<SceneRenderer>(*device_, scene_, next);
-    renderer->setCamera(cameraIndex_);
-    renderer->resize(renderer_->width(), renderer_->height());
-    if (lightDirection_) renderer->setLightDirection(0, *lightDirection_);
-    renderer_ = std::move(renderer);
+    renderer_ = rebuild(next);
     options_ = next;
     std::fprintf(log_, "%s path\n", engine::renderPathName(options_.path));
   } catch (const Failure& f) {
     std::fprintf(log_, "cannot switch path: %s\n", f.error().describe().c_str());
   }
+}
+
+void Viewer::switchModels(engine::FrameContext& frames) {
+  Scene next = scene_;
+  std::string names;
+  for (BtfObjectDesc& o : next.objects) {
+    if (o.models.size() < 2) continue;
+    const size_t i = size_t(std::find(o.models.begin(), o.models.end(), o.model) - o.models.begin());
+    o.model = o.models[(i + 1) % o.models.size()];
+    if (!names.empty()) names += ", ";
+    names += o.name;
+    names += ": ";
+    names += o.model.filename().string();
+  }
+  if (names.empty()) {
+    std::fprintf(log_, "one model an object: the scene names no others\n");
+    return;
+  }
+  frames.wait(); // the frames in flight draw with the renderer about to be replaced
+  std::swap(scene_, next);
+  try {
+    renderer_ = rebuild(options_);
+    std::fprintf(log_, "models %s\n", names.c_str());
+  } catch (const Failure& f) {
+    std::swap(scene_, next);
+    std::fprintf(log_, "cannot switch models: %s\n", f.error().describe().c_str());
+  }
+}
+
+std::unique_ptr<SceneRenderer> Viewer::rebuild(const RenderOptions& options) const {
+  auto renderer = std::make_unique<SceneRenderer>(*device_, scene_, options);
+  renderer->setCamera(cameraIndex_);
+  renderer->resize(renderer_->width(), renderer_->height());
+  if (lightDirection_) renderer->setLightDirection(0, *lightDirection_);
+  return renderer;
 }
 
 void Viewer::frameModel() {
@@ -164,9 +196,9 @@ std::string Viewer::title(const std::string& name, double medianMs, double worst
   const SceneRenderer::SourceSummary sources = renderer_->sourceSummary();
   char cache[64] = "no cache";
   if (fill.slots > 0) std::snprintf(cache, sizeof cache, "cache %zu/%zu textures", fill.textures, fill.slots);
-  char terms[32] = "raw";
-  if (sources.models > 0) std::snprintf(terms, sizeof terms, "%.1f terms", sources.meanTerms);
-  char title[384];
+  char terms[64] = "raw";
+  if (sources.models > 0) std::snprintf(terms, sizeof terms, "%.1f terms %s", sources.meanTerms, sources.methods.c_str());
+  char title[448];
   std::snprintf(title, sizeof title,
                 "btfx view %s: %.1f ms (worst %.1f), %zu textures decoded, %s, %zu polygons, %.1f MB %s, %s path, t %.2f s%s",
                 name.c_str(), medianMs, worstMs, stats_.texturesDecoded, cache, renderer_->btfPolygons(),

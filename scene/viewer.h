@@ -33,7 +33,8 @@ public:
 
   // Applies one frame's worth of input: drags orbit (left), pan (right) and move light 0 (shift + left),
   // the wheel zooms, keys: space play/pause, right/left step a frame (pausing), c the next scene camera,
-  // a alpha, f decode/factored path, s a screenshot (btfx-view-NNNN.png), h the controls. Returns false
+  // a alpha, f decode/factored path, m the next of each object's models (where the scene names several: one per
+  // compression method, say), s a screenshot (btfx-view-NNNN.png), h the controls. Returns false
   // for escape (quit). `frames` is waited for where a switch replaces what frames in flight use.
   bool handle(const engine::WindowInput& in, engine::FrameContext& frames);
   // For a scene::modelScene(): fits its orbit camera to the loaded object (frameModelScene()).
@@ -60,6 +61,10 @@ public:
 
 private:
   void switchPath(engine::FrameContext& frames);
+  void switchModels(engine::FrameContext& frames);
+  // A renderer of scene_ with `options` that takes over this one's camera, size and light; Failure as
+  // SceneRenderer's.
+  std::unique_ptr<SceneRenderer> rebuild(const RenderOptions& options) const;
   void dragLight(double dx, double dy);
 
   const engine::Device* device_;

@@ -3,9 +3,9 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
-#include <utility>
-
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 #include "engine/vk/device.h"
 #include "engine/vk/image.h"
@@ -54,7 +54,7 @@ void Window::create(int width, int height, const char* title) {
     auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
     static const std::pair<int, Key> keys[] = {{GLFW_KEY_SPACE, Key::Space}, {GLFW_KEY_RIGHT, Key::Right}, {GLFW_KEY_LEFT, Key::Left},
                                                {GLFW_KEY_C, Key::C},         {GLFW_KEY_A, Key::A},         {GLFW_KEY_F, Key::F},
-                                               {GLFW_KEY_S, Key::S},         {GLFW_KEY_H, Key::H},         {GLFW_KEY_ESCAPE, Key::Escape}};
+                                               {GLFW_KEY_M, Key::M},         {GLFW_KEY_S, Key::S},         {GLFW_KEY_H, Key::H},         {GLFW_KEY_ESCAPE, Key::Escape}};
     for (const auto& [code, k] : keys)
       if (code == key) self->input_.keys.push_back(k);
   });
@@ -142,7 +142,19 @@ void Window::createSwapchain() {
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-  info.presentMode = VK_PRESENT_MODE_FIFO_KHR; // always available
+  // Mailbox where offered: a frame is shown at the next refresh without the renderer waiting for it, so a
+  // frame slower than the refresh is not rounded up to whole refresh periods (on lavapipe most are).
+  // FIFO otherwise: always available.
+  info.presentMode = VK_PRESENT_MODE_FIFO_KHR;
+  uint32_t modeCount = 0;
+  VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device_.physical(), surface_, &modeCount, nullptr));
+  std::vector<VkPresentModeKHR> modes(modeCount);
+  VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device_.physical(), surface_, &modeCount, modes.data()));
+  if (std::find(modes.begin(), modes.end(), VK_PRESENT_MODE_MAILBOX_KHR) != modes.end()) {
+    info.presentMode = VK_PRESENT_MODE_MAILBOX_KHR;
+    info.minImageCount = std::max(info.minImageCount, 3u);
+    if (caps.maxImageCount) info.minImageCount = std::min(info.minImageCount, caps.maxImageCount);
+  }
   info.clipped = VK_TRUE;
   info.oldSwapchain = swapchain_;
   VkSwapchainKHR created;

@@ -506,7 +506,7 @@ add_test(NAME cli.view_script_under_xvfb
          COMMAND ${CMAKE_COMMAND}
                  "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/shipped/scenes/postbox_table.json|--validate|--size|160|90|--script|${CMAKE_CURRENT_SOURCE_DIR}/view/switches.json"
                  -DEXPECT_RC=0
-                 "-DEXPECT_STDOUT=alpha off.*camera front.*factored path.*decode path.*screenshot at [0-9.]+ s: resized\\.png.*title: .*textures decoded, cache [0-9]+/[0-9]+ textures, [0-9]+ polygons, [0-9.]+ MB [0-9.]+ terms, decode path.*.*10 frames in"
+                 "-DEXPECT_STDOUT=alpha off.*camera front.*factored path.*decode path.*screenshot at [0-9.]+ s: resized\\.png.*title: .*textures decoded, cache [0-9]+/[0-9]+ textures, [0-9]+ polygons, [0-9.]+ MB [0-9.]+ terms tpe3, decode path.*.*10 frames in"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.view_script_under_xvfb PROPERTIES LABELS "gpu;window" WORKING_DIRECTORY ${view_script_dir}
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync"

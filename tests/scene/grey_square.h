@@ -6,12 +6,12 @@
 
 namespace btfx::test {
 
-// A 1 x 1 square in y = 0 facing +y, its textures all code 200 (4 x 2 views, 4 x 3 lights, 6 texels).
-inline format::Model greySquare() {
+// A 1 x 1 square in y = 0 facing +y, its textures all `code` (4 x 2 views, 4 x 3 lights, 6 texels).
+inline format::Model greySquare(float code = 200.0f) {
   format::PolygonTextures p;
   p.grid = {6, 4, 2, 4, 3};
   p.channels = 3;
-  p.values.assign(3 * p.grid.textures() * p.grid.texels, 200.0f);
+  p.values.assign(3 * p.grid.textures() * p.grid.texels, code);
   p.present.assign(p.grid.textures(), 1);
   format::Model m;
   m.grid = p.grid;

@@ -88,6 +88,18 @@ TEST_CASE("a version 2 scene reads: cameras, lights, objects, meshes and keyed t
   CHECK(s.meshes[0].primitive == scene::MeshObjectDesc::Primitive::Plane);
 }
 
+TEST_CASE("an object may name several models: the first is drawn, all are kept for the viewer") {
+  write("m.btfm", "not read by the scene reader");
+  write("m_svd.btfm", "not read either");
+  const scene::Scene s = scene::readScene(write("models.json", sceneText(R"("objects": [{"model": ["m.btfm", "m_svd.btfm"]}])")));
+  REQUIRE(s.objects.size() == 1);
+  REQUIRE(s.objects[0].models.size() == 2);
+  CHECK(s.objects[0].model == s.objects[0].models[0]);
+  CHECK(s.objects[0].models[1].filename() == "m_svd.btfm");
+  const scene::Scene one = scene::readScene(write("one.json", sceneText()));
+  CHECK(one.objects[0].models.size() == 1);
+}
+
 TEST_CASE("a version 1 scene (a truth view) still reads") {
   const fs::path p = write("v1.json", R"({"camera": {"K": [100, 0, 31.5, 0, 100, 23.5, 0, 0, 1],
     "world_to_camera": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 3, 0, 0, 0, 1], "image_size": [64, 48]},
@@ -119,6 +131,12 @@ TEST_CASE("bad scenes are input errors naming the file and the key") {
     const Error e = errorOf(sceneText(R"("objects": [{"model": "nowhere.btfm"}])"));
     CHECK(e.field == "objects[0].model");
     CHECK(e.message.find((dir() / "nowhere.btfm").string()) != std::string::npos);
+  }
+  SUBCASE("a list of models: empty, or with a missing file (named by its index)") {
+    CHECK(errorOf(sceneText(R"("objects": [{"model": []}])")).field == "objects[0].model");
+    const Error e = errorOf(sceneText(R"("objects": [{"model": ["m.btfm", "nowhere.btfm"]}])"));
+    CHECK(e.field == "objects[0].model[1]");
+    CHECK(e.message.find("nowhere.btfm") != std::string::npos);
   }
   SUBCASE("absurd numbers: a translation, a turntable angle, a focal length") {
     CHECK(errorOf(sceneText(R"("objects": [{"model": "m.btfm", "translation": [1e308, 0, 0]}])")).field == "objects[0].translation[0]");

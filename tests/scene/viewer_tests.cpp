@@ -34,17 +34,18 @@ struct Playback {
   std::FILE* log = std::tmpfile();
   scene::Viewer viewer;
 
-  explicit Playback(const char* name, const scene::RenderOptions& options = {})
-      : dir(prepare(name)), scene(scene::readScene(dir / "scene.json")), frames(gpu.device()),
+  explicit Playback(const char* name, const scene::RenderOptions& options = {}, const std::string& sceneText = kScene)
+      : dir(prepare(name, sceneText)), scene(scene::readScene(dir / "scene.json")), frames(gpu.device()),
         viewer(gpu.device(), scene, options, log) {}
   ~Playback() {
     frames.wait();
     std::fclose(log);
   }
-  static fs::path prepare(const char* name) {
+  static fs::path prepare(const char* name, const std::string& sceneText) {
     const fs::path d = test::freshDir(name);
     format::writeModel(d / "square.btfm", test::greySquare());
-    std::ofstream(d / "scene.json") << kScene;
+    format::writeModel(d / "dark_square.btfm", test::greySquare(100.0f));
+    std::ofstream(d / "scene.json") << sceneText;
     return d;
   }
   bool press(engine::Key key) {
@@ -143,5 +144,30 @@ TEST_CASE("viewer title: frame times, textures decoded, cache fill, polygons, th
   CHECK(title.find("cache 0/") == std::string::npos); // the first frame filled some
   CHECK(title.find("2 polygons") != std::string::npos);
   CHECK(title.find(" MB ") != std::string::npos);
-  CHECK(title.find(" terms, decode path") != std::string::npos);
+  CHECK(title.find(" terms tpe3, decode path") != std::string::npos);
+}
+
+TEST_CASE("viewer models: m steps through the models the scene names for an object; with one, it says so") {
+  std::string text = kScene;
+  const std::string one = "\"model\": \"square.btfm\"";
+  text.replace(text.find(one), one.size(), "\"model\": [\"square.btfm\", \"dark_square.btfm\"]");
+  Playback p("viewer_models", {}, text);
+  p.press(engine::Key::Space);
+  const image::ImageData first = p.draw("first");
+  p.press(engine::Key::M);
+  const image::ImageData dark = p.draw("dark");
+  CHECK_FALSE(same(dark, first));
+  // The square's middle: code 100 (0.13 linear) where code 200 (0.58) was.
+  const size_t middle = (size_t(dark.height / 2) * dark.width + dark.width / 2) * 4;
+  CHECK(dark.rgba[middle] < first.rgba[middle]);
+  p.press(engine::Key::M); // back to the first
+  CHECK(same(p.draw("again"), first));
+
+  Playback single("viewer_models_single");
+  single.press(engine::Key::M);
+  std::rewind(single.log);
+  char line[128] = {};
+  std::string log;
+  while (std::fgets(line, sizeof line, single.log)) log += line;
+  CHECK(log.find("one model an object") != std::string::npos);
 }
