@@ -15,6 +15,12 @@ if(BTFX_SANITIZE)
   target_link_options(btfx_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(BTFX_CI)
+  # Line tables only (after RelWithDebInfo's -g): the sanitizers' stack traces keep their files and lines,
+  # and the template-heavy files (CLI11, Eigen) build about a quarter faster.
+  target_compile_options(btfx_options INTERFACE -g1)
+endif()
+
 function(btfx_target_defaults target)
   target_link_libraries(${target} PRIVATE btfx_options)
 endfunction()
