@@ -120,7 +120,7 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
     if (frame > 0) clock.add(std::chrono::duration<double>(now - start).count(), ms);
     if (frame > 1) runMs.push_back(ms); // frame 1's time holds the first frame's loading
     // On the wall clock a slow frame (the first frame's loading, a burst of decoding) advances the scene by
-    // at most kMaxAdvance: a hitch holds the animation rather than jumping the camera to where every
+    // at most kMaxAdvanceSeconds: a hitch holds the animation rather than jumping the camera to where every
     // texture is new, which would make the next frame slow too.
     if (frame > 0) viewer.advance(step > 0 ? step : std::min(ms / 1000.0, kMaxAdvanceSeconds));
     if (!o.frameTimes.empty()) timesCsv += std::to_string(frame) + "," + std::to_string(ms) + "," + std::to_string(viewer.time()) + "\n";
