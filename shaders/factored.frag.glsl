@@ -33,7 +33,7 @@ void main() {
     float sum = dot(inBary, vec3(coefficients[o + 3u * terms], coefficients[o + 3u * terms + 1u],
                                  coefficients[o + 3u * terms + 2u]));
     for (uint k = 0u; k < terms; ++k) {
-      uint c = o + 3u * k, t = texels0 + k * pc.texels;
+      uint c = o + 3u * k, t = texels0 + k * texelRowStride(pc.texels);
       float coefficient = dot(inBary, vec3(coefficients[c], coefficients[c + 1u], coefficients[c + 2u]));
       sum += coefficient *
              dot(p.weight, vec3(float(q.v[t + p.texel.x]), float(q.v[t + p.texel.y]), float(q.v[t + p.texel.z])));

@@ -19,6 +19,11 @@ using mat4 = glm::mat4;
 // subgroup is 8 lanes, so a multiple of 8.
 #define BTFX_DECODE_GROUP 64
 
+// The texel mode of a compressed model's tensor on the GPU (engine/render/gpu_model.h) starts on a
+// multiple of 4 int16 values and stores each term's row of Nt values padded to a multiple of 4, so that
+// decode_model.comp.glsl reads four texels with one 8-byte load.
+#define BTFX_TEXEL_ROW_ALIGN 4
+
 // One vertex of a mesh drawn by vertex pulling: position.w = 1, normal.w = 0.
 struct MeshVertex {
   vec4 position;
@@ -100,7 +105,8 @@ struct DecodeConstants {
 struct ModelTensor {
   uint method;            // BTFX_METHOD_SVD, BTFX_METHOD_TPE3 or BTFX_METHOD_TPE4
   uint terms;             // K
-  uint factorOffset;      // int16: the texel mode's K Nt values, then each further mode's K values per index
+  uint factorOffset;      // int16: the texel mode's K rows of Nt values (each padded to BTFX_TEXEL_ROW_ALIGN; a
+                          // multiple of it), then each further mode's K values per index
   uint scaleOffset;       // float: the K alphas, then K scales per mode, the texel mode's first
   uint dcOffset;          // int16: one DC value per texture; BTFX_NO_DC when the tensor has none
   float dcScale;          // DC = dcScale * q / 32767 (0 without DC)

@@ -31,7 +31,7 @@ TermModes termModes(ModelTensor e, uint texels, uint views, uint lightTheta, uin
   m.dim2 = method == BTFX_METHOD_TPE3 ? lights : lightTheta;
   m.idx2 = method == BTFX_METHOD_TPE3 ? light : light / lightPhi;
   m.idx3 = light % lightPhi;
-  m.base1 = e.factorOffset + terms * texels;
+  m.base1 = e.factorOffset + terms * texelRowStride(texels);
   m.base2 = m.base1 + terms * m.dim1;
   m.base3 = m.base2 + terms * m.dim2;
   m.fBase = e.scaleOffset;
@@ -54,7 +54,7 @@ float texelFactorScale(ModelTensor e, uint k) { return f[e.scaleOffset + e.terms
 
 // Term k's texel value at texel t: scale times the int16 value.
 float texelFactor(Int16Array q, ModelTensor e, uint texels, uint k, uint t) {
-  return texelFactorScale(e, k) * float(q.v[e.factorOffset + k * texels + t]) * kInvQuant;
+  return texelFactorScale(e, k) * float(q.v[e.factorOffset + k * texelRowStride(texels) + t]) * kInvQuant;
 }
 
 // The texture's DC (its mean over texels; 0 when the tensor has none) plus the tensor's constant.

@@ -20,6 +20,9 @@ static_assert(uint32_t(format::Method::Svd) == BTFX_METHOD_SVD && uint32_t(forma
                   uint32_t(format::Method::Tpe4) == BTFX_METHOD_TPE4,
               "shaders/layout.h's method constants are format::Method's values");
 
+// n rounded up to the texel rows' alignment.
+size_t alignedRow(size_t n) { return (n + BTFX_TEXEL_ROW_ALIGN - 1) / BTFX_TEXEL_ROW_ALIGN * BTFX_TEXEL_ROW_ALIGN; }
+
 } // namespace
 
 GpuModel::GpuModel(const Device& device, const format::Model& model)
@@ -48,9 +51,20 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
     gpu::ModelTensor e{};
     e.method = method;
     e.terms = terms;
+    q.resize(alignedRow(q.size())); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
     e.factorOffset = uint32_t(q.size());
     e.scaleOffset = uint32_t(f.size());
-    for (const auto& mode : t.terms.q) q.insert(q.end(), mode.begin(), mode.end());
+    for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
+      const std::vector<int16_t>& values = t.terms.q[mode];
+      if (mode > 0) {
+        q.insert(q.end(), values.begin(), values.end());
+        continue;
+      }
+      for (size_t k = 0; k < terms; ++k) { // each term's texel row, padded with zeros
+        q.insert(q.end(), values.begin() + ptrdiff_t(k * grid_.texels), values.begin() + ptrdiff_t((k + 1) * grid_.texels));
+        q.resize(q.size() + alignedRow(grid_.texels) - grid_.texels, 0);
+      }
+    }
     f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
     for (const auto& s : t.terms.scales) f.insert(f.end(), s.begin(), s.end());
     e.coefficientOffset = uint32_t(coefficientCount_);

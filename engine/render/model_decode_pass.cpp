@@ -21,7 +21,8 @@ void ModelDecodePass::record(VkCommandBuffer cmd, const GpuModel& model, const V
   pipeline_.pushBuffers(cmd, {model.tensors().descriptor(), model.floats().descriptor(),
                               requests, cache.view()});
   pipeline_.pushConstants(cmd, constants);
-  vkCmdDispatch(cmd, (constants.texels + pipeline_.localSizeX() - 1) / pipeline_.localSizeX(), requestCount, 1);
+  const uint32_t lanes = (constants.texels + 3) / 4; // four texels a lane (decode_model.comp.glsl)
+  vkCmdDispatch(cmd, (lanes + pipeline_.localSizeX() - 1) / pipeline_.localSizeX(), requestCount, 1);
 }
 
 std::vector<float> ModelDecodePass::decode(const GpuModel& model, std::span<const gpu::DecodeRequest> requests) const {
