@@ -59,9 +59,10 @@ struct Orbit {
 RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& source, const format::Model& model,
                        engine::RenderPath path, bool moving, const Orbit& orbit, const RenderBenchOptions& o) {
   engine::BtfModelPass pass(device, source, path, engine::cacheSlotsFor(source, false));
+  pass.setPrefetch({.enabled = o.prefetch});
   engine::RenderTarget target(device, uint32_t(o.width), uint32_t(o.height));
   engine::FrameContext frames(device, 1); // one frame at a time: planning and GPU timed apart
-  std::vector<double> ms, planMs, gpuMs, used, decoded;
+  std::vector<double> ms, planMs, gpuMs, used, decoded, ahead;
   double coldMs = 0, coldDecoded = 0;
   for (int f = 0; f < o.warmup + o.frames; ++f) {
     const engine::BtfView view = orbit.view(o.azimuth + (moving ? o.degreesPerFrame * f : 0), o.elevation, o.width, o.height);
@@ -85,6 +86,7 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
     gpuMs.push_back(std::chrono::duration<double, std::milli>(t1 - recorded).count());
     used.push_back(double(stats.texturesUsed));
     decoded.push_back(double(stats.texturesDecoded));
+    ahead.push_back(double(stats.texturesAhead));
   }
   RenderBenchRow r;
   r.path = engine::renderPathName(path);
@@ -92,10 +94,13 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   r.terms = meanTerms(model);
   r.medianMs = percentile(ms, 0.5);
   r.p90Ms = percentile(ms, 0.9);
+  r.p99Ms = percentile(ms, 0.99);
+  r.worstMs = *std::max_element(ms.begin(), ms.end());
   r.planMs = percentile(planMs, 0.5);
   r.gpuMs = percentile(gpuMs, 0.5);
   r.texturesUsed = percentile(used, 0.5);
   for (double d : decoded) r.texturesDecoded += d / double(decoded.size());
+  for (double d : ahead) r.texturesAhead += d / double(ahead.size());
   r.workingMiB = double(pass.workingBytes()) / (1 << 20);
   r.coldMs = coldMs, r.coldDecoded = coldDecoded;
   return r;
@@ -141,10 +146,10 @@ RenderBenchResult runRenderBench(const engine::Device& device, const format::Mod
 std::string formatRenderBenchRow(const RenderBenchRow& r) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f; plan %.1f, gpu %.1f)  %6.1f fps  textures used %.0f "
-                "decoded %.1f/frame  working %.1f MiB  cold first frame %.1f ms (%.0f decoded)\n",
-                r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs,
-                r.texturesUsed, r.texturesDecoded, r.workingMiB, r.coldMs, r.coldDecoded);
+                "%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f, p99 %.1f, worst %.1f; plan %.1f, gpu %.1f)  %6.1f fps  "
+                "textures used %.0f decoded %.1f/frame (%.1f ahead)  working %.1f MiB  cold first frame %.1f ms (%.0f decoded)\n",
+                r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.p99Ms, r.worstMs, r.planMs, r.gpuMs,
+                1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded, r.texturesAhead, r.workingMiB, r.coldMs, r.coldDecoded);
   return line;
 }
 
@@ -161,12 +166,13 @@ std::string formatRenderBenchSummary(const std::string& modelName, const format:
 }
 
 std::string formatRenderBenchCsv(const std::vector<RenderBenchRow>& rows) {
-  std::string csv = "path,camera,mean_terms,median_ms,p90_ms,plan_ms,gpu_ms,fps,textures_used,textures_decoded,working_mib,cold_ms,cold_decoded\n";
-  char line[256];
+  std::string csv = "path,camera,mean_terms,median_ms,p90_ms,p99_ms,worst_ms,plan_ms,gpu_ms,fps,textures_used,"
+                    "textures_decoded,textures_ahead,working_mib,cold_ms,cold_decoded\n";
+  char line[320];
   for (const RenderBenchRow& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.3f,%.3f,%.0f\n", r.path.c_str(),
-                  r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.planMs, r.gpuMs, 1000.0 / r.medianMs, r.texturesUsed,
-                  r.texturesDecoded, r.workingMiB, r.coldMs, r.coldDecoded);
+    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.1f,%.3f,%.3f,%.0f\n",
+                  r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.p99Ms, r.worstMs, r.planMs, r.gpuMs,
+                  1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded, r.texturesAhead, r.workingMiB, r.coldMs, r.coldDecoded);
     csv += line;
   }
   return csv;

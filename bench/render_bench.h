@@ -24,15 +24,17 @@ struct RenderBenchOptions {
   double elevation = 20;      // camera elevation (degrees)
   std::vector<size_t> terms;  // also time the model cut to each of these term counts
   std::vector<std::string> paths{"decode", "factored"}; // render paths to time (engine::renderPathName)
+  bool prefetch = true;       // decode path: decode ahead of the camera (engine/render/decode_prefetch.h)
 };
 
 struct RenderBenchRow {
   std::string path, camera; // decode or factored; still or moving
   double terms = 0;         // mean terms per channel tensor of the model timed
-  double medianMs = 0, p90Ms = 0;
+  double medianMs = 0, p90Ms = 0, p99Ms = 0, worstMs = 0;
   double planMs = 0, gpuMs = 0; // medians: CPU planning and recording; submission to completion
   double texturesUsed = 0;      // median per frame
   double texturesDecoded = 0;   // mean per frame: decodes come in bursts
+  double texturesAhead = 0;     // mean per frame: of those, decoded ahead of the camera (decode_prefetch.h)
   double workingMiB = 0;        // GPU memory the path keeps for decoded data
   // The row's first frame, with an empty cache: every texture it uses is decoded (the first frame of a
   // viewer, and the worst case of a lattice-cell crossing): ms from planning to completion, textures.

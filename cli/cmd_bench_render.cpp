@@ -37,6 +37,8 @@ Command addBenchRenderCommand(CLI::App& root) {
   app->add_option("--terms", b.terms, "Also time the model cut to each of these term counts")->check(CLI::Range(1, 4096));
   app->add_option("--paths", b.paths, "Render paths to time (comma-separated or repeated)")->capture_default_str()->delimiter(',')
       ->check(CLI::IsMember({"decode", "factored"}));
+  app->add_flag("!--no-prefetch", b.prefetch,
+               "Decode only what each frame uses: no decoding ahead of the moving camera (engine/render/decode_prefetch.h)");
   app->add_option("--csv", o->csv, "Also write the table as CSV here");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer (slower)");
   return {app, [o] {

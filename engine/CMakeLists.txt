@@ -21,6 +21,7 @@ add_library(btfx_engine STATIC
   render/texture_cache.cpp
   render/visibility.cpp
   render/frame_plan.cpp
+  render/decode_prefetch.cpp
   render/btf_model_pass.cpp
   render/btf_view.cpp
   render/deformation.cpp

@@ -119,7 +119,8 @@ FrameStats BtfModelPass::prepare(Frame& frame, const FrameConditions& conditions
 }
 
 FrameStats BtfModelPass::prepareDecode(Frame& frame, const FrameConditions& conditions) {
-  const FramePlan plan = planFrame(indices_, conditions, textureCache_);
+  FramePlan plan = planFrame(indices_, conditions, textureCache_);
+  const size_t ahead = prefetch_.plan(indices_, conditions, textureCache_, plan.requests);
   std::vector<gpu::TriangleSamples> triangles(plan.samples.size() / 3);
   for (size_t t = 0; t < triangles.size(); ++t) {
     gpu::TriangleSamples& out = triangles[t];
@@ -138,7 +139,7 @@ FrameStats BtfModelPass::prepareDecode(Frame& frame, const FrameConditions& cond
   }
   upload(triangles.data(), triangles.size() * sizeof(gpu::TriangleSamples));
   source_->record(frame, plan.requests, cache_);
-  return {plan.texturesUsed, plan.requests.size()};
+  return {plan.texturesUsed, plan.requests.size(), ahead};
 }
 
 FrameStats BtfModelPass::prepareFactored(Frame& frame, const FrameConditions& conditions) {

@@ -18,6 +18,7 @@
 #include "engine/vk/buffer.h"
 #include "engine/vk/frame_context.h"
 #include "engine/render/camera.h"
+#include "engine/render/decode_prefetch.h"
 #include "engine/render/frame_plan.h"
 #include "engine/render/gpu_model.h"
 #include "engine/vk/pipeline.h"
@@ -37,6 +38,7 @@ const char* renderPathName(RenderPath path);
 struct FrameStats {
   size_t texturesUsed = 0;    // distinct (polygon, view, light) textures the frame references
   size_t texturesDecoded = 0; // decode path: new textures decoded this frame (the rest were cached)
+  size_t texturesAhead = 0;   // of those, decoded ahead for coming frames (decode_prefetch.h)
 };
 
 class BtfModelPass {
@@ -74,6 +76,9 @@ public:
   // Records the mesh (deformed, if set) into a shadow map (between ShadowAtlas::beginMap and endMap).
   void castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
 
+  // Decoding ahead of the camera (decode path; on by default).
+  void setPrefetch(const PrefetchOptions& options) { prefetch_.setOptions(options); }
+
   RenderPath path() const { return path_; }
   // The decode path's texture cache: textures it holds now, and its slots (both 0 on the factored path).
   size_t cachedTextures() const { return path_ == RenderPath::Decode ? textureCache_.resident() : 0; }
@@ -110,6 +115,7 @@ private:
   std::vector<std::shared_ptr<Buffer>> samplesPool_;
   TexelBuffer cache_;
   TextureCache textureCache_;
+  DecodePrefetch prefetch_;
   struct PlanKey {
     glm::dvec3 toCamera, toLight;
     DirectionLattice views, lights;

@@ -8,10 +8,6 @@
 namespace btfx::engine {
 namespace {
 
-// Sample weights below this contribute under 1/1000 of an 8-bit level to a 255-level texel; they come
-// from round-off on lattice points, and skipping them saves a decode.
-constexpr float kNegligibleWeight = 1e-6f;
-
 glm::dvec3 latticeDirection(const DirectionLattice& lattice, uint32_t index) {
   const double azimuth = double(index / uint32_t(lattice.elevationCount)) * lattice.azimuthStep;
   const double elevation = lattice.elevationStart + double(index % uint32_t(lattice.elevationCount)) * lattice.elevationStep;
@@ -81,7 +77,7 @@ std::vector<VertexSamples> sampleCorners(std::span<const uint32_t> indices, cons
           out.light[n] = uint32_t(l[j].azimuth) * lightPhi + uint32_t(l[j].elevation);
           const float w = v[i].weight * l[j].weight;
           // A zero-weight sample is never fetched: it takes no slot, no decode and no coefficient work.
-          const bool used = w >= kNegligibleWeight && (!c.present || c.present(polygon, out.view[n], out.light[n]));
+          const bool used = w >= kNegligibleSampleWeight && (!c.present || c.present(polygon, out.view[n], out.light[n]));
           out.weight[n] = used ? w : 0.0f;
           total += out.weight[n];
         }

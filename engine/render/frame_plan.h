@@ -15,6 +15,10 @@
 
 namespace btfx::engine {
 
+// Sample weights below this contribute under 1/1000 of an 8-bit level to a 255-level texel; they come
+// from round-off on lattice points, and skipping them saves a decode.
+constexpr float kNegligibleSampleWeight = 1e-6f;
+
 // The nine samples of one vertex of one triangle: view sample, light sample, weight (renormalised over
 // the samples that exist; 0 for a sample that is missing or negligible) and, in a FramePlan, the
 // texture's cache slot.

@@ -21,6 +21,10 @@ public:
   // Empties a slot (its texture is no longer cached): for textures given slots in a frame that is then
   // not drawn, whose decodes never ran.
   void discard(uint32_t slot);
+  // Whether the texture has a slot (without marking it used).
+  bool contains(uint32_t polygon, uint32_t view, uint32_t light) const { return map_.count(key(polygon, view, light)) != 0; }
+  // Whether slotFor can give a new texture a slot in this frame (some slot is not used in it).
+  bool canClaim() const { return owner_[tail_] == ~0ull || lastUsed_[tail_] != frame_; }
   uint32_t slots() const { return uint32_t(owner_.size()); }
   size_t resident() const { return map_.size(); }
 

@@ -3,6 +3,7 @@ btfx_add_test_suite(btfx_engine_cpu_tests LABELS cpu SOURCES
   sampling_tests.cpp
   rotation_fit_tests.cpp
   frame_plan_tests.cpp
+  decode_prefetch_tests.cpp
   deformation_tests.cpp
   mesh_tests.cpp
   LIBS btfx_engine btfx_bench)
