@@ -1,5 +1,6 @@
 #include "engine/render/gpu_model.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "format/tucker_terms.h"
@@ -23,27 +24,42 @@ static_assert(uint32_t(format::Method::Svd) == BTFX_METHOD_SVD && uint32_t(forma
 // n rounded up to the texel rows' alignment.
 size_t alignedRow(size_t n) { return (n + BTFX_TEXEL_ROW_ALIGN - 1) / BTFX_TEXEL_ROW_ALIGN * BTFX_TEXEL_ROW_ALIGN; }
 
+// The tensor the GPU decodes for (polygon, channel): the stored one, its SVD form for Tucker, or an
+// opaque polygon's alpha (no terms, no DC, the constant 1).
+const format::ModelChannel& gpuTensor(const format::Model& model, size_t polygon, size_t channel, format::ModelChannel& converted) {
+  static const format::ModelChannel opaque{};
+  const format::ModelChannel* alpha = channel == model.channels ? model.alphaChannel(polygon) : nullptr;
+  const format::ModelChannel& stored =
+      channel < model.channels ? model.tensors[polygon * model.channels + channel] : (alpha != nullptr ? *alpha : opaque);
+  if (stored.method != format::Method::Tucker) return stored;
+  converted = format::svdFormOfTucker(stored);
+  return converted;
+}
+
+// Int16 values a tensor takes in the array: the texel rows padded, the other modes, the DC.
+size_t int16Count(const format::ModelChannel& t, size_t texels) {
+  size_t n = t.terms.terms() * alignedRow(texels) + t.dc.q.size();
+  for (size_t mode = 1; mode < t.terms.q.size(); ++mode) n += t.terms.q[mode].size();
+  return n;
+}
+
 } // namespace
 
 GpuModel::GpuModel(const Device& device, const format::Model& model)
     : grid_(model.grid), channels_(model.channels), stride_(model.channels + (model.hasAlpha() ? 1 : 0)),
       polygons_(uint32_t(model.polygonCount())),
       colourSpace_(model.colourSpace == format::ColourSpace::LumChroma ? BTFX_COLOUR_LUM_CHROMA : BTFX_COLOUR_RGB) {
+  const size_t tensors = size_t(polygons_) * stride_;
+  format::ModelChannel converted;
+  // First the layout: the table, the floats and the int16 array's size.
   std::vector<gpu::ModelTensor> table;
-  std::vector<int16_t> q;
   std::vector<float> f;
-  table.reserve(size_t(polygons_) * stride_);
-  // An opaque polygon's alpha: no terms, no DC, the constant 1.
-  const format::ModelChannel opaque{};
-  for (size_t i = 0; i < size_t(polygons_) * stride_; ++i) {
+  table.reserve(tensors);
+  size_t q = 0; // int16 values so far
+  for (size_t i = 0; i < tensors; ++i) {
     const size_t polygon = i / stride_, channel = i % stride_;
-    const format::ModelChannel* alpha = channel == channels_ ? model.alphaChannel(polygon) : nullptr;
-    const format::ModelChannel& stored =
-        channel < channels_ ? model.tensors[polygon * channels_ + channel] : (alpha != nullptr ? *alpha : opaque);
-    const format::ModelChannel converted =
-        stored.method == format::Method::Tucker ? format::svdFormOfTucker(stored) : format::ModelChannel{};
-    const format::ModelChannel& t = stored.method == format::Method::Tucker ? converted : stored;
-    const float constant = channel == channels_ && alpha == nullptr ? 1.0f : 0.0f;
+    const format::ModelChannel& t = gpuTensor(model, polygon, channel, converted);
+    const float constant = channel == channels_ && model.alphaChannel(polygon) == nullptr ? 1.0f : 0.0f;
     const auto method = uint32_t(t.method);
     if (method > BTFX_METHOD_TPE4)
       throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
@@ -51,51 +67,55 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
     gpu::ModelTensor e{};
     e.method = method;
     e.terms = terms;
-    q.resize(alignedRow(q.size())); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
-    e.factorOffset = uint32_t(q.size());
+    q = alignedRow(q); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
+    e.factorOffset = uint32_t(q);
     e.scaleOffset = uint32_t(f.size());
-    for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
-      const std::vector<int16_t>& values = t.terms.q[mode];
-      if (mode > 0) {
-        q.insert(q.end(), values.begin(), values.end());
-        continue;
-      }
-      for (size_t k = 0; k < terms; ++k) { // each term's texel row, padded with zeros
-        q.insert(q.end(), values.begin() + ptrdiff_t(k * grid_.texels), values.begin() + ptrdiff_t((k + 1) * grid_.texels));
-        q.resize(q.size() + alignedRow(grid_.texels) - grid_.texels, 0);
-      }
-    }
     f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
-    for (const auto& s : t.terms.scales) f.insert(f.end(), s.begin(), s.end());
+    for (const auto& scale : t.terms.scales) f.insert(f.end(), scale.begin(), scale.end());
     e.coefficientOffset = uint32_t(coefficientCount_);
     coefficientCount_ += 3 * (size_t(terms) + 1);
     e.constantValue = constant;
-    if (t.dc.q.empty()) {
-      e.dcOffset = BTFX_NO_DC;
-      e.dcScale = 0.0f;
-    } else {
-      e.dcOffset = uint32_t(q.size());
-      e.dcScale = t.dc.scale;
-      q.insert(q.end(), t.dc.q.begin(), t.dc.q.end());
-    }
+    q += int16Count(t, grid_.texels) - t.dc.q.size();
+    e.dcOffset = t.dc.q.empty() ? BTFX_NO_DC : uint32_t(q);
+    e.dcScale = t.dc.q.empty() ? 0.0f : t.dc.scale;
+    q += t.dc.q.size();
     table.push_back(e);
   }
-  if (q.empty()) q.push_back(0); // buffers are never empty
+  q = std::max<size_t>(q, 1); // buffers are never empty
   if (f.empty()) f.push_back(0);
   checkRange(device, table.size() * sizeof(gpu::ModelTensor), "the tensor table");
   checkRange(device, f.size() * sizeof(float), "the scales");
   checkRange(device, coefficientCount_ * sizeof(float), "the factored path's coefficients");
-  tensors_ = makeStorageBuffer<gpu::ModelTensor>(device, table);
   // lavapipe's maxMemoryAllocationSize (and one heap) is 2 GiB; past it vkAllocateMemory would fail less clearly.
   constexpr size_t kMaxFactorBytes = size_t(2) << 30;
-  if (q.size() * sizeof(int16_t) > kMaxFactorBytes)
-    throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(q.size() * sizeof(int16_t)) +
+  if (q * sizeof(int16_t) > kMaxFactorBytes)
+    throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(q * sizeof(int16_t)) +
                                " bytes, more than the 2 GiB one allocation may hold"));
-  quantized_ = Buffer(device, q.size() * sizeof(int16_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
-                      MemoryUse::Upload);
-  quantized_.write(q.data(), q.size() * sizeof(int16_t));
-  factorsAddress_ = quantized_.address();
+  tensors_ = makeStorageBuffer<gpu::ModelTensor>(device, table);
   floats_ = makeStorageBuffer<float>(device, f);
+
+  // Then the int16 values, written straight into the mapped buffer (no copy of the bulk of the model).
+  quantized_ = Buffer(device, q * sizeof(int16_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                      MemoryUse::Upload);
+  const std::span<int16_t> out = quantized_.view<int16_t>();
+  std::fill(out.begin(), out.end(), int16_t(0)); // the rows' padding
+  for (size_t i = 0; i < tensors; ++i) {
+    const format::ModelChannel& t = gpuTensor(model, i / stride_, i % stride_, converted);
+    int16_t* at = out.data() + table[i].factorOffset;
+    for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
+      const std::vector<int16_t>& values = t.terms.q[mode];
+      if (mode > 0) {
+        at = std::copy(values.begin(), values.end(), at);
+        continue;
+      }
+      for (size_t k = 0; k < t.terms.terms(); ++k) { // each term's texel row, then its padding
+        std::copy_n(values.begin() + ptrdiff_t(k * grid_.texels), grid_.texels, at);
+        at += alignedRow(grid_.texels);
+      }
+    }
+    std::copy(t.dc.q.begin(), t.dc.q.end(), at);
+  }
+  factorsAddress_ = quantized_.address();
 }
 
 } // namespace btfx::engine

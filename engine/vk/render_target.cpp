@@ -117,8 +117,10 @@ void RenderTarget::recordBlit(VkCommandBuffer cmd, VkImage dst, VkExtent2D dstSi
   region.srcOffsets[1] = {int32_t(width()), int32_t(height()), 1};
   region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.dstOffsets[1] = {int32_t(dstSize.width), int32_t(dstSize.height), 1};
+  // Same size: one texel to one pixel, and llvmpipe's nearest sampling costs far less than its linear.
+  const bool same = dstSize.width == width() && dstSize.height == height();
   vkCmdBlitImage(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                 &region, VK_FILTER_LINEAR);
+                 &region, same ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
 }
 
 } // namespace btfx::engine
