@@ -242,6 +242,26 @@ std::string formatFidelity(const FidelityReport& r) {
   return out;
 }
 
+double fidelityCost(const FidelityGroupSummary& drawn, const FidelityGroupSummary& reference) {
+  return reference.meanPsnr - drawn.meanPsnr;
+}
+
+std::string formatFidelityCost(const FidelityReport& drawn, const FidelityReport& reference) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-12s %7s %12s %12s %10s\n", "group", "frames", "drawn (dB)", "reference", "cost (dB)");
+  out += line;
+  auto row = [&](const char* name, const FidelityGroupSummary& d, const FidelityGroupSummary& r) {
+    if (d.frames == 0) return;
+    std::snprintf(line, sizeof line, "%-12s %7zu %12.2f %12.2f %10.2f\n", name, d.frames, d.meanPsnr, r.meanPsnr,
+                  fidelityCost(d, r));
+    out += line;
+  };
+  for (int g = 0; g < kFidelityGroups; ++g) row(fidelityGroupName(FidelityGroup(g)), drawn.groups[g], reference.groups[g]);
+  row("off lattice", drawn.offLattice, reference.offLattice);
+  return out;
+}
+
 std::string formatFidelityCsv(const FidelityReport& r) {
   std::string out = "frame,group,psnr_db,ssim,mask_pixels,covered_share\n";
   char line[256];

@@ -72,6 +72,11 @@ ImageFidelity compareMasked(const cv::Mat& a, const cv::Mat& b, const cv::Mat& m
 
 // The report as a table (one line per group and for all off-lattice frames) and as CSV (one row a frame).
 std::string formatFidelity(const FidelityReport& report);
+// What `drawn` loses against `reference` (the same truth rendered with, say, the raw database the model
+// was compressed from), group by group: the reference's mean PSNR minus drawn's (dB; compression's cost
+// where the reference is the database), as a table.
+double fidelityCost(const FidelityGroupSummary& drawn, const FidelityGroupSummary& reference);
+std::string formatFidelityCost(const FidelityReport& drawn, const FidelityReport& reference);
 std::string formatFidelityCsv(const FidelityReport& report);
 
 } // namespace btfx::bench

@@ -303,14 +303,16 @@ btfx_cli_test(render_acquired_novel_vs_truth RC 0 STDOUT "pass"
                    --tolerance 255 --max-failing 1)
 # The fidelity benchmark on the same model and truth (one view of each kind): the captured group must keep
 # its PSNR (28.1 dB when this test was written; the bound sits 2 dB below), worst frames written.
+# The small rig's regression check (issue 14 item 5): the captured conditions at >= 26 dB (28.1 dB in
+# session 9), and the model within 0.6 dB of the raw database it was compressed from there (0.28 dB).
 btfx_cli_test(bench_fidelity_small RC 0 LABELS gpu
-              STDOUT "captured +1 +[0-9.]+ +0\\.[0-9]+.*view off +1 .*light off +1 .*both off +2 .*off lattice +4 "
+              STDOUT "captured +1 +[0-9.]+ +0\\.[0-9]+.*view off +1 .*light off +1 .*both off +2 .*off lattice +4 .*against .*acq\\.btfdb.*captured +1 +[0-9.]+ +[0-9.]+ +-?[0-9.]+"
               ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfm --min-captured-psnr 26
+                   --reference ${scratch}/acq.btfdb --max-compression-cost 0.6
                    -o ${scratch}/fidelity-worst --csv ${scratch}/fidelity.csv --validate)
-set_tests_properties(cli.bench_fidelity_small PROPERTIES FIXTURES_REQUIRED acq_model)
-btfx_cli_test(bench_fidelity_database RC 0 LABELS gpu STDOUT "captured +1 "
-              ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfdb --validate)
-set_tests_properties(cli.bench_fidelity_database PROPERTIES FIXTURES_REQUIRED acq_db)
+set_tests_properties(cli.bench_fidelity_small PROPERTIES FIXTURES_REQUIRED "acq_model;acq_db")
+btfx_cli_test(bench_fidelity_cost_needs_reference RC 2 STDERR "--max-compression-cost: needs --reference"
+              ARGS bench fidelity ${scratch}/acq-truth ${scratch}/acq.btfm --max-compression-cost 0.6)
 btfx_cli_test(bench_fidelity_not_truth RC 2 STDERR "acq/truth\\.json: cannot open"
               ARGS bench fidelity ${scratch}/acq ${scratch}/acq.btfm)
 set_tests_properties(cli.bench_fidelity_not_truth PROPERTIES FIXTURES_REQUIRED acq_model)
