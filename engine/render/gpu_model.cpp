@@ -98,9 +98,11 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
   quantized_ = Buffer(device, q * sizeof(int16_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
                       MemoryUse::Upload);
   const std::span<int16_t> out = quantized_.view<int16_t>();
-  std::fill(out.begin(), out.end(), int16_t(0)); // the rows' padding
+  const size_t pad = alignedRow(grid_.texels) - grid_.texels;
+  size_t written = 0; // values before this one are written (the gaps that align a tensor are zeroed)
   for (size_t i = 0; i < tensors; ++i) {
     const format::ModelChannel& t = gpuTensor(model, i / stride_, i % stride_, converted);
+    std::fill(out.begin() + ptrdiff_t(written), out.begin() + ptrdiff_t(table[i].factorOffset), int16_t(0));
     int16_t* at = out.data() + table[i].factorOffset;
     for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
       const std::vector<int16_t>& values = t.terms.q[mode];
@@ -109,12 +111,14 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
         continue;
       }
       for (size_t k = 0; k < t.terms.terms(); ++k) { // each term's texel row, then its padding
-        std::copy_n(values.begin() + ptrdiff_t(k * grid_.texels), grid_.texels, at);
-        at += alignedRow(grid_.texels);
+        at = std::copy_n(values.begin() + ptrdiff_t(k * grid_.texels), grid_.texels, at);
+        at = std::fill_n(at, pad, int16_t(0));
       }
     }
-    std::copy(t.dc.q.begin(), t.dc.q.end(), at);
+    at = std::copy(t.dc.q.begin(), t.dc.q.end(), at);
+    written = size_t(at - out.data());
   }
+  std::fill(out.begin() + ptrdiff_t(written), out.end(), int16_t(0)); // an empty model's one value
   factorsAddress_ = quantized_.address();
 }
 
