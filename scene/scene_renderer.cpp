@@ -130,6 +130,7 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
       auto pass = std::make_unique<engine::BtfModelPass>(device, *object.source, options.path,
                                                          engine::cacheSlotsFor(*object.source, deformed));
       if (!object.deformedMesh.empty()) pass->setPositions(object.deformedMesh);
+      pass->setPrefetch({.enabled = options.prefetch});
       object.passes.push_back(std::move(pass));
     }
     objects_.push_back(std::move(object));
@@ -246,6 +247,12 @@ image::ImageData SceneRenderer::render(double t, SceneFrameStats* stats) {
     stats->frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   return image;
+}
+
+void SceneRenderer::setPrefetch(bool prefetch) {
+  options_.prefetch = prefetch;
+  for (BtfObject& o : objects_)
+    for (auto& pass : o.passes) pass->setPrefetch({.enabled = prefetch});
 }
 
 void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera& camera, SceneFrameStats* stats, bool timed) {

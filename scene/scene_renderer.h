@@ -31,6 +31,7 @@ namespace btfx::scene {
 struct RenderOptions {
   engine::RenderPath path = engine::RenderPath::Decode;
   bool alpha = true;             // the paper's alpha blend at captured silhouettes
+  bool prefetch = true;          // decode path: decode ahead of a moving camera (engine/render/decode_prefetch.h)
   std::string camera;            // a camera's name; empty: the scene's first
   // Replace the source of the scene's one captured object (a version 1 scene names none): a
   // compressed model, or a raw database (decode path only).
@@ -69,6 +70,9 @@ public:
   void replaceCamera(size_t index, const CameraDesc& camera) { scene_.cameras.at(index) = camera; }
   void setAlpha(bool alpha) { options_.alpha = alpha; }
   bool alpha() const { return options_.alpha; }
+  // Decoding ahead of a moving camera, for every captured object's passes (the picture does not change).
+  void setPrefetch(bool prefetch);
+  bool prefetch() const { return options_.prefetch; }
   const Scene& scene() const { return scene_; }
   // The centre of the sphere that holds everything at time t: what a viewer's camera orbits.
   glm::dvec3 focus(double t) const { return sceneBounds(t).centre; }

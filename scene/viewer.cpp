@@ -44,7 +44,7 @@ Viewer::Viewer(const engine::Device& device, const Scene& scene, const RenderOpt
 const char* Viewer::controls() {
   return "controls: left drag orbit, right drag pan, wheel zoom, shift + left drag moves the first light; space play/pause, "
          "right/left step a frame, c next scene camera, a alpha on/off, f decode/factored path, m next model (where the scene "
-         "names several), s screenshot, h this help, escape quit\n";
+         "names several), p decoding ahead of the camera on/off, s screenshot, h this help, escape quit\n";
 }
 
 bool Viewer::handle(const engine::WindowInput& in, engine::FrameContext& frames) {
@@ -66,6 +66,10 @@ bool Viewer::handle(const engine::WindowInput& in, engine::FrameContext& frames)
       break;
     case engine::Key::F: switchPath(frames); break;
     case engine::Key::M: switchModels(frames); break;
+    case engine::Key::P:
+      renderer_->setPrefetch(!renderer_->prefetch());
+      std::fprintf(log_, "decoding ahead %s\n", renderer_->prefetch() ? "on" : "off");
+      break;
     case engine::Key::S: {
       char name[64];
       std::snprintf(name, sizeof name, "btfx-view-%04zu.png", screenshots_++);
@@ -150,6 +154,8 @@ void Viewer::switchModels(engine::FrameContext& frames) {
 std::unique_ptr<SceneRenderer> Viewer::rebuild(const RenderOptions& options) const {
   auto renderer = std::make_unique<SceneRenderer>(*device_, scene_, options);
   renderer->setCamera(cameraIndex_);
+  renderer->setAlpha(renderer_->alpha()); // the switches the new renderer keeps
+  renderer->setPrefetch(renderer_->prefetch());
   renderer->resize(renderer_->width(), renderer_->height());
   if (lightDirection_) renderer->setLightDirection(0, *lightDirection_);
   return renderer;
@@ -200,9 +206,10 @@ std::string Viewer::title(const std::string& name, double medianMs, double worst
   if (sources.models > 0) std::snprintf(terms, sizeof terms, "%.1f terms %s", sources.meanTerms, sources.methods.c_str());
   char title[448];
   std::snprintf(title, sizeof title,
-                "btfx view %s: %.1f ms (worst %.1f), %zu textures decoded, %s, %zu polygons, %.1f MB %s, %s path, t %.2f s%s",
+                "btfx view %s: %.1f ms (worst %.1f), %zu textures decoded, %s, %zu polygons, %.1f MB %s, %s path%s, t %.2f s%s",
                 name.c_str(), medianMs, worstMs, stats_.texturesDecoded, cache, renderer_->btfPolygons(),
-                double(sources.bytes) / 1e6, terms, engine::renderPathName(options_.path), t_, playing_ ? "" : " (paused)");
+                double(sources.bytes) / 1e6, terms, engine::renderPathName(options_.path),
+                renderer_->prefetch() ? "" : " (no decoding ahead)", t_, playing_ ? "" : " (paused)");
   return title;
 }
 

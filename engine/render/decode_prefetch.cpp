@@ -67,11 +67,13 @@ size_t DecodePrefetch::plan(std::span<const uint32_t> indices, const FrameCondit
       if (std::find(seen.begin(), seen.end(), pair) == seen.end()) seen.push_back(pair), upcoming.push_back({k, pair});
   if (upcoming.empty()) return 0;
 
-  // The textures those samples need for the triangles visible now, earliest need first; then the least
-  // steady rate that meets every need: the largest (textures needed by frame k) / k, this frame included.
+  // The textures those samples need for the triangles visible now, earliest need first (and a polygon's
+  // textures of the same frame together: a raw database reads a polygon's record once for them); then
+  // the least steady rate that meets every need: the largest (textures needed by frame k) / k, this
+  // frame included.
   const size_t triangles = indices.size() / 3;
   std::vector<gpu::DecodeRequest> pending;
-  size_t rate = 0;
+  size_t rate = 0, first = 0; // pending[first..] are the textures of the frame being listed
   for (size_t u = 0; u < upcoming.size(); ++u) {
     const uint32_t view = upcoming[u].second >> 16, lamp = upcoming[u].second & 0xffffu;
     for (uint32_t t = 0; t < triangles; ++t) {
@@ -79,8 +81,12 @@ size_t DecodePrefetch::plan(std::span<const uint32_t> indices, const FrameCondit
       if (cache.contains(t, view, lamp) || (c.present && !c.present(t, view, lamp))) continue;
       pending.push_back({t, view, lamp, 0});
     }
-    if (u + 1 == upcoming.size() || upcoming[u + 1].first != upcoming[u].first)
+    if (u + 1 == upcoming.size() || upcoming[u + 1].first != upcoming[u].first) {
+      std::stable_sort(pending.begin() + ptrdiff_t(first), pending.end(),
+                       [](const gpu::DecodeRequest& a, const gpu::DecodeRequest& b) { return a.polygon < b.polygon; });
+      first = pending.size();
       rate = std::max(rate, (pending.size() + size_t(upcoming[u].first) - 1) / size_t(upcoming[u].first));
+    }
   }
   size_t taken = 0;
   for (; taken < std::min(rate, pending.size()) && cache.canClaim(); ++taken) {

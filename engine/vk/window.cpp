@@ -54,7 +54,7 @@ void Window::create(int width, int height, const char* title) {
     auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
     static const std::pair<int, Key> keys[] = {{GLFW_KEY_SPACE, Key::Space}, {GLFW_KEY_RIGHT, Key::Right}, {GLFW_KEY_LEFT, Key::Left},
                                                {GLFW_KEY_C, Key::C},         {GLFW_KEY_A, Key::A},         {GLFW_KEY_F, Key::F},
-                                               {GLFW_KEY_M, Key::M},         {GLFW_KEY_S, Key::S},         {GLFW_KEY_H, Key::H},         {GLFW_KEY_ESCAPE, Key::Escape}};
+                                               {GLFW_KEY_M, Key::M},         {GLFW_KEY_P, Key::P},         {GLFW_KEY_S, Key::S},         {GLFW_KEY_H, Key::H},         {GLFW_KEY_ESCAPE, Key::Escape}};
     for (const auto& [code, k] : keys)
       if (code == key) self->input_.keys.push_back(k);
   });

@@ -6,13 +6,14 @@
 namespace btfx::engine {
 namespace {
 
-constexpr std::array<std::pair<Key, std::string_view>, 10> kNames{{{Key::Space, "space"},
+constexpr std::array<std::pair<Key, std::string_view>, 11> kNames{{{Key::Space, "space"},
                                                                   {Key::Right, "right"},
                                                                   {Key::Left, "left"},
                                                                   {Key::C, "c"},
                                                                   {Key::A, "a"},
                                                                   {Key::F, "f"},
                                                                   {Key::M, "m"},
+                                                                  {Key::P, "p"},
                                                                   {Key::S, "s"},
                                                                   {Key::H, "h"},
                                                                   {Key::Escape, "escape"}}};
@@ -31,6 +32,6 @@ std::optional<Key> keyFromName(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view keyNames() { return "space, right, left, c, a, f, m, s, h, escape"; }
+std::string_view keyNames() { return "space, right, left, c, a, f, m, p, s, h, escape"; }
 
 } // namespace btfx::engine

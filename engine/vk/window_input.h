@@ -9,9 +9,9 @@
 namespace btfx::engine {
 
 // The keys the viewer uses; others are dropped.
-enum class Key { Space, Right, Left, C, A, F, M, S, H, Escape };
+enum class Key { Space, Right, Left, C, A, F, M, P, S, H, Escape };
 
-// The key's name as a script writes it ("space", "right", "left", "c", "a", "f", "m", "s", "h", "escape").
+// The key's name as a script writes it ("space", "right", "left", "c", "a", "f", "m", "p", "s", "h", "escape").
 std::string_view keyName(Key key);
 // The key a name gives, or nullopt for a name that is none of keyName()'s.
 std::optional<Key> keyFromName(std::string_view name);

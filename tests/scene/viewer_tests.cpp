@@ -171,3 +171,20 @@ TEST_CASE("viewer models: m steps through the models the scene names for an obje
   while (std::fgets(line, sizeof line, single.log)) log += line;
   CHECK(log.find("one model an object") != std::string::npos);
 }
+
+TEST_CASE("viewer p: decoding ahead off and on; an orbit draws the same pictures either way") {
+  Playback ahead("viewer_ahead"), plain("viewer_no_ahead");
+  plain.press(engine::Key::P);
+  CHECK(plain.viewer.title("s", 0, 0).find("no decoding ahead") != std::string::npos);
+  CHECK(ahead.viewer.title("s", 0, 0).find("no decoding ahead") == std::string::npos);
+  ahead.press(engine::Key::Space), plain.press(engine::Key::Space); // still, but for the orbit
+  for (int i = 0; i < 6; ++i) {
+    ahead.drag(12, 0, false), plain.drag(12, 0, false); // a steady orbit: the motion decoding ahead predicts
+    const std::string name = "orbit_" + std::to_string(i);
+    CHECK(same(ahead.draw(name), plain.draw(name)));
+  }
+  plain.press(engine::Key::F); // a rebuilt renderer keeps the switch
+  CHECK(plain.viewer.title("s", 0, 0).find("no decoding ahead") != std::string::npos);
+  plain.press(engine::Key::P);
+  CHECK(plain.viewer.title("s", 0, 0).find("no decoding ahead") == std::string::npos);
+}
