@@ -4,6 +4,7 @@
 #include <chrono>
 #include <set>
 #include <span>
+#include <type_traits>
 
 #include "acquire/mesh_io.h"
 #include "engine/render/btf_view.h"
@@ -255,6 +256,27 @@ void SceneRenderer::setPrefetch(bool prefetch) {
     for (auto& pass : o.passes) pass->setPrefetch({.enabled = prefetch});
 }
 
+std::vector<double> SceneRenderer::shadowKey(double t, size_t light, const Bounds& bounds) const {
+  std::vector<double> key;
+  const auto add = [&key](const auto& values) {
+    for (int i = 0; i < values.length(); ++i) {
+      if constexpr (std::is_arithmetic_v<std::decay_t<decltype(values[i])>>) key.push_back(double(values[i]));
+      else
+        for (int j = 0; j < values[i].length(); ++j) key.push_back(double(values[i][j]));
+    }
+  };
+  add(scene_.lights[light].directionAt(t));
+  add(bounds.centre);
+  key.push_back(bounds.radius);
+  for (const BtfObject& o : objects_) {
+    add(o.desc->objectToWorld(t));
+    const engine::Deformation d = deformationAt(*o.desc, t);
+    key.insert(key.end(), {d.squash, d.bendDegPerUnit, d.twistDegPerUnit});
+  }
+  for (const MeshObject& m : meshes_) add(m.desc->transform.at(t));
+  return key;
+}
+
 void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera& camera, SceneFrameStats* stats, bool timed) {
   const auto t0 = std::chrono::steady_clock::now();
   engine::PbrLighting lighting;
@@ -289,16 +311,24 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
   if (atlas_) {
     const Bounds bounds = sceneBounds(t);
     atlas_->beginFrame(frame.cmd());
+    shadowKeys_.resize(scene_.lights.size());
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
       if (shadowSlot_[l] == BTFX_NO_SHADOW) continue;
       lightClip[l] = glm::mat4(engine::ShadowAtlas::lightViewProjection(scene_.lights[l].directionAt(t), bounds.centre, bounds.radius));
-      atlas_->beginMap(frame.cmd());
-      for (size_t i = 0; i < objects_.size(); ++i)
-        objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
-      for (size_t i = 0; i < meshes_.size(); ++i)
-        meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(meshes_[i].desc->transform.at(t)),
-                                    uint32_t(1 + objects_.size() + i));
-      atlas_->endMap(frame.cmd(), shadowSlot_[l]);
+      // The atlas keeps a map across frames: one whose light and casters have not moved is not drawn again
+      // (frames in flight only read it; the last frame that drew it made its copy visible to later reads).
+      std::vector<double> key = shadowKey(t, l, bounds);
+      if (key != shadowKeys_[l]) {
+        shadowKeys_[l] = std::move(key);
+        ++shadowMapsDrawn_;
+        atlas_->beginMap(frame.cmd());
+        for (size_t i = 0; i < objects_.size(); ++i)
+          objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
+        for (size_t i = 0; i < meshes_.size(); ++i)
+          meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(meshes_[i].desc->transform.at(t)),
+                                      uint32_t(1 + objects_.size() + i));
+        atlas_->endMap(frame.cmd(), shadowSlot_[l]);
+      }
       const float floor = float(1.0 - scene_.lights[l].shadowStrength);
       const float texel = float(2.0 * bounds.radius / atlas_->size());
       lighting.lights[l].shadow = atlas_->lookup(lightClip[l], shadowSlot_[l], BTFX_SELF_NONE, floor, 1.5f * texel);

@@ -75,6 +75,8 @@ public:
   bool prefetch() const { return options_.prefetch; }
   const Scene& scene() const { return scene_; }
   // The centre of the sphere that holds everything at time t: what a viewer's camera orbits.
+  // Shadow maps drawn so far; a map is kept while its light and every caster stay where they were.
+  size_t shadowMapsDrawn() const { return shadowMapsDrawn_; }
   glm::dvec3 focus(double t) const { return sceneBounds(t).centre; }
   double extent(double t) const { return sceneBounds(t).radius; }
   // Holds light `index` at `direction` (toward the light, world frame) from now on (a viewer's drag).
@@ -139,6 +141,12 @@ private:
   std::unique_ptr<engine::ShadowAtlas> atlas_; // null: no light casts shadows
   std::unique_ptr<engine::ShadowCasterPass> casters_;
   std::vector<uint32_t> shadowSlot_;           // per light: its map in the atlas, or BTFX_NO_SHADOW
+  // Per light: what its map was last drawn from (shadowKey); a frame with the same key keeps the map.
+  std::vector<std::vector<double>> shadowKeys_;
+  size_t shadowMapsDrawn_ = 0;
+  // Everything a light's shadow map depends on at time t: its direction, the scene bounds, every caster's
+  // transform and analytic deformation.
+  std::vector<double> shadowKey(double t, size_t light, const Bounds& bounds) const;
   engine::RenderTarget target_;
   std::unique_ptr<engine::Buffer> background_; // the background image at the frame's size; null: the colour
   engine::GpuTimer timer_; // marks: start, decoded, shadows, meshes, captured objects

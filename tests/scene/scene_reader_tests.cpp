@@ -2,6 +2,8 @@
 // the file and the key's path; version 1 still reads.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "scene/scene.h"
@@ -13,7 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path& dir() {
-  static const fs::path d = test::freshDir("scene_reader");
+  // One folder a process: ctest runs each test case as its own process, two at a time, and a shared
+  // folder would be emptied by one while the other writes into it.
+  static const fs::path d = test::freshDir(("scene_reader-" + std::to_string(::getpid())).c_str());
   return d;
 }
 

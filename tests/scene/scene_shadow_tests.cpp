@@ -121,3 +121,31 @@ TEST_CASE("a background image is stretched over the frame, behind everything; --
   transparent.transparent = true;
   CHECK(scene::SceneRenderer(gpu.device(), s, transparent).render(0).pixel(0, 0)[3] == 0.0f);
 }
+
+TEST_CASE("a shadow map is kept while its light and every caster stay where they were, and redrawn when one moves") {
+  const fs::path dir = test::freshDir("scene_shadow_reuse");
+  format::writeModel(dir / "square.btfm", test::greySquare());
+  std::string text = sceneText(true);
+  // The box moves from t = 1 s to 2 s; the light and the squares stay.
+  const std::string fixedBox = R"("translation": [-1.5, 1, 0]})";
+  REQUIRE(text.find(fixedBox) != std::string::npos);
+  text.replace(text.find(fixedBox), fixedBox.size(), R"("translation": {"keys": [[1, [-1.5, 1, 0]], [2, [-1.0, 1, 0.3]]]}})");
+  std::ofstream(dir / "moving.json") << text;
+  test::GpuFixture gpu;
+  const scene::Scene scene = scene::readScene(dir / "moving.json");
+  scene::SceneRenderer kept(gpu.device(), scene, {});
+  const image::ImageData first = kept.render(0);
+  CHECK(kept.shadowMapsDrawn() == 1);
+  CHECK(kept.render(0.5).rgba == first.rgba); // nothing moved before t = 1
+  CHECK(kept.shadowMapsDrawn() == 1);
+  const image::ImageData moved = kept.render(2);
+  CHECK(kept.shadowMapsDrawn() == 2);
+  CHECK(moved.rgba != first.rgba); // the box and its shadow moved
+  CHECK(kept.render(2).rgba == moved.rgba);
+  CHECK(kept.shadowMapsDrawn() == 2);
+  // Each picture is the one a renderer that draws its map afresh makes.
+  scene::SceneRenderer fresh(gpu.device(), scene, {});
+  CHECK(fresh.render(2).rgba == moved.rgba);
+  CHECK(kept.render(0).rgba == first.rgba);
+  CHECK(kept.shadowMapsDrawn() == 3);
+}

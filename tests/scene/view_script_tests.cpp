@@ -2,6 +2,8 @@
 // and every bad key or value an Input error naming the file and the key's path.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "scene/view_script.h"
@@ -13,7 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path& dir() {
-  static const fs::path d = test::freshDir("view_script");
+  // One folder a process: ctest runs each test case as its own process, two at a time, and a shared
+  // folder would be emptied by one while the other writes into it.
+  static const fs::path d = test::freshDir(("view_script-" + std::to_string(::getpid())).c_str());
   return d;
 }
 
