@@ -17,6 +17,10 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 0) out vec4 outColor;
 
 const float PI = 3.14159265358979;
+// The lights a pipeline is made for (engine/render/pbr_mesh_pass.h): a constant loop bound, so that
+// llvmpipe unrolls the loop and indexes the lights with constants (a loop bounded by the uniform costs
+// about as much as the shading).
+layout(constant_id = 0) const uint kLights = BTFX_MAX_LIGHTS;
 
 void main() {
   vec3 n = normalize(inNormal);
@@ -29,7 +33,8 @@ void main() {
   vec3 diffuse = (1.0 - metallic) * base;
   vec3 color = shading.ambient.rgb * base;
   float nv = max(dot(n, v), 1e-4);
-  for (uint i = 0u; i < shading.lightCount; ++i) {
+  for (uint i = 0u; i < kLights; ++i) {
+    if (i >= shading.lightCount) break;
     vec3 l = shading.lights[i].direction.xyz;
     float nl = dot(n, l);
     if (nl <= 0.0) continue;

@@ -9,19 +9,21 @@
 
 namespace btfx::engine {
 
-PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed)
+PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, uint32_t lights)
     : vertex_(device, "pbr_mesh.vert"), fragment_(device, "pbr_mesh.frag"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_,
-                                   [closed] {
+                                   [closed, lights] {
                                      GraphicsState s = RenderTarget::graphicsState();
                                      // Culling saves shading what the front hides (llvmpipe shades before depth).
                                      s.cullMode = closed ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+                                     s.fragmentConstants = {std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)};
                                      return s;
                                    }(),
                                    sizeof(gpu::PbrMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
-      noAtlas_(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas"), indexCount_(uint32_t(mesh.indices.size())) {
+      noAtlas_(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas"), indexCount_(uint32_t(mesh.indices.size())),
+      lights_(std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)) {
   if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
 }
@@ -32,7 +34,10 @@ void PbrMeshPass::draw(Frame& frame, const PbrLighting& lighting, const glm::mat
   shading.material = glm::vec4(material.roughness, material.metallic, 0.0f, 0.0f);
   shading.cameraPosition = glm::vec4(lighting.cameraPosition, 1.0f);
   shading.ambient = glm::vec4(lighting.ambient, 0.0f);
-  shading.lightCount = uint32_t(std::min<size_t>(lighting.lights.size(), BTFX_MAX_LIGHTS));
+  if (lighting.lights.size() > lights_)
+    throw Failure(runtimeError("PbrMeshPass: " + std::to_string(lighting.lights.size()) + " lights, but the pass was made for " +
+                               std::to_string(lights_)));
+  shading.lightCount = uint32_t(lighting.lights.size());
   for (uint32_t i = 0; i < shading.lightCount; ++i)
     shading.lights[i] = {glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f), glm::vec4(lighting.lights[i].radiance, 0.0f),
                          lighting.shadowAtlas ? lighting.lights[i].shadow : ShadowAtlas::none()};

@@ -49,7 +49,9 @@ public:
   // The mesh needs shading normals (addShadingNormals for one read from a file). A closed mesh (the box,
   // sphere and torus primitives) is drawn with its back faces culled, counter-clockwise seen from outside;
   // any other (planes, files, which may be open or wound either way) from both sides.
-  PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false);
+  // `lights`: the most lights a draw passes (1 .. BTFX_MAX_LIGHTS), which the fragment shader's loop is
+  // specialised for; the scene's light count.
+  PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false, uint32_t lights = BTFX_MAX_LIGHTS);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
   // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap).
@@ -60,7 +62,7 @@ private:
   Pipeline pipeline_;
   Buffer vertices_, indices_;
   TexelBuffer noAtlas_; // bound where the frame has no shadow maps
-  uint32_t indexCount_;
+  uint32_t indexCount_, lights_;
 };
 
 } // namespace btfx::engine

@@ -75,6 +75,11 @@ Pipeline Pipeline::graphics(const Device& device, const Shader& vertex, const Sh
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment.module();
   stages[1].pName = "main";
+  std::vector<VkSpecializationMapEntry> entries(state.fragmentConstants.size());
+  for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = {i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)};
+  const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                            state.fragmentConstants.size() * sizeof(uint32_t), state.fragmentConstants.data()};
+  if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
   VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};

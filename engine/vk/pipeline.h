@@ -25,6 +25,8 @@ struct GraphicsState {
   // Adds the colour, weighted by its alpha, to what is there (src alpha, 1), keeping the frame's alpha,
   // with no depth writes: a second light's contribution over a surface already drawn. Wins over alphaBlend.
   bool additiveBlend = false;
+  // Values of the fragment shader's specialisation constants 0, 1, ... (32-bit each; empty: its defaults).
+  std::vector<uint32_t> fragmentConstants;
 };
 
 // What one binding is bound to: a buffer (storage or uniform buffer) or a buffer view (uniform or
