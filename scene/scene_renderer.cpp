@@ -4,7 +4,8 @@
 #include <chrono>
 #include <set>
 #include <span>
-#include <type_traits>
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include "acquire/mesh_io.h"
 #include "engine/render/btf_view.h"
@@ -259,13 +260,7 @@ void SceneRenderer::setPrefetch(bool prefetch) {
 
 std::vector<double> SceneRenderer::shadowKey(double t, size_t light, const Bounds& bounds) const {
   std::vector<double> key;
-  const auto add = [&key](const auto& values) {
-    for (int i = 0; i < values.length(); ++i) {
-      if constexpr (std::is_arithmetic_v<std::decay_t<decltype(values[i])>>) key.push_back(double(values[i]));
-      else
-        for (int j = 0; j < values[i].length(); ++j) key.push_back(double(values[i][j]));
-    }
-  };
+  const auto add = [&key](const auto& v) { key.insert(key.end(), glm::value_ptr(v), glm::value_ptr(v) + sizeof(v) / sizeof(double)); };
   add(scene_.lights[light].directionAt(t));
   add(bounds.centre);
   key.push_back(bounds.radius);

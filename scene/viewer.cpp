@@ -114,7 +114,6 @@ void Viewer::switchPath(engine::FrameContext& frames) {
   frames.wait(); // the frames in flight draw with the renderer about to be replaced
   RenderOptions next = options_;
   next.path = options_.path == engine::RenderPath::Decode ? engine::RenderPath::Factored : engine::RenderPath::Decode;
-  next.alpha = renderer_->alpha();
   try {
     renderer_ = rebuild(next);
     options_ = next;

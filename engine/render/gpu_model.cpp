@@ -24,21 +24,31 @@ static_assert(uint32_t(format::Method::Svd) == BTFX_METHOD_SVD && uint32_t(forma
 // n rounded up to the texel rows' alignment.
 size_t alignedRow(size_t n) { return (n + BTFX_TEXEL_ROW_ALIGN - 1) / BTFX_TEXEL_ROW_ALIGN * BTFX_TEXEL_ROW_ALIGN; }
 
-// The tensor the GPU decodes for (polygon, channel): the stored one, its SVD form for Tucker, or an
-// opaque polygon's alpha (no terms, no DC, the constant 1).
-const format::ModelChannel& gpuTensor(const format::Model& model, size_t polygon, size_t channel, format::ModelChannel& converted) {
+// The tensors the GPU decodes, [polygon * stride + channel]: the stored ones, or an opaque polygon's
+// alpha (no terms, no DC, the constant 1). Tucker tensors are turned into their SVD form once, into
+// `converted`, which the result points into.
+std::vector<const format::ModelChannel*> gpuTensors(const format::Model& model, size_t stride,
+                                                    std::vector<format::ModelChannel>& converted) {
   static const format::ModelChannel opaque{};
-  const format::ModelChannel* alpha = channel == model.channels ? model.alphaChannel(polygon) : nullptr;
-  const format::ModelChannel& stored =
-      channel < model.channels ? model.tensors[polygon * model.channels + channel] : (alpha != nullptr ? *alpha : opaque);
-  if (stored.method != format::Method::Tucker) return stored;
-  converted = format::svdFormOfTucker(stored);
-  return converted;
+  std::vector<const format::ModelChannel*> out(model.polygonCount() * stride);
+  size_t tucker = 0;
+  for (const format::ModelChannel& t : model.tensors) tucker += t.method == format::Method::Tucker;
+  for (const std::optional<format::ModelChannel>& a : model.alpha) tucker += a && a->method == format::Method::Tucker;
+  converted.reserve(tucker); // exactly: no reallocation moves what `out` points at
+  for (size_t i = 0; i < out.size(); ++i) {
+    const size_t polygon = i / stride, channel = i % stride;
+    const format::ModelChannel* alpha = channel == model.channels ? model.alphaChannel(polygon) : nullptr;
+    const format::ModelChannel& stored =
+        channel < model.channels ? model.tensors[polygon * model.channels + channel] : (alpha != nullptr ? *alpha : opaque);
+    out[i] = stored.method == format::Method::Tucker ? &converted.emplace_back(format::svdFormOfTucker(stored)) : &stored;
+  }
+  return out;
 }
 
-// Int16 values a tensor takes in the array: the texel rows padded, the other modes, the DC.
-size_t int16Count(const format::ModelChannel& t, size_t texels) {
-  size_t n = t.terms.terms() * alignedRow(texels) + t.dc.q.size();
+// Int16 factor values a tensor takes in the array: its texel rows padded, then the other modes (the DC
+// follows them).
+size_t factorValues(const format::ModelChannel& t, size_t texels) {
+  size_t n = t.terms.terms() * alignedRow(texels);
   for (size_t mode = 1; mode < t.terms.q.size(); ++mode) n += t.terms.q[mode].size();
   return n;
 }
@@ -50,7 +60,8 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
       polygons_(uint32_t(model.polygonCount())),
       colourSpace_(model.colourSpace == format::ColourSpace::LumChroma ? BTFX_COLOUR_LUM_CHROMA : BTFX_COLOUR_RGB) {
   const size_t tensors = size_t(polygons_) * stride_;
-  format::ModelChannel converted;
+  std::vector<format::ModelChannel> converted;
+  const std::vector<const format::ModelChannel*> sources = gpuTensors(model, stride_, converted);
   // First the layout: the table, the floats and the int16 array's size.
   std::vector<gpu::ModelTensor> table;
   std::vector<float> f;
@@ -58,7 +69,7 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
   size_t q = 0; // int16 values so far
   for (size_t i = 0; i < tensors; ++i) {
     const size_t polygon = i / stride_, channel = i % stride_;
-    const format::ModelChannel& t = gpuTensor(model, polygon, channel, converted);
+    const format::ModelChannel& t = *sources[i];
     const float constant = channel == channels_ && model.alphaChannel(polygon) == nullptr ? 1.0f : 0.0f;
     const auto method = uint32_t(t.method);
     if (method > BTFX_METHOD_TPE4)
@@ -75,7 +86,7 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
     e.coefficientOffset = uint32_t(coefficientCount_);
     coefficientCount_ += 3 * (size_t(terms) + 1);
     e.constantValue = constant;
-    q += int16Count(t, grid_.texels) - t.dc.q.size();
+    q += factorValues(t, grid_.texels);
     e.dcOffset = t.dc.q.empty() ? BTFX_NO_DC : uint32_t(q);
     e.dcScale = t.dc.q.empty() ? 0.0f : t.dc.scale;
     q += t.dc.q.size();
@@ -101,7 +112,7 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
   const size_t pad = alignedRow(grid_.texels) - grid_.texels;
   size_t written = 0; // values before this one are written (the gaps that align a tensor are zeroed)
   for (size_t i = 0; i < tensors; ++i) {
-    const format::ModelChannel& t = gpuTensor(model, i / stride_, i % stride_, converted);
+    const format::ModelChannel& t = *sources[i];
     std::fill(out.begin() + ptrdiff_t(written), out.begin() + ptrdiff_t(table[i].factorOffset), int16_t(0));
     int16_t* at = out.data() + table[i].factorOffset;
     for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
