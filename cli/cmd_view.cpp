@@ -48,8 +48,8 @@ struct FrameClock {
 void viewLitMesh(const engine::Device& device, int width, int height, int frameLimit) {
   engine::Window window(device, width, height, "btfx");
   engine::LitMeshScene scene = engine::defaultLitMeshScene(width, height);
-  engine::LitMeshPass pass(device, scene.mesh);
-  engine::RenderTarget target(device, uint32_t(width), uint32_t(height));
+  engine::LitMeshPass pass(device, scene.mesh, window.targetFormat());
+  engine::RenderTarget target(device, uint32_t(width), uint32_t(height), false, window.targetFormat());
   engine::FrameContext frames(device); // two frames in flight
   const auto start = std::chrono::steady_clock::now();
   int frame = 0;
@@ -84,6 +84,7 @@ struct ViewOptions {
   int frames = 0;
   double step = 0; // seconds of scene time per frame; 0: the wall clock
   bool noAlpha = false;
+  bool floatFrame = false; // draw RGBA32F and blit, as before the window's own format was drawn
 };
 
 void viewScene(const engine::Device& device, const ViewOptions& o) {
@@ -93,10 +94,13 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
   options.path = o.path;
   options.camera = o.camera;
   options.alpha = !o.noAlpha;
-  scene::Viewer viewer(device, scene, options);
-  if (o.bareModel) viewer.frameModel();
   const int width = o.size.empty() ? scene.width : o.size[0], height = o.size.empty() ? scene.height : o.size[1];
   engine::Window window(device, width, height, "btfx view");
+  // The window's 8-bit sRGB format: a quarter of the bytes to clear and blend, and a copy instead of a
+  // converting blit to show it.
+  options.colorFormat = o.floatFrame ? engine::RenderTarget::kColorFormat : window.targetFormat();
+  scene::Viewer viewer(device, scene, options);
+  if (o.bareModel) viewer.frameModel();
   engine::FrameContext frames(device); // two frames in flight: frame N + 1 is planned while the GPU draws frame N
   std::printf("%s", scene::Viewer::controls());
   // A script is reproducible: its step_s, else --step, else one scene frame per frame.
@@ -110,7 +114,7 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto last = start, titled = start;
   FrameClock clock;
-  std::vector<double> runMs; // every frame after the first frame's loading
+  std::vector<double> runMs; // every frame after the first one's decoding
   std::string timesCsv = "frame,ms,scene_s\n"; // --frame-times: the time since the previous frame, the scene time
   int frame = 0;
   for (; !window.shouldClose() && (frameLimit == 0 || frame < frameLimit); ++frame) {
@@ -118,7 +122,9 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
     const double ms = std::chrono::duration<double, std::milli>(now - last).count();
     last = now;
     if (frame > 0) clock.add(std::chrono::duration<double>(now - start).count(), ms);
-    if (frame > 1) runMs.push_back(ms); // frame 1's time holds the first frame's loading
+    // The first frame decodes every texture it sees; a frame is presented, and so waited for, by the next
+    // one (engine/vk/window.h), so that wait lands in frame 2's time.
+    if (frame > 2) runMs.push_back(ms);
     // On the wall clock a slow frame (the first frame's loading, a burst of decoding) advances the scene by
     // at most kMaxAdvanceSeconds: a hitch holds the animation rather than jumping the camera to where every
     // texture is new, which would make the next frame slow too.
@@ -185,7 +191,8 @@ Command addViewCommand(CLI::App& root) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, engine::RenderPath>{{"decode", engine::RenderPath::Decode},
                                                                                     {"factored", engine::RenderPath::Factored}}));
   app->add_option("--step", v.step, "Scene seconds per frame (for scripted runs; default: the wall clock)")->check(CLI::Range(0.0, 1e3));
-  app->add_option("--screenshot", v.screenshot, "Write the last frame here when the viewer closes (.png or .exr)");
+  app->add_option("--screenshot", v.screenshot,
+                  "Write the last frame here when the viewer closes (.png or .exr; 8-bit codes unless --float-frame)");
   app->add_option("--script", v.scriptFile,
                   "Drive the viewer from a JSON script (scenes/README.md, View scripts): mouse drags, wheel, keys, "
                   "cameras, window sizes and screenshots at given frames; closes after the script's last frame");
@@ -193,6 +200,9 @@ Command addViewCommand(CLI::App& root) {
                   "Write every frame's time here when the viewer closes (CSV: frame, ms since the previous frame, scene "
                   "seconds)");
   app->add_flag("--no-alpha", v.noAlpha, "Start with the paper's alpha blend off (the a key switches)");
+  app->add_flag("--float-frame", v.floatFrame,
+                "Draw frames in linear RGBA32F, as btfx render does, and convert them to the window's format (slower; "
+                "for .exr screenshots at full precision). Default: draw in the window's 8-bit sRGB format");
   app->add_flag("--validate", o->validate, "Run with the Vulkan validation layer");
   return {app, [o] {
             // Read before the window system and the device: a bad scene or script fails at once (exit 2,

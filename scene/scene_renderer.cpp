@@ -80,7 +80,7 @@ engine::BtfView firstObjectView(const Scene& scene, double t) {
 
 SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, const RenderOptions& options)
     : device_(&device), scene_(scene), options_(options), camera_(&scene_.cameras.front()),
-      target_(device, uint32_t(scene.width), uint32_t(scene.height), options.depth), timer_(device, 5), frames_(device, 1) {
+      target_(device, uint32_t(scene.width), uint32_t(scene.height), options.depth, options.colorFormat), timer_(device, 5), frames_(device, 1) {
   const std::string file = scene_.file.string();
   if (!options.camera.empty()) {
     camera_ = scene_.camera(options.camera);
@@ -130,7 +130,7 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     const bool deformed = !object.deformedMesh.empty() || o.analyticDeformation();
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
       auto pass = std::make_unique<engine::BtfModelPass>(device, *object.source, options.path,
-                                                         engine::cacheSlotsFor(*object.source, deformed));
+                                                         engine::cacheSlotsFor(*object.source, deformed), options.colorFormat);
       if (!object.deformedMesh.empty()) pass->setPositions(object.deformedMesh);
       pass->setPrefetch({.enabled = options.prefetch});
       object.passes.push_back(std::move(pass));
@@ -140,7 +140,7 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
   for (const MeshObjectDesc& m : scene_.meshes) {
     const MeshAsset asset = loadMesh(m);
     meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh.positions), asset.material, std::make_unique<engine::PbrMeshPass>(device, asset.mesh, asset.closed,
-                                                                                                    uint32_t(scene_.lights.size()))});
+                                                                                                    uint32_t(scene_.lights.size()), options.colorFormat)});
   }
   // Shadow maps where something can receive a foreign shadow: a mesh, or a second captured object.
   uint32_t shadowed = 0;
@@ -158,16 +158,30 @@ void SceneRenderer::makeBackground() {
   background_.reset();
   if (scene_.backgroundImage.empty() || options_.transparent) return; // --transparent leaves it out, for compositing
   const image::ImageData pixels = image::resizeImage(image::readImage(scene_.backgroundImage), scene_.width, scene_.height);
-  background_ = std::make_unique<engine::Buffer>(*device_, pixels.rgba.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                                 engine::MemoryUse::Upload);
-  background_->write(pixels.rgba.data(), pixels.rgba.size() * sizeof(float));
+  if (options_.colorFormat == engine::RenderTarget::kColorFormat) {
+    background_ = std::make_unique<engine::Buffer>(*device_, pixels.rgba.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                   engine::MemoryUse::Upload);
+    background_->write(pixels.rgba.data(), pixels.rgba.size() * sizeof(float));
+    return;
+  }
+  // An 8-bit sRGB target: the codes the target's format stores (colour encoded, alpha linear).
+  const bool bgra = options_.colorFormat == VK_FORMAT_B8G8R8A8_SRGB;
+  std::vector<uint8_t> codes(pixels.rgba.size());
+  for (size_t i = 0; i < codes.size(); i += 4) {
+    codes[i + (bgra ? 2 : 0)] = image::linearToSrgb8(pixels.rgba[i + 0]);
+    codes[i + 1] = image::linearToSrgb8(pixels.rgba[i + 1]);
+    codes[i + (bgra ? 0 : 2)] = image::linearToSrgb8(pixels.rgba[i + 2]);
+    codes[i + 3] = uint8_t(std::lround(std::clamp(pixels.rgba[i + 3], 0.0f, 1.0f) * 255.0f));
+  }
+  background_ = std::make_unique<engine::Buffer>(*device_, codes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, engine::MemoryUse::Upload);
+  background_->write(codes.data(), codes.size());
 }
 
 void SceneRenderer::resize(int width, int height) {
   if (width == scene_.width && height == scene_.height) return;
   frames_.wait(); // render()'s own frames (the caller's are the caller's to wait for)
   scene_.width = width, scene_.height = height;
-  target_ = engine::RenderTarget(*device_, uint32_t(width), uint32_t(height), options_.depth);
+  target_ = engine::RenderTarget(*device_, uint32_t(width), uint32_t(height), options_.depth, options_.colorFormat);
   makeBackground();
 }
 

@@ -38,6 +38,10 @@ struct RenderOptions {
   std::filesystem::path model, database;
   bool transparent = false;      // background alpha 0
   bool depth = false;            // render() also reads the depth back: ImageData::depth, EXR's Z channel
+  // The target's colour format: RGBA32F (files, measurements), or a window's 8-bit sRGB format, which a
+  // viewer copies to its swapchain as it is (engine/vk/render_target.h). render() returns linear floats
+  // either way; from an 8-bit target they hold its codes (each light's draw rounds to them).
+  VkFormat colorFormat = engine::RenderTarget::kColorFormat;
 };
 
 // What one frame asked of the captured objects' passes, and where its time went: CPU planning and

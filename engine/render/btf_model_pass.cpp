@@ -25,8 +25,8 @@ uint32_t sideOf(size_t texels) {
 
 const char* renderPathName(RenderPath path) { return path == RenderPath::Decode ? "decode" : "factored"; }
 
-static GraphicsState graphicsState(const TextureSource& source, bool additive = false) {
-  GraphicsState state = RenderTarget::graphicsState();
+static GraphicsState graphicsState(const TextureSource& source, VkFormat colorFormat, bool additive = false) {
+  GraphicsState state = RenderTarget::graphicsState(colorFormat);
   state.alphaBlend = source.hasAlpha();
   state.additiveBlend = additive;
   return state;
@@ -38,12 +38,12 @@ static const GpuModel* factorsFor(TextureSource& source, RenderPath path) {
   return source.gpuModel();
 }
 
-BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots)
+BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots, VkFormat colorFormat)
     : device_(&device), source_(&source), path_(path), gpuModel_(factorsFor(source, path)), indices_(source.mesh().indices),
-      side_(sideOf(source.grid().texels)), vertex_(device, path == RenderPath::Decode ? "decode.vert" : "factored.vert"),
+      side_(sideOf(source.grid().texels)), colorFormat_(colorFormat), vertex_(device, path == RenderPath::Decode ? "decode.vert" : "factored.vert"),
       fragment_(device, path == RenderPath::Decode ? "decode.frag" : "factored.frag"),
       factorShader_(device, "factored_coefficients.comp"),
-      pipeline_(Pipeline::graphics(device, vertex_, fragment_, graphicsState(source), sizeof(gpu::BtfModelConstants))),
+      pipeline_(Pipeline::graphics(device, vertex_, fragment_, graphicsState(source, colorFormat), sizeof(gpu::BtfModelConstants))),
       factorPipeline_(Pipeline::compute(device, factorShader_, sizeof(gpu::FactorConstants))),
       positions_(std::make_shared<Buffer>(makeStorageBuffer<float>(device, source.mesh().positions))),
       indexBuffer_(makeStorageBuffer<uint32_t>(device, source.mesh().indices)),
@@ -186,7 +186,7 @@ void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, const DrawO
                                          gpuModel_ ? gpuModel_->colourSpace() : BTFX_COLOUR_RGB,
                                          glm::vec4(options.tint, 1.0f)};
   if (options.additive && !additivePipeline_)
-    additivePipeline_.emplace(Pipeline::graphics(*device_, vertex_, fragment_, graphicsState(*source_, true), sizeof(gpu::BtfModelConstants)));
+    additivePipeline_.emplace(Pipeline::graphics(*device_, vertex_, fragment_, graphicsState(*source_, colorFormat_, true), sizeof(gpu::BtfModelConstants)));
   const Pipeline& pipeline = options.additive ? *additivePipeline_ : pipeline_;
   const bool shadowed = options.shadow && options.shadowAtlas;
   const gpu::BtfShadow shadow{shadowed ? *options.shadow : ShadowAtlas::none()};

@@ -22,6 +22,7 @@
 #include "engine/render/frame_plan.h"
 #include "engine/render/gpu_model.h"
 #include "engine/vk/pipeline.h"
+#include "engine/vk/render_target.h"
 #include "engine/vk/shader.h"
 #include "engine/vk/texel_buffer.h"
 #include "engine/render/texture_source.h"
@@ -45,7 +46,9 @@ class BtfModelPass {
 public:
   // cacheSlots bounds the decoded textures kept (each channels x texels floats); unused by the factored
   // path, which needs a source with factors (a compressed model). `source` must outlive the pass.
-  BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots);
+  // `colorFormat`: that of the RenderTarget it draws into.
+  BtfModelPass(const Device& device, TextureSource& source, RenderPath path, uint32_t cacheSlots,
+               VkFormat colorFormat = RenderTarget::kColorFormat);
 
   // Samples the frame's conditions and records the compute work, after a barrier that orders it behind
   // the reads of frames still in flight and before this frame's vertex and fragment reads. On the
@@ -103,6 +106,7 @@ private:
   const GpuModel* gpuModel_; // null for sources without factors
   std::vector<uint32_t> indices_;
   uint32_t side_;
+  VkFormat colorFormat_;
   Shader vertex_, fragment_, factorShader_;
   Pipeline pipeline_, factorPipeline_;
   mutable std::optional<Pipeline> additivePipeline_; // made on the first additive draw

@@ -4,9 +4,9 @@
 #include "engine/vk/render_target.h"
 
 namespace btfx::engine {
-LitMeshPass::LitMeshPass(const Device& device, const Mesh& mesh)
+LitMeshPass::LitMeshPass(const Device& device, const Mesh& mesh, VkFormat colorFormat)
     : vertex_(device, "lit_mesh.vert"), fragment_(device, "lit_mesh.frag"),
-      pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(), sizeof(gpu::LitMeshConstants))),
+      pipeline_(Pipeline::graphics(device, vertex_, fragment_, RenderTarget::graphicsState(colorFormat), sizeof(gpu::LitMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
       indexCount_(uint32_t(mesh.indices.size())) {

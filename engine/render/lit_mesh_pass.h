@@ -4,6 +4,7 @@
 #include "engine/vk/buffer.h"
 #include "engine/render/mesh.h"
 #include "engine/vk/pipeline.h"
+#include "engine/vk/render_target.h"
 #include "engine/vk/shader.h"
 
 #include <array>
@@ -14,7 +15,8 @@ class Device;
 
 class LitMeshPass {
 public:
-  LitMeshPass(const Device& device, const Mesh& mesh);
+  // `colorFormat`: that of the RenderTarget it draws into.
+  LitMeshPass(const Device& device, const Mesh& mesh, VkFormat colorFormat = RenderTarget::kColorFormat);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(VkCommandBuffer cmd, const gpu::LitMeshConstants& constants) const;
 

@@ -9,11 +9,11 @@
 
 namespace btfx::engine {
 
-PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, uint32_t lights)
+PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, uint32_t lights, VkFormat colorFormat)
     : vertex_(device, "pbr_mesh.vert"), fragment_(device, "pbr_mesh.frag"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_,
-                                   [closed, lights] {
-                                     GraphicsState s = RenderTarget::graphicsState();
+                                   [closed, lights, colorFormat] {
+                                     GraphicsState s = RenderTarget::graphicsState(colorFormat);
                                      // Culling saves shading what the front hides (llvmpipe shades before depth).
                                      s.cullMode = closed ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
                                      s.fragmentConstants = {std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)};

@@ -10,6 +10,7 @@
 #include "engine/vk/buffer.h"
 #include "engine/vk/frame_context.h"
 #include "engine/vk/pipeline.h"
+#include "engine/vk/render_target.h"
 #include "engine/vk/shader.h"
 #include "engine/vk/texel_buffer.h"
 #include "shaders/layout.h"
@@ -50,8 +51,9 @@ public:
   // sphere and torus primitives) is drawn with its back faces culled, counter-clockwise seen from outside;
   // any other (planes, files, which may be open or wound either way) from both sides.
   // `lights`: the most lights a draw passes (1 .. BTFX_MAX_LIGHTS), which the fragment shader's loop is
-  // specialised for; the scene's light count.
-  PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false, uint32_t lights = BTFX_MAX_LIGHTS);
+  // specialised for; the scene's light count. `colorFormat`: that of the RenderTarget it draws into.
+  PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false, uint32_t lights = BTFX_MAX_LIGHTS,
+              VkFormat colorFormat = RenderTarget::kColorFormat);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
   // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap).

@@ -1,6 +1,12 @@
 #include "engine/vk/render_target.h"
 
+#include <array>
+#include <cstdint>
 #include <cstring>
+#include <string>
+
+#include "base/error.h"
+#include "image/srgb.h"
 
 #include "engine/vk/buffer.h"
 #include "engine/vk/device.h"
@@ -34,9 +40,22 @@ void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImage
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-RenderTarget::RenderTarget(const Device& device, uint32_t width, uint32_t height, bool readableDepth)
+bool RenderTarget::supportsColorFormat(VkFormat format) {
+  return format == kColorFormat || format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB;
+}
+
+uint32_t RenderTarget::texelBytes(VkFormat format) { return format == kColorFormat ? 16 : 4; }
+
+static VkFormat checkedColorFormat(VkFormat format) {
+  if (!RenderTarget::supportsColorFormat(format))
+    throw Failure(runtimeError("RenderTarget: colour format " + std::to_string(int(format)) +
+                               " is not RGBA32F or an 8-bit sRGB format"));
+  return format;
+}
+
+RenderTarget::RenderTarget(const Device& device, uint32_t width, uint32_t height, bool readableDepth, VkFormat color)
     : device_(&device),
-      color_(device, width, height, kColorFormat,
+      color_(device, width, height, checkedColorFormat(color),
              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT), // DST: a background copied in
       depth_(device, width, height, kDepthFormat,
              VkImageUsageFlags(VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) | (readableDepth ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u)),
@@ -65,8 +84,9 @@ void RenderTarget::begin(VkCommandBuffer cmd, const Buffer& background) {
 void RenderTarget::end(VkCommandBuffer cmd) { vkCmdEndRendering(cmd); }
 
 Readback RenderTarget::recordReadback(Frame& frame) {
-  const VkDeviceSize bytes = VkDeviceSize(width()) * height() * 16;
-  Readback out{std::make_shared<Buffer>(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback), nullptr, width(), height()};
+  const VkDeviceSize bytes = VkDeviceSize(width()) * height() * texelBytes(colorFormat());
+  Readback out{std::make_shared<Buffer>(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback), colorFormat(),
+               nullptr, width(), height()};
   frame.keep(out.buffer);
   transitionImage(frame.cmd(), color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkBufferImageCopy region{};
@@ -74,7 +94,8 @@ Readback RenderTarget::recordReadback(Frame& frame) {
   region.imageExtent = {width(), height(), 1};
   vkCmdCopyImageToBuffer(frame.cmd(), color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.buffer->handle(), 1, &region);
   if (readableDepth_) {
-    out.depth = std::make_shared<Buffer>(*device_, bytes / 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    out.depth = std::make_shared<Buffer>(*device_, VkDeviceSize(width()) * height() * sizeof(float),
+                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
     frame.keep(out.depth);
     // begin() leaves depth in the attachment layout; the next begin() starts again from UNDEFINED.
     transitionImage(frame.cmd(), depth_, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
@@ -97,7 +118,23 @@ image::ImageData RenderTarget::readback() {
 
 image::ImageData Readback::image() const {
   image::ImageData out{int(width), int(height)};
-  std::memcpy(out.rgba.data(), buffer->mapped(), out.rgba.size() * sizeof(float));
+  if (format == RenderTarget::kColorFormat) {
+    std::memcpy(out.rgba.data(), buffer->mapped(), out.rgba.size() * sizeof(float));
+  } else { // 8-bit sRGB colour, linear alpha: back to linear floats, which encode to the same codes
+    static const std::array<float, 256> linear = [] {
+      std::array<float, 256> t{};
+      for (int c = 0; c < 256; ++c) t[size_t(c)] = image::srgbToLinear(float(c) / 255.0f);
+      return t;
+    }();
+    const bool bgra = format == VK_FORMAT_B8G8R8A8_SRGB;
+    const auto* codes = static_cast<const uint8_t*>(buffer->mapped());
+    for (size_t i = 0; i < out.rgba.size(); i += 4) {
+      out.rgba[i + 0] = linear[codes[i + (bgra ? 2 : 0)]];
+      out.rgba[i + 1] = linear[codes[i + 1]];
+      out.rgba[i + 2] = linear[codes[i + (bgra ? 0 : 2)]];
+      out.rgba[i + 3] = float(codes[i + 3]) / 255.0f;
+    }
+  }
   if (depth) {
     out.depth.resize(size_t(width) * height);
     std::memcpy(out.depth.data(), depth->mapped(), out.depth.size() * sizeof(float));
@@ -109,16 +146,24 @@ image::ImageData Readback::image() const {
 
 namespace btfx::engine {
 
-void RenderTarget::recordBlit(VkCommandBuffer cmd, VkImage dst, VkExtent2D dstSize) {
+void RenderTarget::recordBlit(VkCommandBuffer cmd, VkImage dst, VkExtent2D dstSize, VkFormat dstFormat) {
   transitionImage(cmd, color_, colorLayout_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   colorLayout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  const bool same = dstSize.width == width() && dstSize.height == height();
+  if (same && dstFormat == colorFormat()) { // a window's own format: a plain copy (llvmpipe: a memcpy)
+    VkImageCopy copy{};
+    copy.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.extent = {width(), height(), 1};
+    vkCmdCopyImage(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+    return;
+  }
   VkImageBlit region{};
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.srcOffsets[1] = {int32_t(width()), int32_t(height()), 1};
   region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.dstOffsets[1] = {int32_t(dstSize.width), int32_t(dstSize.height), 1};
   // Same size: one texel to one pixel, and llvmpipe's nearest sampling costs far less than its linear.
-  const bool same = dstSize.width == width() && dstSize.height == height();
   vkCmdBlitImage(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                  &region, same ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
 }

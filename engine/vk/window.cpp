@@ -79,6 +79,7 @@ void Window::poll() {
   }
   if (resized_) {
     resized_ = false;
+    presentPending(); // its image belongs to the swapchain about to be replaced
     createSwapchain();
   }
 }
@@ -94,6 +95,10 @@ void Window::resize(int width, int height) {
     glfwWaitEventsTimeout(0.01);
   }
   resized_ = true; // whether or not its event has arrived yet
+}
+
+VkFormat Window::targetFormat() const {
+  return RenderTarget::supportsColorFormat(format_) ? format_ : RenderTarget::kColorFormat;
 }
 
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
@@ -132,9 +137,10 @@ void Window::createSwapchain() {
                              std::clamp(uint32_t(h), caps.minImageExtent.height, caps.maxImageExtent.height)};
   VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
   info.surface = surface_;
-  info.minImageCount = std::max(caps.minImageCount, 2u);
+  // One more than the least, so that a frame can be acquired while the previous one waits to be presented.
+  info.minImageCount = std::max(caps.minImageCount + 1, 2u);
   if (caps.maxImageCount) info.minImageCount = std::min(info.minImageCount, caps.maxImageCount);
-  info.imageFormat = format.format;
+  info.imageFormat = format_ = format.format;
   info.imageColorSpace = format.colorSpace;
   info.imageExtent = extent_;
   info.imageArrayLayers = 1;
@@ -152,7 +158,7 @@ void Window::createSwapchain() {
   VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device_.physical(), surface_, &modeCount, modes.data()));
   if (std::find(modes.begin(), modes.end(), VK_PRESENT_MODE_MAILBOX_KHR) != modes.end()) {
     info.presentMode = VK_PRESENT_MODE_MAILBOX_KHR;
-    info.minImageCount = std::max(info.minImageCount, 3u);
+    info.minImageCount = std::max(info.minImageCount, caps.minImageCount + 2);
     if (caps.maxImageCount) info.minImageCount = std::min(info.minImageCount, caps.maxImageCount);
   }
   info.clipped = VK_TRUE;
@@ -181,6 +187,7 @@ void Window::destroySwapchain() {
 Window::~Window() { release(); }
 
 void Window::release() {
+  if (swapchain_) presentPending(); // the last frame
   vkDeviceWaitIdle(device_.handle());
   destroySwapchain();
   for (VkSemaphore s : acquired_) vkDestroySemaphore(device_.handle(), s, nullptr);
@@ -194,6 +201,11 @@ void Window::release() {
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 
 void Window::frame(FrameContext& frames, RenderTarget& target, const std::function<void(Frame&)>& record) {
+  if (stale_) { // the last present said the swapchain no longer matches the window
+    presentPending();
+    stale_ = false;
+    createSwapchain();
+  }
   while (acquired_.size() < frames.framesInFlight()) {
     VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VK_CHECK(vkCreateSemaphore(device_.handle(), &semaphoreInfo, nullptr, &acquired_.emplace_back()));
@@ -204,6 +216,7 @@ void Window::frame(FrameContext& frames, RenderTarget& target, const std::functi
   VkResult r = vkAcquireNextImageKHR(device_.handle(), swapchain_, UINT64_MAX, acquired, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
     frames.submit(); // an empty frame: the semaphore was not signalled; try again next frame
+    presentPending();
     createSwapchain();
     return;
   }
@@ -213,9 +226,15 @@ void Window::frame(FrameContext& frames, RenderTarget& target, const std::functi
   record(f);
   transitionImage(cmd, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-  target.recordBlit(cmd, images_[index], extent_);
+  target.recordBlit(cmd, images_[index], extent_, format_);
   transitionImage(cmd, images_[index], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                   VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+
+  // The previous frame is presented now, after this one is recorded and before it is submitted: a
+  // software driver's present waits for the queue to finish and copies the image to the window system,
+  // so presenting at once would keep this frame's planning from overlapping the previous frame's GPU work,
+  // and presenting after this submit would wait for this frame too.
+  presentPending();
 
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   wait.semaphore = acquired;
@@ -224,15 +243,22 @@ void Window::frame(FrameContext& frames, RenderTarget& target, const std::functi
   signal.semaphore = renderDone_[index];
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   frames.submit({&wait, 1}, {&signal, 1});
+  pending_ = index;
+}
 
+void Window::presentPending() {
+  if (!pending_) return;
+  const uint32_t index = *pending_;
+  pending_.reset();
   VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   present.waitSemaphoreCount = 1;
   present.pWaitSemaphores = &renderDone_[index];
   present.swapchainCount = 1;
   present.pSwapchains = &swapchain_;
   present.pImageIndices = &index;
-  r = vkQueuePresentKHR(device_.queue(), &present);
-  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) createSwapchain();
+  const VkResult r = vkQueuePresentKHR(device_.queue(), &present);
+  // Not recreated here: the frame being recorded may blit into this swapchain's images.
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) stale_ = true;
   else VK_CHECK(r);
 }
 

@@ -482,7 +482,8 @@ btfx_cli_test(scenes_postbox_table_full RC 0 STDOUT "rendered" LABELS gpu
               ARGS render ${scratch}/shipped/scenes/postbox_table.json --time 1.5 -o ${scratch}/shipped/postbox_table.png --validate)
 set_tests_properties(cli.scenes_postbox_table_full PROPERTIES FIXTURES_REQUIRED shipped_model FIXTURES_SETUP shipped_postbox_table_full)
 # The viewer plays a shipped scene under Xvfb with frames in flight (synchronisation validation on) and,
-# stepped to the time the headless render above was made at, shows the same picture.
+# stepped to the time the headless render above was made at, shows the same picture: to within one
+# 8-bit code, since it draws in the window's 8-bit sRGB format where btfx render rounds a float frame once.
 add_test(NAME cli.view_scene_under_xvfb
          COMMAND ${CMAKE_COMMAND}
                  "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/shipped/scenes/postbox_table.json|--validate|--frames|4|--step|0.5|--screenshot|${scratch}/shipped/view_postbox_table.png"
@@ -490,7 +491,7 @@ add_test(NAME cli.view_scene_under_xvfb
 set_tests_properties(cli.view_scene_under_xvfb PROPERTIES LABELS "gpu;window" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;BTFX_VALIDATION=sync"
                      FIXTURES_REQUIRED shipped_model FIXTURES_SETUP view_screenshot)
 btfx_cli_test(view_scene_matches_render RC 0 STDOUT "pass"
-              ARGS diff ${scratch}/shipped/view_postbox_table.png ${scratch}/shipped/postbox_table.png)
+              ARGS diff ${scratch}/shipped/view_postbox_table.png ${scratch}/shipped/postbox_table.png --tolerance 1 --max-failing 0)
 set_tests_properties(cli.view_scene_matches_render PROPERTIES FIXTURES_REQUIRED "view_screenshot;shipped_postbox_table_full")
 # A scripted run (tests/cli/view/switches.json, scenes/README.md "View scripts") of the same scene at
 # 160 x 90 under Xvfb with synchronisation validation: the keys, drags and wheel go through the viewer's
@@ -537,10 +538,11 @@ btfx_cli_test(view_script_unknown_key RC 2 STDERR "view_bad_script\\.json: event
               ARGS view ${PROJECT_SOURCE_DIR}/scenes/postbox_table.json --script ${scratch}/view_bad_script.json)
 btfx_cli_test(view_script_missing RC 2 STDERR "no-such-script\\.json: cannot open the file"
               ARGS view ${PROJECT_SOURCE_DIR}/scenes/postbox_table.json --script ${scratch}/no-such-script.json)
-# A model alone: orbited, framed by its bounds (4 frames, 64 x 36, synchronisation validation on).
+# A model alone: orbited, framed by its bounds (4 frames, 64 x 36, synchronisation validation on), drawn in
+# RGBA32F and blitted to the window with conversion (--float-frame).
 add_test(NAME cli.view_model_under_xvfb
          COMMAND ${CMAKE_COMMAND}
-                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/demo/post.btfm|--validate|--size|64|36|--frames|4|--step|2|--frame-times|${scratch}/view_model_times.csv"
+                 "-DCOMMAND=${XVFB_RUN}|-a|$<TARGET_FILE:btfx>|view|${scratch}/demo/post.btfm|--validate|--float-frame|--size|64|36|--frames|4|--step|2|--frame-times|${scratch}/view_model_times.csv"
                  -DEXPECT_RC=0 "-DEXPECT_STDOUT=title: .*post\\.btfm: .*300 polygons, [0-9.]+ MB [0-9.]+ terms.*4 frames in"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.view_model_under_xvfb PROPERTIES LABELS "gpu;window" FIXTURES_REQUIRED demo_model

@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include "base/error.h"
 #include "engine/render/lit_mesh_pass.h"
+#include "engine/vk/render_target.h"
+#include "image/srgb.h"
 #include "support/gpu_fixture.h"
 #include "support/image_check.h"
 
@@ -52,4 +55,42 @@ TEST_CASE("a mesh lands where the camera model projects it, front faces out") {
   const glm::dvec2 dark = scene.camera.project(centre - glm::dvec3(0.07, 0, 0));
   CHECK(luminance(image.pixel(int(std::lround(lit.x)), int(std::lround(lit.y)))) > 0.3f);
   CHECK(luminance(image.pixel(int(std::lround(dark.x)), int(std::lround(dark.y)))) < 0.02f);
+}
+
+TEST_CASE("an 8-bit sRGB target: every code reads back as the linear value that encodes to it, in both channel orders") {
+  test::GpuFixture gpu;
+  for (const VkFormat format : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB}) {
+    CAPTURE(int(format));
+    REQUIRE(engine::RenderTarget::supportsColorFormat(format));
+    // Every code, pixel c holding code c (red), 255 - c (green), c / 2 (blue) and alpha c, copied in.
+    engine::RenderTarget target(gpu.device(), 16, 16, false, format);
+    CHECK(target.colorFormat() == format);
+    std::vector<uint8_t> codes(16 * 16 * 4);
+    const bool bgra = format == VK_FORMAT_B8G8R8A8_SRGB;
+    for (int c = 0; c < 256; ++c) {
+      uint8_t* p = &codes[size_t(c) * 4];
+      p[bgra ? 2 : 0] = uint8_t(c), p[1] = uint8_t(255 - c), p[bgra ? 0 : 2] = uint8_t(c / 2), p[3] = uint8_t(c);
+    }
+    engine::Buffer background(gpu.device(), codes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, engine::MemoryUse::Upload);
+    background.write(codes.data(), codes.size());
+    engine::FrameContext frames(gpu.device(), 1);
+    engine::Frame& f = frames.begin();
+    target.begin(f.cmd(), background);
+    target.end(f.cmd());
+    const engine::Readback r = target.recordReadback(f);
+    frames.submit();
+    frames.wait();
+    const image::ImageData image = r.image();
+    int wrong = 0;
+    for (int c = 0; c < 256; ++c) {
+      const float* p = &image.rgba[size_t(c) * 4];
+      wrong += image::linearToSrgb8(p[0]) != c;
+      wrong += image::linearToSrgb8(p[1]) != 255 - c;
+      wrong += image::linearToSrgb8(p[2]) != c / 2;
+      wrong += std::lround(p[3] * 255.0f) != c;
+    }
+    CHECK(wrong == 0);
+  }
+  CHECK_FALSE(engine::RenderTarget::supportsColorFormat(VK_FORMAT_R16G16B16A16_SFLOAT));
+  CHECK_THROWS_AS(engine::RenderTarget(gpu.device(), 4, 4, false, VK_FORMAT_R16G16B16A16_SFLOAT), Failure);
 }

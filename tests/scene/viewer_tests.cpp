@@ -188,3 +188,27 @@ TEST_CASE("viewer p: decoding ahead off and on; an orbit draws the same pictures
   plain.press(engine::Key::P);
   CHECK(plain.viewer.title("s", 0, 0).find("no decoding ahead") == std::string::npos);
 }
+
+TEST_CASE("viewer in the window's 8-bit sRGB format: the float frame's picture to within one code, lights, background image and all") {
+  // Two lights (the second light's draw adds to the first's) and a background image.
+  const fs::path dir = test::freshDir("viewer_8bit");
+  image::ImageData backdrop(8, 6);
+  for (size_t i = 0; i < backdrop.rgba.size(); i += 4)
+    backdrop.rgba[i] = 0.2f + 0.01f * float(i % 32), backdrop.rgba[i + 1] = 0.1f, backdrop.rgba[i + 2] = 0.5f, backdrop.rgba[i + 3] = 1;
+  image::writeImage(dir / "backdrop.png", backdrop);
+  std::string text = kScene;
+  text.replace(text.find(R"("background": [0, 0, 0])"), 23, R"("background_image": ")" + (dir / "backdrop.png").string() + "\"");
+  text.replace(text.find(R"("shadows": false}])"), 18, R"("shadows": false}, {"azimuth_deg": 90, "elevation_deg": 60, "intensity": 0.5}])");
+  scene::RenderOptions display;
+  display.colorFormat = VK_FORMAT_B8G8R8A8_SRGB;
+  Playback floats("viewer_8bit_float", {}, text), codes("viewer_8bit_codes", display, text);
+  floats.press(engine::Key::Space), codes.press(engine::Key::Space);
+  CHECK(codes.viewer.target().colorFormat() == VK_FORMAT_B8G8R8A8_SRGB);
+  const image::ImageData a = floats.draw("frame"), b = codes.draw("frame");
+  const image::DiffReport r = image::compareImages(b, a, {.perChannel = 1, .maxFailingFraction = 0});
+  CHECK_MESSAGE(r.passed, "largest difference " << r.maxDifference << " codes in " << r.failingPixels << " pixels");
+  // Resized, the 8-bit target keeps its format.
+  codes.viewer.resize(32, 24, codes.frames);
+  CHECK(codes.viewer.target().colorFormat() == VK_FORMAT_B8G8R8A8_SRGB);
+  CHECK(codes.draw("small").width == 32);
+}
