@@ -16,6 +16,7 @@ option(BTFX_TESTS "Build the test suites" ON)
 option(BTFX_FUZZ "libFuzzer targets of the readers (clang; fuzz/, scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(BtfxCompilerCache)
 include(BtfxArch)
 include(BtfxWarnings)
 include(BtfxShaders)

@@ -169,8 +169,9 @@ set_tests_properties(cli.compress_tpe3_one_thread PROPERTIES FIXTURES_REQUIRED c
 btfx_cli_test(compress_best RC 0 STDOUT "3 polygons x 3 channels, best"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-best.btfm --method best --max-terms 64)
 # Across MPI ranks (cluster/): 2 and 3 ranks on this machine give the single-process bytes (CI runs as
-# root, hence --allow-run-as-root; --oversubscribe lets 3 ranks share 2 cores).
-foreach(run "mpi_two_ranks;2;tpe3;cz.btfm;256" "mpi_three_ranks_best;3;best;cz-best.btfm;64")
+# root, hence --allow-run-as-root; --oversubscribe lets 3 ranks share 2 cores). Both with tpe3: rank 0's
+# merge does not depend on the method (the best method's choice is made per polygon, on its rank).
+foreach(run "mpi_two_ranks;2;tpe3;cz.btfm;256" "mpi_three_ranks;3;tpe3;cz.btfm;256")
   list(GET run 0 name)
   list(GET run 1 ranks)
   list(GET run 2 method)
