@@ -168,6 +168,9 @@ void Window::createSwapchain() {
   destroySwapchain();
   swapchain_ = created;
   VK_CHECK(vkGetSwapchainImagesKHR(device_.handle(), swapchain_, &count, nullptr));
+  // A frame is acquired while the previous one waits to be presented: two images held at once, which
+  // needs one more image than the surface's least (a surface whose most is its least gets presents at once).
+  deferPresent_ = count > caps.minImageCount;
   images_.resize(count);
   VK_CHECK(vkGetSwapchainImagesKHR(device_.handle(), swapchain_, &count, images_.data()));
   VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
@@ -244,6 +247,7 @@ void Window::frame(FrameContext& frames, RenderTarget& target, const std::functi
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   frames.submit({&wait, 1}, {&signal, 1});
   pending_ = index;
+  if (!deferPresent_) presentPending();
 }
 
 void Window::presentPending() {

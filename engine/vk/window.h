@@ -77,6 +77,7 @@ private:
   double cursorX_ = 0, cursorY_ = 0;
   std::optional<uint32_t> pending_;    // the swapchain image of the last frame submitted, not yet presented
   bool stale_ = false;                  // a present said the swapchain no longer fits the window
+  bool deferPresent_ = true;            // the swapchain has an image to spare for the deferred present
   bool resized_ = false;                // set by the framebuffer-size callback; poll() recreates the swapchain
 };
 
