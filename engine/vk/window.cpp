@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/error.h"
 #include "engine/vk/device.h"
 #include "engine/vk/image.h"
 #include "engine/vk/render_target.h"
@@ -190,7 +191,13 @@ void Window::destroySwapchain() {
 Window::~Window() { release(); }
 
 void Window::release() {
-  if (swapchain_) presentPending(); // the last frame
+  // The last frame. Teardown must not throw: a present that fails here (a lost device) shows nothing less.
+  if (swapchain_) {
+    try {
+      presentPending();
+    } catch (const Failure&) {
+    }
+  }
   vkDeviceWaitIdle(device_.handle());
   destroySwapchain();
   for (VkSemaphore s : acquired_) vkDestroySemaphore(device_.handle(), s, nullptr);
