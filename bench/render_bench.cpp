@@ -102,6 +102,7 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   for (double d : decoded) r.texturesDecoded += d / double(decoded.size());
   for (double d : ahead) r.texturesAhead += d / double(ahead.size());
   r.workingMiB = double(pass.workingBytes()) / (1 << 20);
+  r.gpuMiB = double(pass.gpuBytes()) / (1 << 20);
   r.coldMs = coldMs, r.coldDecoded = coldDecoded;
   return r;
 }
@@ -147,9 +148,9 @@ std::string formatRenderBenchRow(const RenderBenchRow& r) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "%-8s %-6s K %6.1f  %8.1f ms median (p90 %.1f, p99 %.1f, worst %.1f; plan %.1f, gpu %.1f)  %6.1f fps  "
-                "textures used %.0f decoded %.1f/frame (%.1f ahead)  working %.1f MiB  cold first frame %.1f ms (%.0f decoded)\n",
+                "textures used %.0f decoded %.1f/frame (%.1f ahead)  working %.1f MiB  GPU memory %.1f MiB  cold first frame %.1f ms (%.0f decoded)\n",
                 r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.p99Ms, r.worstMs, r.planMs, r.gpuMs,
-                1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded, r.texturesAhead, r.workingMiB, r.coldMs, r.coldDecoded);
+                1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded, r.texturesAhead, r.workingMiB, r.gpuMiB, r.coldMs, r.coldDecoded);
   return line;
 }
 
@@ -167,12 +168,12 @@ std::string formatRenderBenchSummary(const std::string& modelName, const format:
 
 std::string formatRenderBenchCsv(const std::vector<RenderBenchRow>& rows) {
   std::string csv = "path,camera,mean_terms,median_ms,p90_ms,p99_ms,worst_ms,plan_ms,gpu_ms,fps,textures_used,"
-                    "textures_decoded,textures_ahead,working_mib,cold_ms,cold_decoded\n";
+                    "textures_decoded,textures_ahead,working_mib,gpu_mib,cold_ms,cold_decoded\n";
   char line[320];
   for (const RenderBenchRow& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.1f,%.3f,%.3f,%.0f\n",
+    std::snprintf(line, sizeof line, "%s,%s,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f,%.0f,%.0f,%.1f,%.3f,%.3f,%.3f,%.0f\n",
                   r.path.c_str(), r.camera.c_str(), r.terms, r.medianMs, r.p90Ms, r.p99Ms, r.worstMs, r.planMs, r.gpuMs,
-                  1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded, r.texturesAhead, r.workingMiB, r.coldMs, r.coldDecoded);
+                  1000.0 / r.medianMs, r.texturesUsed, r.texturesDecoded, r.texturesAhead, r.workingMiB, r.gpuMiB, r.coldMs, r.coldDecoded);
     csv += line;
   }
   return csv;

@@ -36,6 +36,7 @@ struct RenderBenchRow {
   double texturesDecoded = 0;   // mean per frame: decodes come in bursts
   double texturesAhead = 0;     // mean per frame: of those, decoded ahead of the camera (decode_prefetch.h)
   double workingMiB = 0;        // GPU memory the path keeps for decoded data
+  double gpuMiB = 0;            // device-local memory the path holds: the model's factors and the working set
   // The row's first frame, with an empty cache: every texture it uses is decoded (the first frame of a
   // viewer, and the worst case of a lattice-cell crossing): ms from planning to completion, textures.
   double coldMs = 0, coldDecoded = 0;

@@ -88,6 +88,9 @@ public:
   uint32_t cacheSlots() const { return path_ == RenderPath::Decode ? textureCache_.slots() : 0; }
   // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
   VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.buffer().size() : coefficients_.size(); }
+  // Device-local memory the path holds: the source's factors on the GPU (shared by every pass of the
+  // source; none for a raw database) and the working set.
+  VkDeviceSize gpuBytes() const { return (gpuModel_ ? gpuModel_->bytes() : 0) + workingBytes(); }
 
 private:
   FrameStats prepareDecode(Frame& frame, const FrameConditions& conditions);
