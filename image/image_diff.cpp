@@ -21,8 +21,8 @@ DiffReport compareImages(const ImageData& actual, const ImageData& reference, co
     ++r.comparedPixels;
     for (int c = 0; c < (tolerance.coveredOnly ? 3 : 4); ++c) {
       const float a = actual.rgba[i * 4 + size_t(c)], b = reference.rgba[i * 4 + size_t(c)];
-      const int ca = c < 3 ? linearToSrgb8(a) : int(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
-      const int cb = c < 3 ? linearToSrgb8(b) : int(std::lround(std::clamp(b, 0.0f, 1.0f) * 255.0f));
+      const int ca = c < 3 ? linearToSrgb8(a) : unorm8(a);
+      const int cb = c < 3 ? linearToSrgb8(b) : unorm8(b);
       const int d = std::abs(ca - cb);
       worst = std::max(worst, d);
       if (c < 3) {

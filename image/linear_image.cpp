@@ -12,11 +12,7 @@ namespace btfx::image {
 namespace {
 
 const std::vector<float>& decodeTable(int depth) {
-  static const std::vector<float> t8 = [] {
-    std::vector<float> t(256);
-    for (int i = 0; i < 256; ++i) t[size_t(i)] = float(srgbToLinear(i / 255.0));
-    return t;
-  }();
+  static const std::vector<float> t8(srgb8ToLinearTable().begin(), srgb8ToLinearTable().end());
   static const std::vector<float> t16 = [] {
     std::vector<float> t(65536);
     for (int i = 0; i < 65536; ++i) t[size_t(i)] = float(srgbToLinear(i / 65535.0));

@@ -3,6 +3,7 @@
 // Each function keeps the precision of its argument (float for pixels, double for tables), so callers
 // round as they always did.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -29,6 +30,20 @@ T linearToSrgb(T linear) {
 
 // 8-bit sRGB code of a linear value, rounded to nearest, clamped to [0, 255].
 inline uint8_t linearToSrgb8(float linear) { return uint8_t(std::lround(linearToSrgb(linear) * 255.0f)); }
+
+// 8-bit code of a linear quantity in [0, 1] (alpha: coverage is not sRGB-encoded), rounded, clamped.
+inline uint8_t unorm8(float linear) { return uint8_t(std::lround(std::clamp(linear, 0.0f, 1.0f) * 255.0f)); }
+
+// The linear value of every 8-bit sRGB code (computed in double): what 8-bit PNG samples and 8-bit sRGB
+// render targets decode to. linearToSrgb8 of an entry gives its code back.
+inline const std::array<float, 256>& srgb8ToLinearTable() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int c = 0; c < 256; ++c) t[size_t(c)] = float(srgbToLinear(c / 255.0));
+    return t;
+  }();
+  return table;
+}
 
 // The float constants are the ones the float literals name (no double rounding), so float callers get
 // the bytes they had when each wrote its own formula.

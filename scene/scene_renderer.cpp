@@ -158,23 +158,9 @@ void SceneRenderer::makeBackground() {
   background_.reset();
   if (scene_.backgroundImage.empty() || options_.transparent) return; // --transparent leaves it out, for compositing
   const image::ImageData pixels = image::resizeImage(image::readImage(scene_.backgroundImage), scene_.width, scene_.height);
-  if (options_.colorFormat == engine::RenderTarget::kColorFormat) {
-    background_ = std::make_unique<engine::Buffer>(*device_, pixels.rgba.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                                   engine::MemoryUse::Upload);
-    background_->write(pixels.rgba.data(), pixels.rgba.size() * sizeof(float));
-    return;
-  }
-  // An 8-bit sRGB target: the codes the target's format stores (colour encoded, alpha linear).
-  const bool bgra = options_.colorFormat == VK_FORMAT_B8G8R8A8_SRGB;
-  std::vector<uint8_t> codes(pixels.rgba.size());
-  for (size_t i = 0; i < codes.size(); i += 4) {
-    codes[i + (bgra ? 2 : 0)] = image::linearToSrgb8(pixels.rgba[i + 0]);
-    codes[i + 1] = image::linearToSrgb8(pixels.rgba[i + 1]);
-    codes[i + (bgra ? 0 : 2)] = image::linearToSrgb8(pixels.rgba[i + 2]);
-    codes[i + 3] = uint8_t(std::lround(std::clamp(pixels.rgba[i + 3], 0.0f, 1.0f) * 255.0f));
-  }
-  background_ = std::make_unique<engine::Buffer>(*device_, codes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, engine::MemoryUse::Upload);
-  background_->write(codes.data(), codes.size());
+  const std::vector<std::byte> texels = engine::RenderTarget::encodePixels(pixels, options_.colorFormat);
+  background_ = std::make_unique<engine::Buffer>(*device_, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, engine::MemoryUse::Upload);
+  background_->write(texels.data(), texels.size());
 }
 
 void SceneRenderer::resize(int width, int height) {

@@ -46,6 +46,26 @@ bool RenderTarget::supportsColorFormat(VkFormat format) {
 
 uint32_t RenderTarget::texelBytes(VkFormat format) { return format == kColorFormat ? 16 : 4; }
 
+// Where an 8-bit format stores red and blue within a texel (green at 1, alpha at 3).
+static size_t redByte(VkFormat format) { return format == VK_FORMAT_B8G8R8A8_SRGB ? 2 : 0; }
+static size_t blueByte(VkFormat format) { return 2 - redByte(format); }
+
+std::vector<std::byte> RenderTarget::encodePixels(const image::ImageData& pixels, VkFormat format) {
+  std::vector<std::byte> out(pixels.rgba.size() / 4 * texelBytes(format));
+  if (format == kColorFormat) {
+    std::memcpy(out.data(), pixels.rgba.data(), out.size());
+    return out;
+  }
+  const size_t red = redByte(format), blue = blueByte(format);
+  for (size_t i = 0; i < pixels.rgba.size(); i += 4) {
+    out[i + red] = std::byte(image::linearToSrgb8(pixels.rgba[i + 0]));
+    out[i + 1] = std::byte(image::linearToSrgb8(pixels.rgba[i + 1]));
+    out[i + blue] = std::byte(image::linearToSrgb8(pixels.rgba[i + 2]));
+    out[i + 3] = std::byte(image::unorm8(pixels.rgba[i + 3]));
+  }
+  return out;
+}
+
 static VkFormat checkedColorFormat(VkFormat format) {
   if (!RenderTarget::supportsColorFormat(format))
     throw Failure(runtimeError("RenderTarget: colour format " + std::to_string(int(format)) +
@@ -121,17 +141,13 @@ image::ImageData Readback::image() const {
   if (format == RenderTarget::kColorFormat) {
     std::memcpy(out.rgba.data(), buffer->mapped(), out.rgba.size() * sizeof(float));
   } else { // 8-bit sRGB colour, linear alpha: back to linear floats, which encode to the same codes
-    static const std::array<float, 256> linear = [] {
-      std::array<float, 256> t{};
-      for (int c = 0; c < 256; ++c) t[size_t(c)] = image::srgbToLinear(float(c) / 255.0f);
-      return t;
-    }();
-    const bool bgra = format == VK_FORMAT_B8G8R8A8_SRGB;
+    const std::array<float, 256>& linear = image::srgb8ToLinearTable();
+    const size_t red = redByte(format), blue = blueByte(format);
     const auto* codes = static_cast<const uint8_t*>(buffer->mapped());
     for (size_t i = 0; i < out.rgba.size(); i += 4) {
-      out.rgba[i + 0] = linear[codes[i + (bgra ? 2 : 0)]];
+      out.rgba[i + 0] = linear[codes[i + red]];
       out.rgba[i + 1] = linear[codes[i + 1]];
-      out.rgba[i + 2] = linear[codes[i + (bgra ? 0 : 2)]];
+      out.rgba[i + 2] = linear[codes[i + blue]];
       out.rgba[i + 3] = float(codes[i + 3]) / 255.0f;
     }
   }

@@ -5,7 +5,9 @@
 // shares the depth buffer. recordReadback() copies the colour image (and, where asked, the depth) to host memory in a frame;
 // readback() does so in a frame of its own and waits.
 #include <array>
+#include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "engine/vk/buffer.h"
 #include "engine/vk/frame_context.h"
@@ -42,6 +44,9 @@ public:
   static bool supportsColorFormat(VkFormat format);
   // Bytes of one colour texel: 16 for kColorFormat, 4 for the 8-bit formats.
   static uint32_t texelBytes(VkFormat format);
+  // `pixels` (linear RGBA, premultiplied) as texels of colour format `format`: what begin(cmd,
+  // background) copies in. Readback::image() is its inverse, up to the 8-bit formats' rounding.
+  static std::vector<std::byte> encodePixels(const image::ImageData& pixels, VkFormat format);
 
   // readableDepth: recordReadback() copies the depth buffer too (for EXR's Z channel). `color`: one of
   // supportsColorFormat()'s, else Failure(Runtime).
