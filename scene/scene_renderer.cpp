@@ -149,6 +149,9 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     shadowSlot_.push_back(casts ? shadowed++ : BTFX_NO_SHADOW);
   }
   if (shadowed > 0) {
+    if (objects_.size() + 1 > engine::ShadowAtlas::kMaxCasterId)
+      throw Failure(runtimeError("the scene has " + std::to_string(objects_.size()) + " captured objects; shadow maps tell " +
+                                 std::to_string(engine::ShadowAtlas::kMaxCasterId - 1) + " apart"));
     atlas_ = std::make_unique<engine::ShadowAtlas>(device, uint32_t(scene_.shadowMapSize), shadowed);
     casters_ = std::make_unique<engine::ShadowCasterPass>(device);
   }
@@ -302,7 +305,7 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
     }
   }
   mark(1);
-  // Shadow maps: every object and mesh from each shadowed light. Caster ids: objects 1.., then meshes.
+  // Shadow maps: every object and mesh from each shadowed light. Caster ids: objects 1.., then one for all meshes.
   std::vector<glm::mat4> lightClip(scene_.lights.size(), glm::mat4(1.0f));
   if (atlas_) {
     const Bounds bounds = sceneBounds(t);
@@ -322,7 +325,7 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
           objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
         for (size_t i = 0; i < meshes_.size(); ++i)
           meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(meshes_[i].desc->transform.at(t)),
-                                      uint32_t(1 + objects_.size() + i));
+                                      uint32_t(1 + objects_.size())); // meshes receive every shadow: one id serves them all
         atlas_->endMap(frame.cmd(), shadowSlot_[l]);
       }
       const float floor = float(1.0 - scene_.lights[l].shadowStrength);

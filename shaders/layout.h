@@ -45,14 +45,14 @@ struct PbrMeshConstants {
   mat4 objectToClip;  // object to Vulkan clip space
   mat4 objectToWorld; // rotation, uniform scale and translation: normals use its upper 3x3
 };
-// Shadow maps (engine/render/shadow_map.h): each shadowed light's map is a square of (depth, caster id)
-// texels in one storage buffer, the atlas; casters write it through shadow.frag.glsl, receivers read
-// it through shadow.h.
+// Shadow maps (engine/render/shadow_map.h): each shadowed light's map is a square of packed (depth,
+// caster id) texels in one texel buffer, the atlas; casters draw it through shadow.frag.glsl,
+// receivers read it through shadow.h.
 #define BTFX_NO_SHADOW 0xFFFFFFFFu // ShadowLookup.slot: the light casts no shadow
 #define BTFX_SELF_NONE 0xFFFFFFFFu // ShadowLookup.self: every caster shadows this receiver (CG meshes)
 struct ShadowConstants {
   mat4 objectToLightClip;
-  uint casterId; // 1, 2, ...; 0 where nothing was drawn
+  uint casterId; // 1, 2, ... (16 bits); 0 where nothing was drawn
   uint pad0, pad1, pad2;
 };
 struct ShadowLookup {

@@ -1,9 +1,12 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
+#define BTFX_SHADOW_TEXEL_ONLY
+#include "shadow.h"
 
-// Shadow casters: the nearest surface's light-clip depth and its caster id (engine/render/shadow_map.h).
+// Shadow casters: the nearest surface's light-clip depth and its caster id, packed in one texel
+// (shadow.h's packShadowTexel; engine/render/shadow_map.h).
 layout(push_constant) uniform Constants { ShadowConstants pc; };
-layout(location = 0) out vec4 outDepthCaster;
+layout(location = 0) out uint outDepthCaster;
 
-void main() { outDepthCaster = vec4(gl_FragCoord.z, float(pc.casterId), 0.0, 0.0); }
+void main() { outDepthCaster = packShadowTexel(gl_FragCoord.z, pc.casterId); }

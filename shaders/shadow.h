@@ -1,12 +1,20 @@
 // GLSL: shadow-map lookups of a receiver (pbr_mesh.frag.glsl, decode.frag.glsl, factored.frag.glsl).
-// Before including, define BTFX_SHADOW_ATLAS_BINDING: the binding of the atlas (engine/render/shadow_map.h).
+// Before including, define BTFX_SHADOW_ATLAS_BINDING: the binding of the atlas (engine/render/shadow_map.h);
+// or BTFX_SHADOW_TEXEL_ONLY for the texel packing alone (the casters' shadow.frag.glsl).
 #ifndef BTFX_SHADERS_SHADOW_H
 #define BTFX_SHADERS_SHADOW_H
 
 #include "layout.h"
 
-// (depth, caster id, -, -) per texel, map after map: a uniform texel buffer (one gather per fetch on lavapipe).
-layout(set = 0, binding = BTFX_SHADOW_ATLAS_BINDING) uniform samplerBuffer shadowTexels;
+// One 32-bit texel per map texel: the light-clip depth as a 16-bit fraction (high half; the depth bias
+// is two texels of a map, over 60 of these steps at 1024 texels) and the caster id (low half). Map after
+// map in a uniform texel buffer, the atlas (a quarter of the bytes of an RGBA32F texel to draw and copy).
+uint packShadowTexel(float depth, uint caster) {
+  return (uint(clamp(depth, 0.0, 1.0) * 65535.0 + 0.5) << 16) | (caster & 0xFFFFu);
+}
+
+#ifndef BTFX_SHADOW_TEXEL_ONLY
+layout(set = 0, binding = BTFX_SHADOW_ATLAS_BINDING) uniform usamplerBuffer shadowTexels;
 
 // The fraction of the light that reaches `p` (in the lookup's receiver frame): 3 x 3 percentage-closer
 // filtering of the map's depths, a texel counting as occluded when a caster other than the receiver
@@ -25,11 +33,13 @@ float shadowVisibility(ShadowLookup s, vec3 p) {
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       ivec2 q = clamp(base + ivec2(dx, dy), ivec2(0), ivec2(size - 1));
-      vec2 t = texelFetch(shadowTexels, int(first + uint(q.y * size + q.x))).xy;
-      bool occluded = t.x < ndc.z - s.params.x && uint(t.y) != s.self && t.y > 0.5;
+      uint t = texelFetch(shadowTexels, int(first + uint(q.y * size + q.x))).x;
+      uint caster = t & 0xFFFFu;
+      bool occluded = float(t >> 16) * (1.0 / 65535.0) < ndc.z - s.params.x && caster != s.self && caster != 0u;
       lit += occluded ? 0.0 : 1.0;
     }
   return mix(s.params.y, 1.0, lit / 9.0);
 }
+#endif
 
 #endif

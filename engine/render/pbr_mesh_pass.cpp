@@ -22,7 +22,7 @@ PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, ui
                                    sizeof(gpu::PbrMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
-      noAtlas_(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas"), indexCount_(uint32_t(mesh.indices.size())),
+      noAtlas_(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas", ShadowAtlas::kColorFormat), indexCount_(uint32_t(mesh.indices.size())),
       lights_(std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)) {
   if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));

@@ -21,7 +21,7 @@ ShadowAtlas::ShadowAtlas(const Device& device, uint32_t size, uint32_t maps)
     : size_(size), maps_(std::max(maps, 1u)),
       color_(device, size, size, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
       depth_(device, size, size, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT),
-      texels_(device, uint64_t(size) * size * maps_, MemoryUse::DeviceLocal, "the shadow maps") {}
+      texels_(device, uint64_t(size) * size * maps_, MemoryUse::DeviceLocal, "the shadow maps", kColorFormat) {}
 
 void ShadowAtlas::beginFrame(VkCommandBuffer cmd) {
   recordMemoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
@@ -38,9 +38,9 @@ void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot) {
   vkCmdEndRendering(cmd);
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkBufferImageCopy region{};
-  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * 16;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {size_, size_, 1};
+  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * sizeof(uint32_t);
   vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, texels_.buffer().handle(), 1, &region);
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 // Shadow maps for directional lights. ShadowAtlas renders one map per shadowed light (orthographic, over a
-// sphere that holds the scene) into an RGBA32F image of (light-clip depth, caster id, -, -) and copies it
-// into its slot of one texel buffer, the atlas, which receivers fetch (shaders/shadow.h; a uniform texel
-// buffer: on lavapipe a storage-buffer read at a per-fragment offset is a loop over the lanes): 3 x 3
-// percentage-closer filtering, and a receiver ignores its own id, so that a captured object, whose
-// textures already hold its own shadows, is darkened only by others. ShadowCasterPass holds the
+// sphere that holds the scene) into an R32_UINT image of light-clip depth and caster id packed in 16 bits
+// each (shaders/shadow.h), and copies it into its slot of one texel buffer, the atlas, which receivers
+// fetch (a uniform texel buffer: on lavapipe a storage-buffer read at a per-fragment offset is a loop over
+// the lanes): 3 x 3 percentage-closer filtering. A receiver ignores its own id, so that a captured object, whose textures already hold its own
+// shadows, is darkened only by others; CG meshes, which receive every shadow, share one id. ShadowCasterPass holds the
 // depth-only pipelines the casters draw with (PbrMeshPass::castShadow, BtfModelPass::castShadow).
 #include <glm/glm.hpp>
 
@@ -21,11 +21,12 @@ class Device;
 
 class ShadowAtlas {
 public:
-  static constexpr VkFormat kColorFormat = TexelBuffer::kFormat;
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R32_UINT; // the map and the atlas's texels
+  static constexpr uint32_t kMaxCasterId = 0xFFFFu;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static GraphicsState graphicsState();
 
-  // `maps` maps of size x size texels (16 bytes each).
+  // `maps` maps of size x size texels (4 bytes each).
   ShadowAtlas(const Device& device, uint32_t size, uint32_t maps);
 
   // Orders this frame's copies after the fragment reads of frames before it; once per frame, first.
@@ -55,7 +56,7 @@ public:
 private:
   uint32_t size_, maps_;
   Image color_, depth_;
-  TexelBuffer texels_;
+  TexelBuffer texels_; // the atlas
 };
 
 class ShadowCasterPass {
