@@ -20,7 +20,7 @@ layout(std140, set = 0, binding = 5) uniform Shadow { BtfShadow shadow; };
 layout(location = 0) in vec3 inBary;
 layout(location = 1) flat in uvec4 inSlot[7];  // the triangle's distinct cache slots (decode.vert.glsl)
 layout(location = 8) in vec4 inWeight[7];      // their weights, blended across the triangle
-layout(location = 15) in vec3 inObject;
+layout(location = 15) in vec3 inShadow; // the shadow-map coordinate (decode.vert.glsl)
 layout(location = 0) out vec4 outColor;
 
 // Texture `slot` at the lattice point: three texel fetches, each one RGBA texel.
@@ -55,5 +55,5 @@ void main() {
     outColor = codesToLinear(covered > 0.0 ? color / covered : vec3(0.0));
     outColor.a = total > 0.0 ? covered / total : 0.0;
   }
-  outColor.rgb *= pc.tint.rgb * shadowVisibility(shadow.lookup, inObject);
+  outColor.rgb *= pc.tint.rgb * shadowVisibility(shadow.lookup, inShadow);
 }

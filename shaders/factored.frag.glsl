@@ -20,7 +20,7 @@ layout(std140, set = 0, binding = 5) uniform Shadow { BtfShadow shadow; };
 
 layout(location = 0) flat in uint inTriangle;
 layout(location = 1) in vec3 inBary;
-layout(location = 2) in vec3 inObject;
+layout(location = 2) in vec3 inShadow; // the shadow-map coordinate (factored.vert.glsl)
 layout(location = 0) out vec4 outColor;
 
 void main() {
@@ -43,5 +43,5 @@ void main() {
   if (pc.channels == 1u) color = vec3(color.r);
   if (pc.colourSpace == BTFX_COLOUR_LUM_CHROMA) color = lumChromaToRgb(color);
   outColor = codesToLinear(color);
-  outColor.rgb *= pc.tint.rgb * shadowVisibility(shadow.lookup, inObject);
+  outColor.rgb *= pc.tint.rgb * shadowVisibility(shadow.lookup, inShadow);
 }

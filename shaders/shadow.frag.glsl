@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
-#define BTFX_SHADOW_TEXEL_ONLY
+#define BTFX_SHADOW_NO_ATLAS
 #include "shadow.h"
 
 // Shadow casters: the nearest surface's light-clip depth and its caster id, packed in one texel

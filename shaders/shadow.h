@@ -1,6 +1,7 @@
-// GLSL: shadow-map lookups of a receiver (pbr_mesh.frag.glsl, decode.frag.glsl, factored.frag.glsl).
+// GLSL: shadow-map lookups of a receiver (pbr_mesh, decode and factored: the vertex stage finds the
+// map coordinate, the fragment stage filters the map there).
 // Before including, define BTFX_SHADOW_ATLAS_BINDING: the binding of the atlas (engine/render/shadow_map.h);
-// or BTFX_SHADOW_TEXEL_ONLY for the texel packing alone (the casters' shadow.frag.glsl).
+// or BTFX_SHADOW_NO_ATLAS for the texel packing and shadowCoord alone (casters, vertex stages).
 #ifndef BTFX_SHADERS_SHADOW_H
 #define BTFX_SHADERS_SHADOW_H
 
@@ -13,21 +14,27 @@ uint packShadowTexel(float depth, uint caster) {
   return (uint(clamp(depth, 0.0, 1.0) * 65535.0 + 0.5) << 16) | (caster & 0xFFFFu);
 }
 
-#ifndef BTFX_SHADOW_TEXEL_ONLY
+// Where `p` (in the lookup's receiver frame) falls in the light's map: x, y in map texels (texel
+// centres at integers), z the light-clip depth less the bias. Affine in p (the maps are orthographic),
+// so a vertex stage can compute it and the rasteriser interpolate it exactly.
+vec3 shadowCoord(ShadowLookup s, vec3 p) {
+  vec3 ndc = (s.toShadow * vec4(p, 1.0)).xyz;
+  return vec3((ndc.xy * 0.5 + 0.5) * float(s.size) - 0.5, ndc.z - s.params.x);
+}
+
+#ifndef BTFX_SHADOW_NO_ATLAS
 layout(set = 0, binding = BTFX_SHADOW_ATLAS_BINDING) uniform usamplerBuffer shadowTexels;
 
-// The fraction of the light that reaches `p` (in the lookup's receiver frame): 3 x 3 percentage-closer
-// filtering of the map's depths, a texel counting as occluded when a caster other than the receiver
-// itself lies nearer the light by more than the bias; then the light left in shadow (params.y) as the
-// floor. 1 where the light casts no shadow or p lies outside its map.
-float shadowVisibility(ShadowLookup s, vec3 p) {
+// The fraction of the light that reaches the point at map coordinate `c` (shadowCoord): 3 x 3
+// percentage-closer filtering of the map's depths, a texel counting as occluded when a caster other than
+// the receiver itself lies nearer the light by more than the bias; then the light left in shadow
+// (params.y) as the floor. 1 where the light casts no shadow or the point lies outside its map.
+float shadowVisibility(ShadowLookup s, vec3 c) {
   if (s.slot == BTFX_NO_SHADOW) return 1.0;
-  vec4 clip = s.toShadow * vec4(p, 1.0);
-  vec3 ndc = clip.xyz / clip.w;
-  vec2 uv = ndc.xy * 0.5 + 0.5;
-  if (uv.x < 0.0 || uv.x > 1.0 || uv.y < 0.0 || uv.y > 1.0 || ndc.z > 1.0) return 1.0;
+  float edge = float(s.size) - 0.5;
+  if (c.x < -0.5 || c.x > edge || c.y < -0.5 || c.y > edge || c.z + s.params.x > 1.0) return 1.0;
   int size = int(s.size);
-  ivec2 base = ivec2(floor(uv * float(size) - 0.5));
+  ivec2 base = ivec2(floor(c.xy));
   uint first = s.slot * s.size * s.size;
   float lit = 0.0;
   for (int dy = -1; dy <= 1; ++dy)
@@ -35,7 +42,7 @@ float shadowVisibility(ShadowLookup s, vec3 p) {
       ivec2 q = clamp(base + ivec2(dx, dy), ivec2(0), ivec2(size - 1));
       uint t = texelFetch(shadowTexels, int(first + uint(q.y * size + q.x))).x;
       uint caster = t & 0xFFFFu;
-      bool occluded = float(t >> 16) * (1.0 / 65535.0) < ndc.z - s.params.x && caster != s.self && caster != 0u;
+      bool occluded = float(t >> 16) * (1.0 / 65535.0) < c.z && caster != s.self && caster != 0u;
       lit += occluded ? 0.0 : 1.0;
     }
   return mix(s.params.y, 1.0, lit / 9.0);
