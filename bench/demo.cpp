@@ -65,10 +65,11 @@ DemoStage synthStage(const DemoObjectFiles& f, int size) {
   o.object = f.object;
   o.output = f.capture;
   o.rig = "small";
+  o.scan = true; // acquire aligns it as the geometry: the hull of 8 views misses the post box's rim and base
   o.width = o.height = size;
   const auto t0 = Clock::now();
   const capture::SynthReport r = capture::runSynth(o);
-  return {"synth " + f.object + ", small rig, " + std::to_string(r.images) + " images " + std::to_string(size) + "px", msSince(t0),
+  return {"synth " + f.object + ", small rig, " + std::to_string(r.images) + " images " + std::to_string(size) + "px and a range scan", msSince(t0),
           std::to_string(r.missing) + " slots missing as listed"};
 }
 

@@ -115,8 +115,13 @@ std::vector<TruthView> chooseViews(const Rig& rig, const SynthOptions& o) {
   }
   const RigCamera& c0 = rig.cameras[0];
   const double distance = cameraCentre(c0).norm();
+  // Novel cameras from 15 degrees below the lowest camera to 10 above the highest (the default rig's -15
+  // to 70): a view the rig cannot reach asks the model for textures no image holds.
+  const Lattice lattice = validateRigLattice(rig, "rig");
+  const double lowest = lattice.viewElevation0Deg - 15,
+               highest = lattice.viewElevation0Deg + double(rig.cameras.size() - 1) * lattice.viewElevationStepDeg + 10;
   for (int k = 0; k < o.novelViews; ++k) {
-    const double az = offLattice(360 * uniform(), 30), el = offLattice(-15 + 85 * uniform(), 30);
+    const double az = offLattice(360 * uniform(), 30), el = offLattice(lowest + (highest - lowest) * uniform(), 30);
     const RigCamera c = lookAtOrigin(distance, az, el, c0.K(0, 0), rig.width, rig.height);
     TruthView v;
     v.name = "novel_" + std::to_string(k);
