@@ -41,6 +41,9 @@ struct LitMeshConstants {
 // the material and the frame's lights (std140 gives these structs the offsets std430 gives: every
 // member is a vec4, a mat4 or four uints, and PbrLight is a multiple of 16 bytes).
 #define BTFX_MAX_LIGHTS 8
+// Lights whose shadow-map coordinates a mesh's vertex stage hands on (pbr_mesh.vert.glsl); on lavapipe
+// every declared varying is interpolated, used or not, so the rest are found per fragment.
+#define BTFX_MESH_SHADOW_VARYINGS 2
 struct PbrMeshConstants {
   mat4 objectToClip;  // object to Vulkan clip space
   mat4 objectToWorld; // rotation, uniform scale and translation: normals use its upper 3x3

@@ -14,7 +14,7 @@ layout(std140, set = 0, binding = 1) uniform Shading { PbrShading shading; };
 
 layout(location = 0) in vec3 inWorld;
 layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec3 inShadow[BTFX_MAX_LIGHTS]; // each light's map coordinate (pbr_mesh.vert.glsl)
+layout(location = 2) in vec3 inShadow[BTFX_MESH_SHADOW_VARYINGS]; // the first lights' map coordinates (pbr_mesh.vert.glsl)
 layout(location = 0) out vec4 outColor;
 
 const float PI = 3.14159265358979;
@@ -39,7 +39,11 @@ void main() {
     vec3 l = shading.lights[i].direction.xyz;
     float nl = dot(n, l);
     if (nl <= 0.0) continue;
-    float visible = shadowVisibility(shading.lights[i].shadow, inShadow[i]);
+    // Where the point falls in the light's map, a little off the surface along its normal, so that it
+    // does not shadow itself (acne): from the vertex stage for the first lights.
+    ShadowLookup s = shading.lights[i].shadow;
+    vec3 c = i < BTFX_MESH_SHADOW_VARYINGS ? inShadow[min(i, BTFX_MESH_SHADOW_VARYINGS - 1u)] : shadowCoord(s, inWorld + s.params.z * n);
+    float visible = shadowVisibility(s, c);
     vec3 h = normalize(l + v);
     float nh = max(dot(n, h), 0.0), vh = max(dot(v, h), 0.0);
     float q = nh * nh * (a2 - 1.0) + 1.0;

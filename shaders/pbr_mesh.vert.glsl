@@ -3,7 +3,7 @@
 #include "layout.h"
 
 // Conventional meshes in a scene: vertices pulled from a storage buffer, world position and normal to
-// the fragment pass, and where the vertex falls in each shadowed light's map (shadow.h's shadowCoord, a
+// the fragment pass, and where the vertex falls in the first lights' shadow maps (shadow.h's shadowCoord, a
 // little off the surface along the normal on the light's side, so that it does not shadow itself): affine
 // in the position, so interpolated exactly, and a fragment does not transform it.
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { MeshVertex vertices[]; };
@@ -14,14 +14,14 @@ layout(std140, set = 0, binding = 1) uniform Shading { PbrShading shading; };
 
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
-layout(location = 2) out vec3 outShadow[BTFX_MAX_LIGHTS];
+layout(location = 2) out vec3 outShadow[BTFX_MESH_SHADOW_VARYINGS];
 
 void main() {
   MeshVertex v = vertices[gl_VertexIndex];
   outWorld = (pc.objectToWorld * v.position).xyz;
   outNormal = mat3(pc.objectToWorld) * v.normal.xyz; // uniform scale: no inverse transpose needed
   vec3 n = normalize(outNormal);
-  for (uint i = 0u; i < BTFX_MAX_LIGHTS; ++i) {
+  for (uint i = 0u; i < BTFX_MESH_SHADOW_VARYINGS; ++i) {
     if (i >= shading.lightCount) break;
     ShadowLookup s = shading.lights[i].shadow;
     vec3 towardLight = dot(n, shading.lights[i].direction.xyz) < 0.0 ? -n : n;
