@@ -38,9 +38,9 @@ void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot) {
   vkCmdEndRendering(cmd);
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkBufferImageCopy region{};
+  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * TexelBuffer::texelBytes(kColorFormat);
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {size_, size_, 1};
-  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * sizeof(uint32_t);
   vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, texels_.buffer().handle(), 1, &region);
 }
 

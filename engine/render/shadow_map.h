@@ -1,11 +1,12 @@
 #pragma once
 // Shadow maps for directional lights. ShadowAtlas renders one map per shadowed light (orthographic, over a
-// sphere that holds the scene) into an R32_UINT image of light-clip depth and caster id packed in 16 bits
-// each (shaders/shadow.h), and copies it into its slot of one texel buffer, the atlas, which receivers
-// fetch (a uniform texel buffer: on lavapipe a storage-buffer read at a per-fragment offset is a loop over
-// the lanes): 3 x 3 percentage-closer filtering. A receiver ignores its own id, so that a captured object, whose textures already hold its own
-// shadows, is darkened only by others; CG meshes, which receive every shadow, share one id. ShadowCasterPass holds the
-// depth-only pipelines the casters draw with (PbrMeshPass::castShadow, BtfModelPass::castShadow).
+// sphere that holds the scene) into an R32_UINT image of light-clip depth and caster id, 16 bits each
+// (shaders/shadow.h), and copies it into its slot of one texel buffer, the atlas, which receivers fetch
+// (a uniform texel buffer: on lavapipe a storage-buffer read at a per-fragment offset is a loop over the
+// lanes): 3 x 3 percentage-closer filtering. A receiver ignores its own id, so that a captured object,
+// whose textures already hold its own shadows, is darkened only by others; CG meshes, which receive
+// every shadow, share one id. ShadowCasterPass holds the depth-only pipelines the casters draw with
+// (PbrMeshPass::castShadow, BtfModelPass::castShadow).
 #include <glm/glm.hpp>
 
 #include "engine/vk/buffer.h"
