@@ -8,6 +8,7 @@ add_library(btfx_engine STATIC
   vk/buffer.cpp
   vk/texel_buffer.cpp
   vk/image.cpp
+  vk/texture.cpp
   vk/shader.cpp
   vk/pipeline.cpp
   vk/render_target.cpp

@@ -14,6 +14,9 @@ struct Mesh {
   // Shading normals, x y z per vertex, or empty: conventional meshes the lit pass draws have them; the
   // files do not store them (a BTF object's shading is in its textures).
   std::vector<float> normals;
+  // Texture coordinates, u v per vertex (glTF's convention: v = 0 at the image's top row), or empty: CG
+  // meshes with a base-colour texture have them; the files do not store them.
+  std::vector<float> texcoords;
   size_t vertexCount() const { return positions.size() / 3; }
   size_t triangleCount() const { return indices.size() / 3; }
 };

@@ -13,7 +13,7 @@
 namespace btfx::scene {
 namespace {
 
-// Images are not used: accept them without decoding.
+// Images are not decoded here: a base-colour texture is read from its file by scene/mesh_assets.cpp.
 bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
 
 struct Reader {
@@ -21,6 +21,7 @@ struct Reader {
   std::string file;
   engine::Mesh mesh;
   bool missingNormals = false;
+  bool missingTexcoords = false; // some primitive has no TEXCOORD_0
 
   [[noreturn]] void fail(const std::string& where, const std::string& message) const {
     throw Failure(inputError(file, where, message));
@@ -63,6 +64,14 @@ struct Reader {
     } else {
       missingNormals = true;
     }
+    const auto texcoord = p.attributes.find("TEXCOORD_0");
+    std::optional<View> texcoords;
+    if (texcoord != p.attributes.end()) {
+      texcoords = view(texcoord->second, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT, 8, where + ".TEXCOORD_0");
+      if (model.accessors[size_t(texcoord->second)].count != count) fail(where, "TEXCOORD_0 and POSITION counts differ");
+    } else {
+      missingTexcoords = true;
+    }
     const uint32_t base = uint32_t(mesh.vertexCount());
     if (uint64_t(base) + count > (1u << 26)) fail(where, "more than 64 Mi vertices");
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
@@ -77,6 +86,10 @@ struct Reader {
       else n = glm::dvec3(0.0);
       mesh.positions.insert(mesh.positions.end(), {float(q.x), float(q.y), float(q.z)});
       mesh.normals.insert(mesh.normals.end(), {float(n.x), float(n.y), float(n.z)});
+      float uv[2] = {0, 0};
+      if (texcoords) std::memcpy(uv, texcoords->first + v * texcoords->stride, 8);
+      if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) fail(where, "a texture coordinate that is not finite");
+      mesh.texcoords.insert(mesh.texcoords.end(), {uv[0], uv[1]});
     }
     std::vector<uint32_t> indices;
     if (p.indices < 0) {
@@ -123,6 +136,25 @@ struct Reader {
   }
 };
 
+// The file of a base-colour texture: an image the glTF names by a relative URI (embedded images, in a
+// buffer view or a data URI, are not read: an Input error says so).
+std::filesystem::path textureFile(const tinygltf::Model& model, const tinygltf::TextureInfo& info, const std::filesystem::path& gltf,
+                                  const std::string& where) {
+  const std::string file = gltf.string(), at = where + ".baseColorTexture";
+  if (info.texCoord != 0) throw Failure(inputError(file, at, "only TEXCOORD_0 is read"));
+  if (size_t(info.index) >= model.textures.size()) throw Failure(inputError(file, at, "no such texture " + std::to_string(info.index)));
+  const int source = model.textures[size_t(info.index)].source;
+  if (source < 0 || size_t(source) >= model.images.size()) throw Failure(inputError(file, at, "a texture without an image"));
+  const tinygltf::Image& image = model.images[size_t(source)];
+  if (image.bufferView >= 0 || image.uri.empty() || image.uri.rfind("data:", 0) == 0)
+    throw Failure(inputError(file, "images[" + std::to_string(source) + "]", "embedded images are not read: give the texture as a PNG file"));
+  const std::filesystem::path texture = gltf.parent_path() / image.uri;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(texture, ec))
+    throw Failure(inputError(file, "images[" + std::to_string(source) + "].uri", "no such file: " + texture.string()));
+  return texture;
+}
+
 } // namespace
 
 GltfMesh readGltfMesh(const std::filesystem::path& path) {
@@ -143,12 +175,16 @@ GltfMesh readGltfMesh(const std::filesystem::path& path) {
   for (int n : roots) r.node(n, glm::dmat4(1.0), 0);
   if (r.mesh.indices.empty()) throw Failure(inputError(file, "meshes", "no triangles in the default scene"));
   if (r.missingNormals) engine::addShadingNormals(r.mesh);
+  const bool missingTexcoords = r.missingTexcoords;
   GltfMesh out{std::move(r.mesh), std::nullopt};
+  if (missingTexcoords) out.mesh.texcoords.clear();
   for (const tinygltf::Mesh& m : model.meshes)
     for (const tinygltf::Primitive& p : m.primitives)
       if (!out.material && p.material >= 0 && size_t(p.material) < model.materials.size()) {
+        const std::string where = "materials[" + std::to_string(p.material) + "].pbrMetallicRoughness";
         const tinygltf::PbrMetallicRoughness& pbr = model.materials[size_t(p.material)].pbrMetallicRoughness;
         MaterialDesc material;
+        if (pbr.baseColorTexture.index >= 0) material.baseColorTexture = textureFile(model, pbr.baseColorTexture, path, where);
         if (pbr.baseColorFactor.size() >= 3)
           material.baseColor = glm::clamp(glm::dvec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]), 0.0, 1.0);
         material.roughness = std::clamp(pbr.roughnessFactor, 0.0, 1.0);

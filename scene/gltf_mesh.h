@@ -1,8 +1,8 @@
 #pragma once
 // glTF 2.0 meshes for scenes (.gltf with its buffers, or .glb), read with tinygltf (Debian's
 // libtinygltf): every triangle primitive of every node of the default scene (all root nodes if none),
-// placed by the node transforms, merged into one mesh; the first material's metallic-roughness factors.
-// Textures are not read. Every accessor is checked against its buffer and every index against the
+// placed by the node transforms, merged into one mesh with TEXCOORD_0 where every primitive has it; the
+// first material's metallic-roughness factors and base-colour texture (an image file beside the glTF). Every accessor is checked against its buffer and every index against the
 // vertices before use: a bad file is an Input error naming the file and the part at fault.
 #include <filesystem>
 #include <optional>

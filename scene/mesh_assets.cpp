@@ -1,11 +1,14 @@
 #include "scene/mesh_assets.h"
 
 #include "acquire/mesh_io.h"
+#include "base/error.h"
 #include "scene/gltf_mesh.h"
 
 namespace btfx::scene {
 
-MeshAsset loadMesh(const MeshObjectDesc& desc) {
+namespace {
+
+MeshAsset shape(const MeshObjectDesc& desc) {
   using P = MeshObjectDesc::Primitive;
   const glm::vec3 s(desc.size);
   switch (desc.primitive) {
@@ -28,6 +31,18 @@ MeshAsset loadMesh(const MeshObjectDesc& desc) {
   for (const auto& t : read.triangles) mesh.indices.insert(mesh.indices.end(), {t[0], t[1], t[2]});
   engine::addShadingNormals(mesh);
   return {std::move(mesh), desc.material};
+}
+
+} // namespace
+
+MeshAsset loadMesh(const MeshObjectDesc& desc) {
+  MeshAsset asset = shape(desc);
+  if (!asset.material.baseColorTexture.empty()) {
+    if (asset.mesh.texcoords.size() != 2 * asset.mesh.vertexCount())
+      throw Failure(inputError(desc.file.string(), "TEXCOORD_0", "the material has a base-colour texture but the mesh no texture coordinates"));
+    asset.baseColorTexture = image::readImage(asset.material.baseColorTexture);
+  }
+  return asset;
 }
 
 } // namespace btfx::scene

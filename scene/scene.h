@@ -71,7 +71,8 @@ struct BtfObjectDesc {
 };
 
 struct MaterialDesc {
-  glm::dvec3 baseColor{0.8, 0.8, 0.8}; // linear RGB
+  glm::dvec3 baseColor{0.8, 0.8, 0.8}; // linear RGB; times the texture's where there is one
+  std::filesystem::path baseColorTexture; // a PNG or EXR file (PNG codes are sRGB), or empty
   double roughness = 0.5;              // GGX, perceptual (alpha = roughness^2)
   double metallic = 0.0;
 };

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "base/json.h"
+#include "image/image_data.h"
 #include "scene/scene.h"
 #include "scene/scene_v1.h"
 
@@ -204,9 +205,18 @@ MeshObjectDesc meshObject(const JsonField& f, const std::filesystem::path& scene
   m.transform = transform(f);
   if (f.has("material")) {
     const JsonField g = f["material"];
-    g.expectKeys({"base_color", "roughness", "metallic"});
+    g.expectKeys({"base_color", "base_color_texture", "roughness", "metallic"});
     m.materialGiven = true;
     if (g.has("base_color")) m.material.baseColor = vec3(g["base_color"], 0, 1);
+    if (g.has("base_color_texture")) {
+      const std::filesystem::path texture = file(g["base_color_texture"], sceneFile);
+      const std::string extension = image::lowerExtension(texture);
+      if (extension != ".png" && extension != ".exr") g["base_color_texture"].fail("expected a .png or .exr image");
+      if (m.primitive == MeshObjectDesc::Primitive::None && image::lowerExtension(m.file) != ".gltf" && image::lowerExtension(m.file) != ".glb")
+        g["base_color_texture"].fail("a texture needs texture coordinates, which btfx reads from glTF files and makes for primitives, not from " +
+                                     m.file.extension().string() + " files");
+      m.material.baseColorTexture = texture;
+    }
     if (g.has("roughness")) m.material.roughness = g["roughness"].number(0, 1);
     if (g.has("metallic")) m.material.metallic = g["metallic"].number(0, 1);
   }

@@ -139,8 +139,9 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
   }
   for (const MeshObjectDesc& m : scene_.meshes) {
     const MeshAsset asset = loadMesh(m);
-    meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh.positions), asset.material, std::make_unique<engine::PbrMeshPass>(device, asset.mesh, asset.closed,
-                                                                                                    uint32_t(scene_.lights.size()), options.colorFormat)});
+    meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh.positions), asset.material,
+                       std::make_unique<engine::PbrMeshPass>(device, asset.mesh, asset.closed, uint32_t(scene_.lights.size()), options.colorFormat,
+                                                             asset.baseColorTexture ? &*asset.baseColorTexture : nullptr)});
   }
   // Shadow maps where something can receive a foreign shadow: a mesh, or a second captured object.
   uint32_t shadowed = 0;

@@ -17,6 +17,9 @@ btfx_add_shaders(TARGET btfx_spirv OUTPUT_DIR ${BTFX_SPIRV_DIR} SOURCES
   factored_coefficients.comp.glsl
   factored.vert.glsl
   factored.frag.glsl
+  VARIANTS
+  pbr_mesh.vert.glsl:pbr_mesh_textured.vert:BTFX_TEXTURED
+  pbr_mesh.frag.glsl:pbr_mesh_textured.frag:BTFX_TEXTURED
 )
 
 # The layout header shared by GLSL and C++ (shaders/layout.h).

@@ -24,10 +24,10 @@ using mat4 = glm::mat4;
 // decode_model.comp.glsl reads four texels with one 8-byte load.
 #define BTFX_TEXEL_ROW_ALIGN 4
 
-// One vertex of a mesh drawn by vertex pulling: position.w = 1, normal.w = 0.
+// One vertex of a mesh drawn by vertex pulling (engine::meshVertices): texture coordinates in the w's.
 struct MeshVertex {
-  vec4 position;
-  vec4 normal;
+  vec4 position; // xyz; w: texture u
+  vec4 normal;   // xyz; w: texture v
 };
 
 // Push constants of lit_mesh.*.glsl (128 bytes is lavapipe's and the spec's minimum limit).
@@ -51,8 +51,10 @@ struct PbrMeshConstants {
 // Shadow maps (engine/render/shadow_map.h): each shadowed light's map is a square of packed (depth,
 // caster id) texels in one texel buffer, the atlas; casters draw it through shadow.frag.glsl,
 // receivers read it through shadow.h.
-#define BTFX_NO_SHADOW 0xFFFFFFFFu // ShadowLookup.slot: the light casts no shadow
+#define BTFX_NO_SHADOW 0xFFFFFFFFu // a light's map slot where it casts no shadow (its lookups: ShadowAtlas::none())
 #define BTFX_SELF_NONE 0xFFFFFFFFu // ShadowLookup.self: every caster shadows this receiver (CG meshes)
+#define BTFX_SHADOW_EMPTY_TEXEL 0xFFFF0000u // a map texel where nothing was drawn: the farthest depth, caster id 0
+#define BTFX_NO_SHADOW_SIZE 2u // ShadowLookup.size of a light without shadows: the filter reads the atlas's first 2 x 2 texels
 struct ShadowConstants {
   mat4 objectToLightClip;
   uint casterId; // 1, 2, ... (16 bits); 0 where nothing was drawn
@@ -60,7 +62,7 @@ struct ShadowConstants {
 };
 struct ShadowLookup {
   mat4 toShadow; // the receiver's frame (object frame for captured objects, world for meshes) to the light's clip space
-  uint slot;     // which map of the atlas, or BTFX_NO_SHADOW
+  uint slot;     // which map of the atlas
   uint size;     // texels along a side of a map
   uint self;     // the receiver's own caster id, whose shadows it ignores (captured textures hold their own), or BTFX_SELF_NONE
   uint pad0;
@@ -72,11 +74,13 @@ struct PbrLight {
   vec4 radiance;  // rgb: colour x intensity (a Lambert surface of albedo 1 facing it shows rgb)
   ShadowLookup shadow;
 };
+// The material comes worked out per draw (PbrMeshPass::draw), the parts that scale with the base colour
+// apart from those that do not, so that a fragment does no arithmetic on uniforms alone.
 struct PbrShading {
-  vec4 baseColor;      // linear rgb; a unused
-  vec4 material;       // x roughness (perceptual), y metallic
+  vec4 diffuse;        // rgb: (1 - metallic) x base colour (linear); a: alpha^2 of GGX (alpha = roughness^2)
+  vec4 f0;             // Fresnel at normal incidence, rgb + a: rgb metallic x base colour, a 0.04 (1 - metallic)
   vec4 cameraPosition; // world frame; w unused
-  vec4 ambient;        // rgb, times the base colour
+  vec4 ambient;        // rgb: the ambient light x base colour
   uint lightCount;
   uint pad0, pad1, pad2;
   PbrLight lights[BTFX_MAX_LIGHTS];
@@ -214,7 +218,7 @@ static_assert(sizeof(PbrLight) == 128);
 static_assert(offsetof(PbrLight, shadow) == 32);
 static_assert(sizeof(PbrShading) == 80 + 128 * BTFX_MAX_LIGHTS);
 static_assert(sizeof(BtfShadow) == 96);
-static_assert(offsetof(PbrShading, material) == 16 && offsetof(PbrShading, cameraPosition) == 32 &&
+static_assert(offsetof(PbrShading, f0) == 16 && offsetof(PbrShading, cameraPosition) == 32 &&
               offsetof(PbrShading, ambient) == 48 && offsetof(PbrShading, lightCount) == 64 && offsetof(PbrShading, lights) == 80);
 
 static_assert(sizeof(DecodeConstants) == 16);

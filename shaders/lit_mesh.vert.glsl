@@ -10,5 +10,5 @@ layout(location = 0) out vec3 outNormal;
 void main() {
   MeshVertex v = vertices[gl_VertexIndex];
   outNormal = v.normal.xyz;
-  gl_Position = pc.viewProjection * v.position;
+  gl_Position = pc.viewProjection * vec4(v.position.xyz, 1.0);
 }

@@ -25,27 +25,31 @@ vec3 shadowCoord(ShadowLookup s, vec3 p) {
 #ifndef BTFX_SHADOW_NO_ATLAS
 layout(set = 0, binding = BTFX_SHADOW_ATLAS_BINDING) uniform usamplerBuffer shadowTexels;
 
-// The fraction of the light that reaches the point at map coordinate `c` (shadowCoord): 3 x 3
-// percentage-closer filtering of the map's depths, a texel counting as occluded when a caster other than
-// the receiver itself lies nearer the light by more than the bias; then the light left in shadow
-// (params.y) as the floor. 1 where the light casts no shadow or the point lies outside its map.
+// The fraction of the light that reaches the point at map coordinate `c` (shadowCoord): percentage-closer
+// filtering, bilinear over the 2 x 2 map texels around the point (as a depth-compare sampler filters), a
+// texel counting as occluded when a caster other than the receiver itself lies nearer the light by more
+// than the bias; then the light left in shadow (params.y) as the floor. 1 past the map's far plane, so 1
+// for a light without shadows (ShadowAtlas::none()).
+// Without a branch: llvmpipe runs both sides of a branch, and the lanes' mask it then carries slows the
+// rest of the shader. So the four texels are read wherever the point is: its block is clamped into the
+// map, whose outer ring is empty (the map covers a sphere holding the whole scene, receivers included).
+// Depths compare as 16-bit codes: a texel's packed word is below `reach` exactly when its depth code is
+// below the point's; empty texels hold the farthest code (BTFX_SHADOW_EMPTY_TEXEL), so never occlude.
 float shadowVisibility(ShadowLookup s, vec3 c) {
-  if (s.slot == BTFX_NO_SHADOW) return 1.0;
-  float edge = float(s.size) - 0.5;
-  if (c.x < -0.5 || c.x > edge || c.y < -0.5 || c.y > edge || c.z + s.params.x > 1.0) return 1.0;
   int size = int(s.size);
-  ivec2 base = ivec2(floor(c.xy));
-  uint first = s.slot * s.size * s.size;
-  float lit = 0.0;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      ivec2 q = clamp(base + ivec2(dx, dy), ivec2(0), ivec2(size - 1));
-      uint t = texelFetch(shadowTexels, int(first + uint(q.y * size + q.x))).x;
-      uint caster = t & 0xFFFFu;
-      bool occluded = float(t >> 16) * (1.0 / 65535.0) < c.z && caster != s.self && caster != 0u;
-      lit += occluded ? 0.0 : 1.0;
-    }
-  return mix(s.params.y, 1.0, lit / 9.0);
+  vec2 corner = floor(c.xy), f = c.xy - corner;
+  ivec2 q = clamp(ivec2(corner), ivec2(0), ivec2(size - 2));
+  int at = int(s.slot * s.size * s.size) + q.y * size + q.x;
+  uint reach = uint(clamp(ceil(c.z * 65535.0), 0.0, 65535.0)) << 16;
+  uvec4 t = uvec4(texelFetch(shadowTexels, at).x, texelFetch(shadowTexels, at + 1).x, texelFetch(shadowTexels, at + size).x,
+                  texelFetch(shadowTexels, at + size + 1).x);
+#ifdef BTFX_SHADOW_FROM_ALL // the receiver is no caster (CG meshes: BTFX_SELF_NONE)
+  vec4 lit = vec4(greaterThanEqual(t, uvec4(reach)));
+#else
+  vec4 lit = 1.0 - vec4(lessThan(t, uvec4(reach))) * vec4(notEqual(t & 0xFFFFu, uvec4(s.self)));
+#endif
+  vec2 row = mix(lit.xz, lit.yw, f.x);
+  return c.z + s.params.x > 1.0 ? 1.0 : mix(s.params.y, 1.0, mix(row.x, row.y, f.y));
 }
 #endif
 

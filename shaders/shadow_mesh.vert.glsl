@@ -6,4 +6,4 @@
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { MeshVertex vertices[]; };
 layout(push_constant) uniform Constants { ShadowConstants pc; };
 
-void main() { gl_Position = pc.objectToLightClip * vertices[gl_VertexIndex].position; }
+void main() { gl_Position = pc.objectToLightClip * vec4(vertices[gl_VertexIndex].position.xyz, 1.0); }

@@ -52,7 +52,7 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
                        MemoryUse::DeviceLocal, "the texture cache");
   const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
   coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
-  noAtlas_ = TexelBuffer(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas", ShadowAtlas::kColorFormat);
+  noAtlas_ = ShadowAtlas::emptyAtlas(device);
 }
 
 void BtfModelPass::upload(const void* data, size_t bytes) {

@@ -7,18 +7,15 @@
 namespace btfx::engine {
 namespace {
 
-// Indices of a (columns x rows) grid of vertices, wrapped in u, and in v too unless `poles`: then the
-// first and last rows are single points (a sphere's poles) and the triangles that would collapse there
-// are left out.
-void gridIndices(Mesh& m, uint32_t columns, uint32_t rows, bool poles) {
-  const uint32_t quadRows = poles ? rows - 1 : rows;
-  for (uint32_t j = 0; j < quadRows; ++j)
+// Indices of a grid of (columns + 1) x rows vertices from vertex `first`, row after row: a closed surface
+// repeats its first column (and the torus its first row) at the end, with the texture coordinate 1
+// there, not 0.
+void gridIndices(Mesh& m, uint32_t first, uint32_t columns, uint32_t rows) {
+  const uint32_t stride = columns + 1;
+  for (uint32_t j = 0; j + 1 < rows; ++j)
     for (uint32_t i = 0; i < columns; ++i) {
-      const uint32_t i1 = (i + 1) % columns, j1 = (j + 1) % rows;
-      const uint32_t a = j * columns + i, b = j * columns + i1, c = j1 * columns + i, d = j1 * columns + i1;
-      // (b - a) x (c - a) points outward.
-      if (!(poles && j == 0)) m.indices.insert(m.indices.end(), {a, b, c});
-      if (!(poles && j + 1 == quadRows)) m.indices.insert(m.indices.end(), {b, d, c});
+      const uint32_t a = first + j * stride + i, b = a + 1, c = a + stride, d = c + 1;
+      m.indices.insert(m.indices.end(), {a, b, c, b, d, c}); // (b - a) x (c - a) points outward
     }
 }
 
@@ -28,8 +25,10 @@ std::vector<gpu::MeshVertex> meshVertices(const Mesh& mesh) {
   std::vector<gpu::MeshVertex> out(mesh.vertexCount());
   for (size_t v = 0; v < out.size(); ++v) {
     const float* p = &mesh.positions[3 * v];
-    out[v].position = glm::vec4(p[0], p[1], p[2], 1.0f);
-    if (!mesh.normals.empty()) out[v].normal = glm::vec4(mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2], 0.0f);
+    const float u = mesh.texcoords.empty() ? 0.0f : mesh.texcoords[2 * v], w = mesh.texcoords.empty() ? 0.0f : mesh.texcoords[2 * v + 1];
+    out[v].position = glm::vec4(p[0], p[1], p[2], u);
+    out[v].normal = glm::vec4(0.0f, 0.0f, 0.0f, w);
+    if (!mesh.normals.empty()) out[v].normal = glm::vec4(mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2], w);
   }
   return out;
 }
@@ -37,35 +36,44 @@ std::vector<gpu::MeshVertex> meshVertices(const Mesh& mesh) {
 Mesh makeTorus(float major, float minor, uint32_t majorSegments, uint32_t minorSegments) {
   Mesh m;
   const float tau = 2.0f * std::numbers::pi_v<float>;
-  for (uint32_t j = 0; j < minorSegments; ++j) {
-    const float phi = tau * float(j) / float(minorSegments);
-    for (uint32_t i = 0; i < majorSegments; ++i) {
-      const float theta = tau * float(i) / float(majorSegments);
+  for (uint32_t j = 0; j <= minorSegments; ++j) {
+    const float phi = tau * float(j % minorSegments) / float(minorSegments);
+    for (uint32_t i = 0; i <= majorSegments; ++i) {
+      const float theta = tau * float(i % majorSegments) / float(majorSegments);
       const glm::vec3 n(std::cos(phi) * std::sin(theta), std::sin(phi), std::cos(phi) * std::cos(theta));
       const glm::vec3 centre(major * std::sin(theta), 0.0f, major * std::cos(theta));
       const glm::vec3 p = centre + minor * n;
       m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
       m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
+      m.texcoords.insert(m.texcoords.end(), {float(i) / float(majorSegments), float(j) / float(minorSegments)});
     }
   }
-  gridIndices(m, majorSegments, minorSegments, false);
+  gridIndices(m, 0, majorSegments, minorSegments + 1);
   return m;
 }
 
 Mesh makeSphere(float radius, uint32_t slices, uint32_t stacks) {
   Mesh m;
   const float pi = std::numbers::pi_v<float>;
-  for (uint32_t j = 0; j <= stacks; ++j) {
-    const float elevation = pi * (float(j) / float(stacks)) - pi / 2; // -90 .. 90 degrees, bottom first
-    for (uint32_t i = 0; i < slices; ++i) {
-      const float azimuth = 2.0f * pi * float(i) / float(slices);
-      const glm::vec3 n(std::cos(elevation) * std::sin(azimuth), std::sin(elevation), std::cos(elevation) * std::cos(azimuth));
-      const glm::vec3 p = radius * n;
-      m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
-      m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
-    }
-  }
-  gridIndices(m, slices, stacks + 1, true);
+  // Rows bottom to top: a pole is one vertex per slice (each with the texture coordinate of its
+  // slice's middle), the rings between slices + 1 (the seam repeated); the image's top row at the north pole.
+  const auto add = [&](uint32_t j, float i) {
+    const float elevation = pi * (float(j) / float(stacks)) - pi / 2;
+    const float azimuth = 2.0f * pi * (i < float(slices) ? i : 0.0f) / float(slices); // the seam's copy where it started
+    const glm::vec3 n(std::cos(elevation) * std::sin(azimuth), std::sin(elevation), std::cos(elevation) * std::cos(azimuth));
+    const glm::vec3 p = radius * n;
+    m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
+    m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
+    m.texcoords.insert(m.texcoords.end(), {i / float(slices), 1.0f - float(j) / float(stacks)});
+  };
+  for (uint32_t i = 0; i < slices; ++i) add(0, float(i) + 0.5f);
+  for (uint32_t j = 1; j < stacks; ++j)
+    for (uint32_t i = 0; i <= slices; ++i) add(j, float(i));
+  const uint32_t firstRing = slices, lastRing = slices + (stacks - 2) * (slices + 1), north = lastRing + slices + 1;
+  for (uint32_t i = 0; i < slices; ++i) add(stacks, float(i) + 0.5f);
+  for (uint32_t i = 0; i < slices; ++i) m.indices.insert(m.indices.end(), {i, firstRing + i + 1, firstRing + i});
+  gridIndices(m, firstRing, slices, stacks - 1);
+  for (uint32_t i = 0; i < slices; ++i) m.indices.insert(m.indices.end(), {lastRing + i, lastRing + i + 1, north + i});
   return m;
 }
 
@@ -74,7 +82,8 @@ Mesh makePlane(float sizeX, float sizeZ) {
   const float x = 0.5f * sizeX, z = 0.5f * sizeZ;
   m.positions = {-x, 0, -z, -x, 0, z, x, 0, z, x, 0, -z};
   m.normals = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
-  m.indices = {0, 1, 2, 0, 2, 3}; // counter-clockwise seen from +y
+  m.texcoords = {0, 0, 0, 1, 1, 1, 1, 0}; // the image's top row along -z
+  m.indices = {0, 1, 2, 0, 2, 3};         // counter-clockwise seen from +y
   return m;
 }
 
@@ -93,6 +102,7 @@ Mesh makeBox(float sizeX, float sizeY, float sizeZ) {
         const glm::vec3 p = half * (n + c.x * u + c.y * v);
         m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
         m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
+        m.texcoords.insert(m.texcoords.end(), {0.5f * (c.x + 1.0f), 0.5f * (1.0f - c.y)}); // the whole image on each face
       }
       m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }

@@ -1,5 +1,7 @@
 #pragma once
-// The analytic primitives that test scenes draw, as format::Mesh with shading normals, and their
+// The analytic primitives that test scenes draw, as format::Mesh with shading normals and texture
+// coordinates (each face of a box or plane holds the whole image; a sphere's and a torus's wrap once
+// around each circle), and their
 // vertices in the layout the lit pass pulls (shaders/layout.h MeshVertex). Winding: counter-clockwise
 // seen from outside.
 #include <cstdint>
@@ -15,7 +17,8 @@ namespace btfx::engine {
 
 using format::Mesh;
 
-// One MeshVertex per vertex (position.w = 1, normal.w = 0; a zero normal where the mesh has none).
+// One MeshVertex per vertex: texture u, v in position.w, normal.w (0 where the mesh has none); a zero
+// normal where the mesh has none.
 std::vector<gpu::MeshVertex> meshVertices(const Mesh& mesh);
 
 // A torus about the y axis: ring radius `major`, tube radius `minor`; segments around each circle.

@@ -9,8 +9,22 @@
 
 namespace btfx::engine {
 
-PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, uint32_t lights, VkFormat colorFormat)
-    : vertex_(device, "pbr_mesh.vert"), fragment_(device, "pbr_mesh.frag"),
+namespace {
+
+// The vertex shader for the mesh, once it is checked to have what that shader reads.
+const char* vertexShaderFor(const Mesh& mesh, bool textured) {
+  if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
+  if (textured && mesh.texcoords.size() != 2 * mesh.vertexCount())
+    throw Failure(runtimeError("PbrMeshPass: a textured material on a mesh without texture coordinates"));
+  return textured ? "pbr_mesh_textured.vert" : "pbr_mesh.vert";
+}
+
+} // namespace
+
+PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, uint32_t lights, VkFormat colorFormat,
+                         const image::ImageData* baseColorTexture)
+    : vertex_(device, vertexShaderFor(mesh, baseColorTexture != nullptr)),
+      fragment_(device, baseColorTexture ? "pbr_mesh_textured.frag" : "pbr_mesh.frag"),
       pipeline_(Pipeline::graphics(device, vertex_, fragment_,
                                    [closed, lights, colorFormat] {
                                      GraphicsState s = RenderTarget::graphicsState(colorFormat);
@@ -22,18 +36,20 @@ PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, ui
                                    sizeof(gpu::PbrMeshConstants))),
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
-      noAtlas_(device, 1, MemoryUse::DeviceLocal, "an empty shadow atlas", ShadowAtlas::kColorFormat), indexCount_(uint32_t(mesh.indices.size())),
+      noAtlas_(ShadowAtlas::emptyAtlas(device)), indexCount_(uint32_t(mesh.indices.size())),
       lights_(std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)) {
-  if (mesh.normals.size() != mesh.positions.size()) throw Failure(runtimeError("PbrMeshPass: the mesh has no shading normals"));
+  if (baseColorTexture) texture_.emplace(device, *baseColorTexture);
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
 }
 
 void PbrMeshPass::draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const {
   gpu::PbrShading shading{};
-  shading.baseColor = glm::vec4(material.baseColor, 1.0f);
-  shading.material = glm::vec4(material.roughness, material.metallic, 0.0f, 0.0f);
+  const float roughness = std::clamp(material.roughness, 0.03f, 1.0f), metallic = std::clamp(material.metallic, 0.0f, 1.0f);
+  const float alpha = roughness * roughness;
+  shading.diffuse = glm::vec4((1.0f - metallic) * material.baseColor, alpha * alpha);
+  shading.f0 = glm::vec4(metallic * material.baseColor, 0.04f * (1.0f - metallic));
   shading.cameraPosition = glm::vec4(lighting.cameraPosition, 1.0f);
-  shading.ambient = glm::vec4(lighting.ambient, 0.0f);
+  shading.ambient = glm::vec4(lighting.ambient * material.baseColor, 0.0f);
   if (lighting.lights.size() > lights_)
     throw Failure(runtimeError("PbrMeshPass: " + std::to_string(lighting.lights.size()) + " lights, but the pass was made for " +
                                std::to_string(lights_)));
@@ -41,12 +57,15 @@ void PbrMeshPass::draw(Frame& frame, const PbrLighting& lighting, const glm::mat
   for (uint32_t i = 0; i < shading.lightCount; ++i)
     shading.lights[i] = {glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f), glm::vec4(lighting.lights[i].radiance, 0.0f),
                          lighting.shadowAtlas ? lighting.lights[i].shadow : ShadowAtlas::none()};
+  for (uint32_t i = shading.lightCount; i < lights_; ++i) // the shader shades every light it was made for: black ones
+    shading.lights[i] = {glm::vec4(0.0f, 1.0f, 0.0f, 0.0f), glm::vec4(0.0f), ShadowAtlas::none()};
   const BufferRange range = frame.upload(&shading, sizeof shading);
   const gpu::PbrMeshConstants constants{lighting.worldToClip * objectToWorld, objectToWorld};
   const VkCommandBuffer cmd = frame.cmd();
   pipeline_.bind(cmd);
-  pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor(),
-                              lighting.shadowAtlas ? lighting.shadowAtlas : noAtlas_.view()});
+  const VkBufferView atlas = lighting.shadowAtlas ? lighting.shadowAtlas : noAtlas_.view();
+  if (texture_) pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor(), atlas, texture_->descriptor()});
+  else pipeline_.pushBuffers(cmd, {vertices_.descriptor(), range.descriptor(), atlas});
   pipeline_.pushConstants(cmd, constants);
   vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);

@@ -1,7 +1,9 @@
 #pragma once
 // Draws a conventional CG mesh of a scene into a RenderTarget frame, sharing its depth buffer with the
 // captured objects: a metallic-roughness material under the scene's directional lights
-// (shaders/pbr_mesh.frag.glsl). Per-draw data goes to the frame's upload ring, so frames may be in flight.
+// (shaders/pbr_mesh.frag.glsl), its base colour times a texture where it has one. Per-draw data goes to
+// the frame's upload ring, so frames may be in flight.
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -13,6 +15,7 @@
 #include "engine/vk/render_target.h"
 #include "engine/vk/shader.h"
 #include "engine/vk/texel_buffer.h"
+#include "engine/vk/texture.h"
 #include "shaders/layout.h"
 
 namespace btfx::engine {
@@ -20,7 +23,7 @@ namespace btfx::engine {
 class Device;
 
 struct PbrMaterial {
-  glm::vec3 baseColor{0.8f};
+  glm::vec3 baseColor{0.8f}; // times the pass's texture where it has one
   float roughness = 0.5f;
   float metallic = 0.0f;
 };
@@ -52,8 +55,10 @@ public:
   // any other (planes, files, which may be open or wound either way) from both sides.
   // `lights`: the most lights a draw passes (1 .. BTFX_MAX_LIGHTS), which the fragment shader's loop is
   // specialised for; the scene's light count. `colorFormat`: that of the RenderTarget it draws into.
+  // `baseColorTexture`: the material's texture (linear pixels; the mesh needs texture coordinates), or
+  // null for none: then the pass uses the shaders without texture coordinates, which cost nothing extra.
   PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false, uint32_t lights = BTFX_MAX_LIGHTS,
-              VkFormat colorFormat = RenderTarget::kColorFormat);
+              VkFormat colorFormat = RenderTarget::kColorFormat, const image::ImageData* baseColorTexture = nullptr);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
   // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap).
@@ -64,6 +69,7 @@ private:
   Pipeline pipeline_;
   Buffer vertices_, indices_;
   TexelBuffer noAtlas_; // bound where the frame has no shadow maps
+  std::optional<Texture> texture_;
   uint32_t indexCount_, lights_;
 };
 

@@ -31,7 +31,9 @@ void ShadowAtlas::beginFrame(VkCommandBuffer cmd) {
 void ShadowAtlas::beginMap(VkCommandBuffer cmd) {
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {size_, size_}, {1.0f, 0.0f, 0.0f, 0.0f}); // farthest, no caster
+  VkClearColorValue empty;
+  empty.uint32[0] = BTFX_SHADOW_EMPTY_TEXEL;
+  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {size_, size_}, empty);
 }
 
 void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot) {
@@ -75,11 +77,17 @@ gpu::ShadowLookup ShadowAtlas::lookup(const glm::mat4& receiverToLightClip, uint
 
 gpu::ShadowLookup ShadowAtlas::none() {
   gpu::ShadowLookup s{};
-  s.toShadow = glm::mat4(1.0f);
-  s.slot = BTFX_NO_SHADOW;
+  s.toShadow = glm::mat4(0.0f); // every point to depth 2, past the far plane: lit
+  s.toShadow[3] = glm::vec4(0.0f, 0.0f, 2.0f, 1.0f);
+  s.slot = 0;
+  s.size = BTFX_NO_SHADOW_SIZE;
   s.self = BTFX_SELF_NONE;
   s.params = glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
   return s;
+}
+
+TexelBuffer ShadowAtlas::emptyAtlas(const Device& device) {
+  return TexelBuffer(device, BTFX_NO_SHADOW_SIZE * BTFX_NO_SHADOW_SIZE, MemoryUse::DeviceLocal, "an empty shadow atlas", kColorFormat);
 }
 
 ShadowCasterPass::ShadowCasterPass(const Device& device)

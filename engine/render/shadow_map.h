@@ -51,8 +51,11 @@ public:
   // caster id (or BTFX_SELF_NONE), the light left in shadow (0..1) and the normal offset (world units).
   gpu::ShadowLookup lookup(const glm::mat4& receiverToLightClip, uint32_t slot, uint32_t self, float floor,
                            float normalOffset) const;
-  // A lookup that finds no shadow.
+  // A lookup that finds no shadow: every point lies past the far plane (the filter still reads the
+  // atlas's first BTFX_NO_SHADOW_SIZE^2 texels).
   static gpu::ShadowLookup none();
+  // What a receiver binds where its frame has no shadow maps: the texels a lookup from none() reads.
+  static TexelBuffer emptyAtlas(const Device& device);
 
 private:
   uint32_t size_, maps_;

@@ -5,8 +5,8 @@
 
 namespace btfx::engine {
 
-Image::Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage)
-    : device_(device.handle()), format_(format), width_(width), height_(height) {
+Image::Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage, uint32_t levels)
+    : device_(device.handle()), format_(format), width_(width), height_(height), levels_(levels) {
   try {
     create(device, usage);
   } catch (...) {
@@ -20,7 +20,7 @@ void Image::create(const Device& device, VkImageUsageFlags usage) {
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format_;
   info.extent = {width_, height_, 1};
-  info.mipLevels = 1;
+  info.mipLevels = levels_;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -40,7 +40,7 @@ void Image::create(const Device& device, VkImageUsageFlags usage) {
   viewInfo.image = image_;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = format_;
-  viewInfo.subresourceRange = {aspect(), 0, 1, 0, 1};
+  viewInfo.subresourceRange = {aspect(), 0, levels_, 0, 1};
   VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
 }
 
@@ -64,6 +64,7 @@ Image& Image::operator=(Image&& o) noexcept {
     format_ = o.format_;
     width_ = o.width_;
     height_ = o.height_;
+    levels_ = o.levels_;
   }
   return *this;
 }
@@ -89,7 +90,7 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image;
-  barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+  barrier.subresourceRange = {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, 1};
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = 1;
   dep.pImageMemoryBarriers = &barrier;

@@ -1,5 +1,5 @@
 #pragma once
-// A 2D VkImage with its memory and one view. Move-only; destroyed in the destructor.
+// A 2D VkImage with its memory and one view of all its mip levels. Move-only; destroyed in the destructor.
 #include <utility>
 
 #include <vulkan/vulkan.h>
@@ -11,7 +11,7 @@ class Device;
 class Image {
 public:
   Image() = default;
-  Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage);
+  Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage, uint32_t levels = 1);
   ~Image();
   Image(Image&& o) noexcept { *this = std::move(o); }
   Image& operator=(Image&& o) noexcept;
@@ -23,6 +23,7 @@ public:
   VkFormat format() const { return format_; }
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
+  uint32_t levels() const { return levels_; }
   VkImageAspectFlags aspect() const;
 
 private:
@@ -33,10 +34,10 @@ private:
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
-  uint32_t width_ = 0, height_ = 0;
+  uint32_t width_ = 0, height_ = 0, levels_ = 1;
 };
 
-// Records a layout transition of the whole image with synchronization2 (all-commands scope on both
+// Records a layout transition of the whole image (every mip level) with synchronization2 (all-commands scope on both
 // sides: simple and correct; btfx's passes are few per frame).
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to);
 inline void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to) {

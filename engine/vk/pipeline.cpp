@@ -178,10 +178,12 @@ void Pipeline::pushBuffers(VkCommandBuffer cmd, std::initializer_list<BindingRes
     w.descriptorType = bindingTypes_[binding];
     const bool texel = w.descriptorType == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER ||
                        w.descriptorType == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
-    if (texel != (r.texelView != VK_NULL_HANDLE))
+    const bool sampled = w.descriptorType == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    if (texel != (r.texelView != VK_NULL_HANDLE) || sampled != (r.image.imageView != VK_NULL_HANDLE))
       throw Failure(runtimeError("pushBuffers: binding " + std::to_string(binding) + " needs a " +
-                                 (texel ? "texel buffer view" : "buffer")));
+                                 (texel ? "texel buffer view" : sampled ? "sampled image" : "buffer")));
     if (texel) w.pTexelBufferView = &r.texelView;
+    else if (sampled) w.pImageInfo = &r.image;
     else w.pBufferInfo = &r.buffer;
     writes.push_back(w);
     ++binding;

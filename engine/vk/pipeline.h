@@ -29,13 +29,16 @@ struct GraphicsState {
   std::vector<uint32_t> fragmentConstants;
 };
 
-// What one binding is bound to: a buffer (storage or uniform buffer) or a buffer view (uniform or
-// storage texel buffer); implicit from either, so a call lists them in binding order.
+// What one binding is bound to: a buffer (storage or uniform buffer), a buffer view (uniform or
+// storage texel buffer) or an image with its sampler (a combined image sampler, Texture::descriptor());
+// implicit from each, so a call lists them in binding order.
 struct BindingResource {
   BindingResource(const VkDescriptorBufferInfo& b) : buffer(b) {} // NOLINT(google-explicit-constructor)
   BindingResource(VkBufferView v) : texelView(v) {}               // NOLINT(google-explicit-constructor)
+  BindingResource(const VkDescriptorImageInfo& i) : image(i) {}   // NOLINT(google-explicit-constructor)
   VkDescriptorBufferInfo buffer{};
   VkBufferView texelView = VK_NULL_HANDLE;
+  VkDescriptorImageInfo image{};
 };
 
 class Pipeline {
@@ -50,8 +53,8 @@ public:
   Pipeline(const Pipeline&) = delete;
 
   void bind(VkCommandBuffer cmd) const;
-  // Binds buffers and texel views to bindings 0, 1, 2, ... in order; the count and each kind (buffer or
-  // texel view) must match the shaders' bindings.
+  // Binds buffers, texel views and sampled images to bindings 0, 1, 2, ... in order; the count and each
+  // kind must match the shaders' bindings.
   void pushBuffers(VkCommandBuffer cmd, std::initializer_list<BindingResource> resources) const;
   template <typename T>
   void pushConstants(VkCommandBuffer cmd, const T& value) const {

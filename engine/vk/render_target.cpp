@@ -14,13 +14,13 @@
 namespace btfx::engine {
 
 void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImageView depthView, VkExtent2D size,
-                             std::array<float, 4> clear, bool storeDepth, bool loadColor) {
+                             const VkClearColorValue& clear, bool storeDepth, bool loadColor) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = colorView;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = loadColor ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  std::memcpy(color.clearValue.color.float32, clear.data(), sizeof(float) * 4);
+  color.clearValue.color = clear;
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = depthView;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -86,7 +86,9 @@ void RenderTarget::begin(VkCommandBuffer cmd, std::array<float, 4> clear) {
   transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   colorLayout_ = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
 
-  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {width(), height()}, clear, readableDepth_);
+  VkClearColorValue value;
+  std::memcpy(value.float32, clear.data(), sizeof(float) * 4);
+  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {width(), height()}, value, readableDepth_);
 }
 
 void RenderTarget::begin(VkCommandBuffer cmd, const Buffer& background) {
@@ -98,7 +100,7 @@ void RenderTarget::begin(VkCommandBuffer cmd, const Buffer& background) {
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   colorLayout_ = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {width(), height()}, {0, 0, 0, 0}, readableDepth_, true);
+  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {width(), height()}, VkClearColorValue{}, readableDepth_, true);
 }
 
 void RenderTarget::end(VkCommandBuffer cmd) { vkCmdEndRendering(cmd); }

@@ -29,11 +29,11 @@ struct Readback {
 };
 
 // Begins dynamic rendering into a colour and a depth attachment (both already in attachment layouts),
-// clearing colour to `clear` and depth to 1, and sets viewport and scissor to the whole `size`: what
+// clearing colour to `clear` (its float or its uint members, as the colour format reads them) and depth to 1, and sets viewport and scissor to the whole `size`: what
 // every offscreen pass shares (RenderTarget, the shadow maps).
 // `storeDepth` keeps the depth attachment's contents for a later copy (RenderTarget with readable depth).
 // `loadColor` keeps the colour attachment's contents instead of clearing them (a background copied in).
-void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, std::array<float, 4> clear,
+void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, const VkClearColorValue& clear,
                              bool storeDepth = false, bool loadColor = false);
 
 class RenderTarget {

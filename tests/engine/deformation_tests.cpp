@@ -15,9 +15,20 @@ using namespace btfx;
 
 namespace {
 
+// The shape of a model's mesh: positions and indices, one vertex a point (the drawn sphere's copies
+// along its texture seam and at its poles welded), so that every vertex has neighbours all round.
 format::Mesh sphereMesh() {
-  format::Mesh m = engine::makeSphere(1.0f, 12, 6);
-  m.normals.clear(); // the shape of a model's mesh: positions and indices
+  const format::Mesh drawn = engine::makeSphere(1.0f, 12, 6);
+  format::Mesh m;
+  std::vector<uint32_t> welded(drawn.vertexCount());
+  for (uint32_t v = 0; v < drawn.vertexCount(); ++v) {
+    const glm::vec3 p(drawn.positions[3 * v], drawn.positions[3 * v + 1], drawn.positions[3 * v + 2]);
+    uint32_t w = 0;
+    while (w < m.vertexCount() && glm::length(glm::vec3(m.positions[3 * w], m.positions[3 * w + 1], m.positions[3 * w + 2]) - p) > 1e-5f) ++w;
+    if (w == m.vertexCount()) m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
+    welded[v] = w;
+  }
+  for (const uint32_t i : drawn.indices) m.indices.push_back(welded[i]);
   return m;
 }
 

@@ -6,6 +6,7 @@ btfx_add_test_suite(btfx_scene_tests LABELS cpu SOURCES
 
 btfx_add_test_suite(btfx_scene_gpu_tests LABELS gpu SOURCES
   scene_shadow_tests.cpp
+  scene_texture_tests.cpp
   viewer_tests.cpp
   LIBS btfx_scene btfx_compress
   ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)

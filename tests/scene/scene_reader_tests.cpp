@@ -136,6 +136,19 @@ TEST_CASE("bad scenes are input errors naming the file and the key") {
     CHECK(e.field == "objects[0].model");
     CHECK(e.message.find((dir() / "nowhere.btfm").string()) != std::string::npos);
   }
+  SUBCASE("a base-colour texture: missing, not an image, or on a mesh file without texture coordinates") {
+    const Error missing = errorOf(sceneText(R"("meshes": [{"primitive": {"sphere": 1}, "material": {"base_color_texture": "no.png"}}])"));
+    CHECK(missing.field == "meshes[0].material.base_color_texture");
+    CHECK(missing.message.find((dir() / "no.png").string()) != std::string::npos);
+    write("t.jpg", "x");
+    CHECK(errorOf(sceneText(R"("meshes": [{"primitive": {"sphere": 1}, "material": {"base_color_texture": "t.jpg"}}])")).field ==
+          "meshes[0].material.base_color_texture");
+    write("t.png", "x");
+    write("mesh.ply", "x");
+    const Error ply = errorOf(sceneText(R"("meshes": [{"file": "mesh.ply", "material": {"base_color_texture": "t.png"}}])"));
+    CHECK(ply.field == "meshes[0].material.base_color_texture");
+    CHECK(ply.message.find("texture coordinates") != std::string::npos);
+  }
   SUBCASE("a list of models: empty, or with a missing file (named by its index)") {
     CHECK(errorOf(sceneText(R"("objects": [{"model": []}])")).field == "objects[0].model");
     const Error e = errorOf(sceneText(R"("objects": [{"model": ["m.btfm", "nowhere.btfm"]}])"));
