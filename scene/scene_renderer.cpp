@@ -340,9 +340,15 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
   mark(2);
   if (background_) target_.begin(frame.cmd(), *background_);
   else target_.begin(frame.cmd(), scene_.background);
-  for (const MeshObject& m : meshes_) {
-    const engine::PbrMaterial material{glm::vec3(m.material.baseColor), float(m.material.roughness), float(m.material.metallic)};
-    m.pass->draw(frame, lighting, glm::mat4(m.desc->transform.at(t)), material);
+  // Nearest first, by the centres of their bounds: llvmpipe tests depth before it shades, so what a
+  // nearer mesh hides behind it is not shaded (the ball and the ring on the table: 0.02-0.03 of the frame).
+  std::vector<std::pair<double, const MeshObject*>> order;
+  for (const MeshObject& m : meshes_)
+    order.emplace_back(glm::length(glm::dvec3(m.desc->transform.at(t) * glm::dvec4(m.bounds.centre, 1.0)) - camera.position()), &m);
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [distance, m] : order) {
+    const engine::PbrMaterial material{glm::vec3(m->material.baseColor), float(m->material.roughness), float(m->material.metallic)};
+    m->pass->draw(frame, lighting, glm::mat4(m->desc->transform.at(t)), material);
   }
   mark(3);
   size_t v = 0;
