@@ -100,14 +100,19 @@ std::string formatSceneBenchSummary(const std::vector<SceneBenchRow>& rows) {
       if (r.variant == "scene + 1 shadowed light") more = &r;
     }
     if (!alone || !scene || !more) continue;
-    char line[400];
+    char line[600];
     std::snprintf(line, sizeof line,
-                  "%s: the scene takes %.2fx the frame time of its captured objects alone (target <= 1.5x); one more shadowed "
-                  "light adds %.2f ms (%.2f of it shadow maps)\n",
-                  camera, scene->medianMs / std::max(alone->medianMs, 1e-9), more->medianMs - scene->medianMs,
-                  more->shadowMs - scene->shadowMs);
+                  "%s: the scene takes %.2fx the frame time of its captured objects alone (target <= 1.5x): the captured objects "
+                  "%.2f ms, the CG meshes and shadows add %.2f ms; one more shadowed light adds %.2f ms (%.2f of it shadow maps)\n",
+                  camera, scene->medianMs / std::max(alone->medianMs, 1e-9), alone->medianMs, scene->medianMs - alone->medianMs,
+                  more->medianMs - scene->medianMs, more->shadowMs - scene->shadowMs);
     out += line;
   }
+  // Where the GPU runs a render pass's draws only when the pass ends (lavapipe does), the timestamps
+  // between draws put every draw under the first: the split above, by variant in wall-clock time, holds.
+  if (!out.empty())
+    out += "(per-pass GPU times inside one render pass, meshes then captured objects, are only as good as the driver's timestamps: "
+           "lavapipe runs the pass's draws at its end, so \"meshes\" holds both; the split above is by variant)\n";
   return out;
 }
 
