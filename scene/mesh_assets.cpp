@@ -1,5 +1,8 @@
 #include "scene/mesh_assets.h"
 
+#include <cmath>
+#include <string>
+
 #include "acquire/mesh_io.h"
 #include "base/error.h"
 #include "scene/gltf_mesh.h"
@@ -41,6 +44,10 @@ MeshAsset loadMesh(const MeshObjectDesc& desc) {
     if (asset.mesh.texcoords.size() != 2 * asset.mesh.vertexCount())
       throw Failure(inputError(desc.file.string(), "TEXCOORD_0", "the material has a base-colour texture but the mesh no texture coordinates"));
     asset.baseColorTexture = image::readImage(asset.material.baseColorTexture);
+    for (size_t i = 0; i < asset.baseColorTexture->rgba.size(); ++i)
+      if (!std::isfinite(asset.baseColorTexture->rgba[i]))
+        throw Failure(inputError(asset.material.baseColorTexture.string(), "pixels",
+                                 "pixel " + std::to_string(i / 4) + " is not finite (NaN or infinity)"));
   }
   return asset;
 }

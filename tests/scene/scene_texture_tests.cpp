@@ -1,11 +1,16 @@
 // Textured CG materials (scene "material": {"base_color_texture": ...}, engine/vk/texture.h): a plane seen
 // from straight above under ambient light only shows its 2 x 2 texture, each texel in its quadrant, in the
-// texture's own colours (the sRGB file decoded to linear, times the base colour and the ambient light).
+// texture's own colours (the sRGB file decoded to linear, times the base colour and the ambient light);
+// a texture with a NaN pixel is an input error naming the file.
 #include <doctest/doctest.h>
 
 #include <fstream>
 
+#include <algorithm>
+#include <limits>
+
 #include "image/image_data.h"
+#include "scene/mesh_assets.h"
 #include "scene/scene_renderer.h"
 #include "support/gpu_fixture.h"
 #include "support/test_data.h"
@@ -39,5 +44,24 @@ TEST_CASE("a textured plane shows each texel of its texture in its quadrant") {
     const float* rgba = image.pixel(int(std::lround(p.x)), int(std::lround(p.y)));
     CAPTURE(i);
     for (int c = 0; c < 3; ++c) CHECK(rgba[c] == doctest::Approx(0.5 * colours[i][c]).epsilon(0.02));
+  }
+}
+
+TEST_CASE("a texture with a pixel that is not finite is an input error naming the file") {
+  const fs::path dir = test::freshDir("scene_texture_nan");
+  image::ImageData texture(2, 2);
+  std::fill(texture.rgba.begin(), texture.rgba.end(), 0.5f);
+  texture.pixel(1, 1)[1] = std::numeric_limits<float>::quiet_NaN();
+  image::writeImage(dir / "nan.exr", texture);
+  scene::MeshObjectDesc desc;
+  desc.primitive = scene::MeshObjectDesc::Primitive::Plane;
+  desc.material.baseColorTexture = dir / "nan.exr";
+  try {
+    (void)scene::loadMesh(desc);
+    FAIL("a NaN texture was read");
+  } catch (const Failure& f) {
+    CHECK(f.error().kind == ErrorKind::Input);
+    CHECK(f.error().file == (dir / "nan.exr").string());
+    CHECK(f.error().field == "pixels");
   }
 }
