@@ -50,28 +50,26 @@ struct Reader {
     return {data.data() + start, stride};
   }
 
+  // A float attribute of one vertex each beside POSITION's `count`, or none if the primitive lacks it.
+  std::optional<View> attribute(const tinygltf::Primitive& p, const std::string& name, int type, size_t size, size_t count,
+                                const std::string& where) const {
+    const auto found = p.attributes.find(name);
+    if (found == p.attributes.end()) return std::nullopt;
+    const View v = view(found->second, type, TINYGLTF_COMPONENT_TYPE_FLOAT, size, where + "." + name);
+    if (model.accessors[size_t(found->second)].count != count) fail(where, name + " and POSITION counts differ");
+    return v;
+  }
+
   void primitive(const tinygltf::Primitive& p, const glm::dmat4& transform, const std::string& where) {
     if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != -1) return; // points and lines are not drawn
     const auto position = p.attributes.find("POSITION");
     if (position == p.attributes.end()) fail(where, "no POSITION attribute");
     const View positions = view(position->second, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, 12, where + ".POSITION");
     const size_t count = model.accessors[size_t(position->second)].count;
-    const auto normal = p.attributes.find("NORMAL");
-    std::optional<View> normals;
-    if (normal != p.attributes.end()) {
-      normals = view(normal->second, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, 12, where + ".NORMAL");
-      if (model.accessors[size_t(normal->second)].count != count) fail(where, "NORMAL and POSITION counts differ");
-    } else {
-      missingNormals = true;
-    }
-    const auto texcoord = p.attributes.find("TEXCOORD_0");
-    std::optional<View> texcoords;
-    if (texcoord != p.attributes.end()) {
-      texcoords = view(texcoord->second, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT, 8, where + ".TEXCOORD_0");
-      if (model.accessors[size_t(texcoord->second)].count != count) fail(where, "TEXCOORD_0 and POSITION counts differ");
-    } else {
-      missingTexcoords = true;
-    }
+    const std::optional<View> normals = attribute(p, "NORMAL", TINYGLTF_TYPE_VEC3, 12, count, where);
+    const std::optional<View> texcoords = attribute(p, "TEXCOORD_0", TINYGLTF_TYPE_VEC2, 8, count, where);
+    missingNormals |= !normals;
+    missingTexcoords |= !texcoords;
     const uint32_t base = uint32_t(mesh.vertexCount());
     if (uint64_t(base) + count > (1u << 26)) fail(where, "more than 64 Mi vertices");
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
