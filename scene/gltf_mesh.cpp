@@ -9,6 +9,7 @@
 #include <tiny_gltf.h>
 
 #include "base/error.h"
+#include "image/image_data.h"
 
 namespace btfx::scene {
 namespace {
@@ -155,13 +156,18 @@ std::filesystem::path textureFile(const tinygltf::Model& model, const tinygltf::
 
 } // namespace
 
+bool isGltfFile(const std::filesystem::path& path) {
+  const std::string extension = image::lowerExtension(path);
+  return extension == ".gltf" || extension == ".glb";
+}
+
 GltfMesh readGltfMesh(const std::filesystem::path& path) {
   const std::string file = path.string();
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  const bool binary = path.extension() == ".glb";
+  const bool binary = image::lowerExtension(path) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file) : loader.LoadASCIIFromFile(&model, &err, &warn, file);
   if (!ok) throw Failure(inputError(file, "", "not a glTF 2.0 file tinygltf can read: " + (err.empty() ? std::string("unknown error") : err)));
   Reader r{model, file, {}, false};
@@ -173,9 +179,8 @@ GltfMesh readGltfMesh(const std::filesystem::path& path) {
   for (int n : roots) r.node(n, glm::dmat4(1.0), 0);
   if (r.mesh.indices.empty()) throw Failure(inputError(file, "meshes", "no triangles in the default scene"));
   if (r.missingNormals) engine::addShadingNormals(r.mesh);
-  const bool missingTexcoords = r.missingTexcoords;
+  if (r.missingTexcoords) r.mesh.texcoords.clear(); // texture coordinates for all of the mesh or none
   GltfMesh out{std::move(r.mesh), std::nullopt};
-  if (missingTexcoords) out.mesh.texcoords.clear();
   for (const tinygltf::Mesh& m : model.meshes)
     for (const tinygltf::Primitive& p : m.primitives)
       if (!out.material && p.material >= 0 && size_t(p.material) < model.materials.size()) {

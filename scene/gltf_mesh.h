@@ -18,5 +18,7 @@ struct GltfMesh {
 };
 
 GltfMesh readGltfMesh(const std::filesystem::path& path);
+// Whether a mesh file is glTF by its extension (.gltf or .glb, any case): what readGltfMesh reads.
+bool isGltfFile(const std::filesystem::path& path);
 
 } // namespace btfx::scene

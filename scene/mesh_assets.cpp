@@ -21,8 +21,7 @@ MeshAsset shape(const MeshObjectDesc& desc) {
   case P::Torus: return {engine::makeTorus(s.x, s.y, 64, 32), desc.material, true};
   case P::None: break;
   }
-  const std::string extension = desc.file.extension().string();
-  if (extension == ".gltf" || extension == ".glb") {
+  if (isGltfFile(desc.file)) {
     GltfMesh g = readGltfMesh(desc.file);
     return {std::move(g.mesh), desc.materialGiven || !g.material ? desc.material : *g.material};
   }

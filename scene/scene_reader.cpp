@@ -4,6 +4,7 @@
 
 #include "base/json.h"
 #include "image/image_data.h"
+#include "scene/gltf_mesh.h"
 #include "scene/scene.h"
 #include "scene/scene_v1.h"
 
@@ -212,7 +213,7 @@ MeshObjectDesc meshObject(const JsonField& f, const std::filesystem::path& scene
       const std::filesystem::path texture = file(g["base_color_texture"], sceneFile);
       const std::string extension = image::lowerExtension(texture);
       if (extension != ".png" && extension != ".exr") g["base_color_texture"].fail("expected a .png or .exr image");
-      if (m.primitive == MeshObjectDesc::Primitive::None && image::lowerExtension(m.file) != ".gltf" && image::lowerExtension(m.file) != ".glb")
+      if (m.primitive == MeshObjectDesc::Primitive::None && !isGltfFile(m.file))
         g["base_color_texture"].fail("a texture needs texture coordinates, which btfx reads from glTF files and makes for primitives, not from " +
                                      m.file.extension().string() + " files");
       m.material.baseColorTexture = texture;

@@ -25,10 +25,10 @@ std::vector<gpu::MeshVertex> meshVertices(const Mesh& mesh) {
   std::vector<gpu::MeshVertex> out(mesh.vertexCount());
   for (size_t v = 0; v < out.size(); ++v) {
     const float* p = &mesh.positions[3 * v];
-    const float u = mesh.texcoords.empty() ? 0.0f : mesh.texcoords[2 * v], w = mesh.texcoords.empty() ? 0.0f : mesh.texcoords[2 * v + 1];
-    out[v].position = glm::vec4(p[0], p[1], p[2], u);
-    out[v].normal = glm::vec4(0.0f, 0.0f, 0.0f, w);
-    if (!mesh.normals.empty()) out[v].normal = glm::vec4(mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2], w);
+    const glm::vec2 uv = mesh.texcoords.empty() ? glm::vec2(0.0f) : glm::vec2(mesh.texcoords[2 * v], mesh.texcoords[2 * v + 1]);
+    const glm::vec3 n = mesh.normals.empty() ? glm::vec3(0.0f) : glm::vec3(mesh.normals[3 * v], mesh.normals[3 * v + 1], mesh.normals[3 * v + 2]);
+    out[v].position = glm::vec4(p[0], p[1], p[2], uv.x);
+    out[v].normal = glm::vec4(n, uv.y);
   }
   return out;
 }
