@@ -37,7 +37,7 @@ PbrMeshPass::PbrMeshPass(const Device& device, const Mesh& mesh, bool closed, ui
       vertices_(makeStorageBuffer<gpu::MeshVertex>(device, meshVertices(mesh))),
       indices_(device, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::Upload),
       noAtlas_(ShadowAtlas::emptyAtlas(device)), indexCount_(uint32_t(mesh.indices.size())),
-      lights_(std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)) {
+      lights_(std::clamp<uint32_t>(lights, 1, BTFX_MAX_LIGHTS)), closed_(closed) {
   if (baseColorTexture) texture_.emplace(device, *baseColorTexture);
   indices_.write(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
 }
@@ -75,7 +75,7 @@ gpu::ShadowLookup DirectionalLight::noShadow() { return ShadowAtlas::none(); }
 
 void PbrMeshPass::castShadow(VkCommandBuffer cmd, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip,
                              uint32_t casterId) const {
-  casters.drawMesh(cmd, vertices_.descriptor(), indices_.handle(), indexCount_, objectToLightClip, casterId);
+  casters.drawMesh(cmd, vertices_.descriptor(), indices_.handle(), indexCount_, objectToLightClip, casterId, closed_);
 }
 
 } // namespace btfx::engine

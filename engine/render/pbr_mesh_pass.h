@@ -61,7 +61,8 @@ public:
               VkFormat colorFormat = RenderTarget::kColorFormat, const image::ImageData* baseColorTexture = nullptr);
   // Records the draw; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
-  // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap).
+  // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap): a closed one with its
+  // back faces culled, as it is drawn.
   void castShadow(VkCommandBuffer cmd, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
 
 private:
@@ -71,6 +72,7 @@ private:
   TexelBuffer noAtlas_; // bound where the frame has no shadow maps
   std::optional<Texture> texture_;
   uint32_t indexCount_, lights_;
+  bool closed_;
 };
 
 } // namespace btfx::engine

@@ -17,6 +17,13 @@ GraphicsState ShadowAtlas::graphicsState() {
   return s;
 }
 
+GraphicsState ShadowAtlas::closedGraphicsState() {
+  GraphicsState s = graphicsState();
+  s.cullMode = VK_CULL_MODE_BACK_BIT;
+  s.frontFace = VK_FRONT_FACE_CLOCKWISE;
+  return s;
+}
+
 ShadowAtlas::ShadowAtlas(const Device& device, uint32_t size, uint32_t maps)
     : size_(size), maps_(std::max(maps, 1u)),
       color_(device, size, size, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
@@ -93,14 +100,16 @@ TexelBuffer ShadowAtlas::emptyAtlas(const Device& device) {
 ShadowCasterPass::ShadowCasterPass(const Device& device)
     : meshVertex_(device, "shadow_mesh.vert"), btfVertex_(device, "shadow_btf.vert"), fragment_(device, "shadow.frag"),
       mesh_(Pipeline::graphics(device, meshVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))),
+      closedMesh_(Pipeline::graphics(device, meshVertex_, fragment_, ShadowAtlas::closedGraphicsState(), sizeof(gpu::ShadowConstants))),
       btf_(Pipeline::graphics(device, btfVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))) {}
 
 void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t indexCount,
-                                const glm::mat4& objectToLightClip, uint32_t casterId) const {
+                                const glm::mat4& objectToLightClip, uint32_t casterId, bool closed) const {
   const gpu::ShadowConstants c{objectToLightClip, casterId, 0, 0, 0};
-  mesh_.bind(cmd);
-  mesh_.pushBuffers(cmd, {vertices});
-  mesh_.pushConstants(cmd, c);
+  const Pipeline& pipeline = closed ? closedMesh_ : mesh_;
+  pipeline.bind(cmd);
+  pipeline.pushBuffers(cmd, {vertices});
+  pipeline.pushConstants(cmd, c);
   vkCmdBindIndexBuffer(cmd, indexBuffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
 }

@@ -3,7 +3,7 @@
 // sphere that holds the scene) into an R32_UINT image of light-clip depth and caster id, 16 bits each
 // (shaders/shadow.h), and copies it into its slot of one texel buffer, the atlas, which receivers fetch
 // (a uniform texel buffer: on lavapipe a storage-buffer read at a per-fragment offset is a loop over the
-// lanes): 3 x 3 percentage-closer filtering. A receiver ignores its own id, so that a captured object,
+// lanes): bilinear 2 x 2 percentage-closer filtering. A receiver ignores its own id, so that a captured object,
 // whose textures already hold its own shadows, is darkened only by others; CG meshes, which receive
 // every shadow, share one id. ShadowCasterPass holds the depth-only pipelines the casters draw with
 // (PbrMeshPass::castShadow, BtfModelPass::castShadow).
@@ -25,7 +25,12 @@ public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R32_UINT; // the map and the atlas's texels
   static constexpr uint32_t kMaxCasterId = 0xFFFFu;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+  // Both sides of every triangle cast (open meshes; no light leaks through thin parts).
   static GraphicsState graphicsState();
+  // For closed meshes: back faces culled. The light's clip space mirrors the world (lightViewProjection
+  // looks down -z with depth growing away from the light), so a face counter-clockwise seen from outside
+  // is clockwise in the map.
+  static GraphicsState closedGraphicsState();
 
   // `maps` maps of size x size texels (4 bytes each).
   ShadowAtlas(const Device& device, uint32_t size, uint32_t maps);
@@ -40,6 +45,7 @@ public:
   void endFrame(VkCommandBuffer cmd);
 
   VkBufferView view() const { return texels_.view(); }
+  const Buffer& buffer() const { return texels_.buffer(); } // the atlas's texels, map after map (a transfer source)
   uint32_t size() const { return size_; }
   uint32_t maps() const { return maps_; }
   VkDeviceSize bytes() const { return texels_.buffer().size(); }
@@ -66,16 +72,20 @@ private:
 class ShadowCasterPass {
 public:
   explicit ShadowCasterPass(const Device& device);
-  // A conventional mesh: MeshVertex storage buffer and an index buffer.
+  // A conventional mesh: MeshVertex storage buffer and an index buffer. `closed`: a closed mesh wound
+  // counter-clockwise seen from outside (PbrMeshPass), drawn with its back faces culled. The nearest
+  // surface along a ray into a closed mesh is a front face, so the map is the same; and the faces turned
+  // away from the light, which the depth test would have rejected, are not rasterised (the table's
+  // bottom under its top: about a quarter of the map's time).
   void drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t indexCount,
-                const glm::mat4& objectToLightClip, uint32_t casterId) const;
+                const glm::mat4& objectToLightClip, uint32_t casterId, bool closed = false) const;
   // A captured object's mesh: x y z floats and a storage buffer of 3 indices per triangle.
   void drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,
                uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId) const;
 
 private:
   Shader meshVertex_, btfVertex_, fragment_;
-  Pipeline mesh_, btf_;
+  Pipeline mesh_, closedMesh_, btf_;
 };
 
 } // namespace btfx::engine

@@ -25,7 +25,7 @@ TexelBuffer::TexelBuffer(const Device& device, uint64_t texels, MemoryUse use, c
                                std::to_string(limit) + " (maxTexelBufferElements)"));
   buffer_ = Buffer(device, texels_ * texelBytes(format),
                    VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT |
-                       VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                    use);
   VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
   info.buffer = buffer_.handle();

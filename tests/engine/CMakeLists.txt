@@ -18,5 +18,6 @@ btfx_add_test_suite(btfx_engine_gpu_tests LABELS gpu SOURCES
   raster_tests.cpp
   model_decode_tests.cpp
   btf_model_tests.cpp
+  shadow_map_tests.cpp
   LIBS btfx_engine btfx_bench
   ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
