@@ -17,6 +17,7 @@ add_library(btfx_engine STATIC
   vk/window.cpp
   vk/window_input.cpp
   render/mesh.cpp
+  render/mesh_lod.cpp
   render/sampling.cpp
   render/rotation_fit.cpp
   render/texture_cache.cpp

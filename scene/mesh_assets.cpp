@@ -15,15 +15,15 @@ MeshAsset shape(const MeshObjectDesc& desc) {
   using P = MeshObjectDesc::Primitive;
   const glm::vec3 s(desc.size);
   switch (desc.primitive) {
-  case P::Plane: return {engine::makePlane(s.x, s.z), desc.material, false};
-  case P::Box: return {engine::makeBox(s.x, s.y, s.z), desc.material, true};
-  case P::Sphere: return {engine::makeSphere(s.x, 48, 24), desc.material, true};
-  case P::Torus: return {engine::makeTorus(s.x, s.y, 64, 32), desc.material, true};
+  case P::Plane: return {engine::singleLevel(engine::makePlane(s.x, s.z)), desc.material, false};
+  case P::Box: return {engine::singleLevel(engine::makeBox(s.x, s.y, s.z)), desc.material, true};
+  case P::Sphere: return {engine::sphereLevels(s.x), desc.material, true};
+  case P::Torus: return {engine::torusLevels(s.x, s.y), desc.material, true};
   case P::None: break;
   }
   if (isGltfFile(desc.file)) {
     GltfMesh g = readGltfMesh(desc.file);
-    return {std::move(g.mesh), desc.materialGiven || !g.material ? desc.material : *g.material};
+    return {engine::singleLevel(std::move(g.mesh)), desc.materialGiven || !g.material ? desc.material : *g.material};
   }
   const capture::Mesh read = acquire::readMesh(desc.file).take();
   engine::Mesh mesh;
@@ -32,7 +32,7 @@ MeshAsset shape(const MeshObjectDesc& desc) {
   mesh.indices.reserve(read.triangles.size() * 3);
   for (const auto& t : read.triangles) mesh.indices.insert(mesh.indices.end(), {t[0], t[1], t[2]});
   engine::addShadingNormals(mesh);
-  return {std::move(mesh), desc.material};
+  return {engine::singleLevel(std::move(mesh)), desc.material};
 }
 
 } // namespace
@@ -40,7 +40,7 @@ MeshAsset shape(const MeshObjectDesc& desc) {
 MeshAsset loadMesh(const MeshObjectDesc& desc) {
   MeshAsset asset = shape(desc);
   if (!asset.material.baseColorTexture.empty()) {
-    if (asset.mesh.texcoords.size() != 2 * asset.mesh.vertexCount())
+    if (asset.mesh().texcoords.size() != 2 * asset.mesh().vertexCount())
       throw Failure(inputError(desc.file.string(), "TEXCOORD_0", "the material has a base-colour texture but the mesh no texture coordinates"));
     asset.baseColorTexture = image::readImage(asset.material.baseColorTexture);
     for (size_t i = 0; i < asset.baseColorTexture->rgba.size(); ++i)

@@ -39,6 +39,11 @@ std::vector<float> readDeformedPositions(const std::filesystem::path& path, cons
   return positions;
 }
 
+// The largest factor by which `m` scales lengths.
+double scaleOf(const glm::dmat4& m) {
+  return std::max({glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2]))});
+}
+
 engine::Deformation deformationAt(const BtfObjectDesc& o, double t) {
   return {o.squash.at(t), o.bendDegPerUnit.at(t), o.twistDegPerUnit.at(t)};
 }
@@ -139,9 +144,9 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
   }
   for (const MeshObjectDesc& m : scene_.meshes) {
     const MeshAsset asset = loadMesh(m);
-    meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh.positions), asset.material,
-                       std::make_unique<engine::PbrMeshPass>(device, asset.mesh, asset.closed, uint32_t(scene_.lights.size()), options.colorFormat,
-                                                             asset.baseColorTexture ? &*asset.baseColorTexture : nullptr)});
+    meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh().positions), asset.material,
+                       std::make_unique<engine::PbrMeshPass>(device, asset.levels, asset.closed, uint32_t(scene_.lights.size()),
+                                                             options.colorFormat, asset.baseColorTexture ? &*asset.baseColorTexture : nullptr)});
   }
   // Shadow maps where something can receive a foreign shadow: a mesh, or a second captured object.
   uint32_t shadowed = 0;
@@ -210,8 +215,7 @@ SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
 SceneRenderer::Bounds SceneRenderer::sceneBounds(double t) const {
   std::vector<Bounds> world;
   const auto place = [&](const Bounds& b, const glm::dmat4& m) {
-    const double scale = std::max({glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2]))});
-    world.push_back({glm::dvec3(m * glm::dvec4(b.centre, 1.0)), b.radius * scale});
+    world.push_back({glm::dvec3(m * glm::dvec4(b.centre, 1.0)), b.radius * scaleOf(m)});
   };
   for (const BtfObject& o : objects_) {
     Bounds b = o.bounds;
@@ -324,9 +328,13 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
         atlas_->beginMap(frame.cmd());
         for (size_t i = 0; i < objects_.size(); ++i)
           objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
-        for (size_t i = 0; i < meshes_.size(); ++i)
-          meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(meshes_[i].desc->transform.at(t)),
-                                      uint32_t(1 + objects_.size())); // meshes receive every shadow: one id serves them all
+        for (size_t i = 0; i < meshes_.size(); ++i) {
+          // The level of detail whose chord error stays within a map texel.
+          const glm::dmat4 m = meshes_[i].desc->transform.at(t);
+          const size_t level = meshes_[i].pass->levelFor(double(atlas_->size()) / (2.0 * bounds.radius) * scaleOf(m));
+          meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(m), uint32_t(1 + objects_.size()),
+                                      level); // meshes receive every shadow: one id serves them all
+        }
         atlas_->endMap(frame.cmd(), shadowSlot_[l]);
       }
       const float floor = float(1.0 - scene_.lights[l].shadowStrength);
@@ -348,7 +356,11 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [distance, m] : order) {
     const engine::PbrMaterial material{glm::vec3(m->material.baseColor), float(m->material.roughness), float(m->material.metallic)};
-    m->pass->draw(frame, lighting, glm::mat4(m->desc->transform.at(t)), material);
+    // The level of detail whose chord error stays within a pixel at the mesh's nearest point.
+    const glm::dmat4 toWorld = m->desc->transform.at(t);
+    const double scale = scaleOf(toWorld);
+    const double nearest = std::max(distance - m->bounds.radius * scale, camera.nearPlane);
+    m->pass->draw(frame, lighting, glm::mat4(toWorld), material, m->pass->levelFor(std::max(camera.fx, camera.fy) * scale / nearest));
   }
   mark(3);
   size_t v = 0;

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/render/mesh.h"
+#include "engine/render/mesh_lod.h"
 #include "engine/vk/buffer.h"
 #include "engine/vk/frame_context.h"
 #include "engine/vk/pipeline.h"
@@ -59,11 +60,21 @@ public:
   // null for none: then the pass uses the shaders without texture coordinates, which cost nothing extra.
   PbrMeshPass(const Device& device, const Mesh& mesh, bool closed = false, uint32_t lights = BTFX_MAX_LIGHTS,
               VkFormat colorFormat = RenderTarget::kColorFormat, const image::ImageData* baseColorTexture = nullptr);
-  // Records the draw; call between RenderTarget::begin() and end().
-  void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material) const;
-  // Records the mesh into a shadow map (between ShadowAtlas::beginMap and endMap): a closed one with its
+  // The same surface at levels of detail, finest first (mesh_lod.h): one vertex and one index buffer
+  // hold them all, and each draw picks one.
+  PbrMeshPass(const Device& device, std::span<const MeshLevel> levels, bool closed, uint32_t lights, VkFormat colorFormat,
+              const image::ImageData* baseColorTexture);
+  // The coarsest level whose chord error stays within `tolerance` pixels (or map texels) where one mesh
+  // unit spans `pixelsPerUnit` of them (coarsestLevelWithin).
+  size_t levelFor(double pixelsPerUnit, double tolerance = 1.0) const;
+  size_t levels() const { return levels_.size(); }
+  // Records the draw of `level`; call between RenderTarget::begin() and end().
+  void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material,
+            size_t level = 0) const;
+  // Records `level` into a shadow map (between ShadowAtlas::beginMap and endMap): a closed mesh with its
   // back faces culled, as it is drawn.
-  void castShadow(VkCommandBuffer cmd, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
+  void castShadow(VkCommandBuffer cmd, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId,
+                  size_t level = 0) const;
 
 private:
   Shader vertex_, fragment_;
@@ -71,7 +82,12 @@ private:
   Buffer vertices_, indices_;
   TexelBuffer noAtlas_; // bound where the frame has no shadow maps
   std::optional<Texture> texture_;
-  uint32_t indexCount_, lights_;
+  struct Level {
+    uint32_t firstIndex, indexCount;
+  };
+  std::vector<Level> levels_;
+  std::vector<double> chordErrors_; // per level
+  uint32_t lights_;
   bool closed_;
 };
 

@@ -103,7 +103,8 @@ ShadowCasterPass::ShadowCasterPass(const Device& device)
       closedMesh_(Pipeline::graphics(device, meshVertex_, fragment_, ShadowAtlas::closedGraphicsState(), sizeof(gpu::ShadowConstants))),
       btf_(Pipeline::graphics(device, btfVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))) {}
 
-void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t indexCount,
+void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t firstIndex,
+                                uint32_t indexCount,
                                 const glm::mat4& objectToLightClip, uint32_t casterId, bool closed) const {
   const gpu::ShadowConstants c{objectToLightClip, casterId, 0, 0, 0};
   const Pipeline& pipeline = closed ? closedMesh_ : mesh_;
@@ -111,7 +112,7 @@ void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInf
   pipeline.pushBuffers(cmd, {vertices});
   pipeline.pushConstants(cmd, c);
   vkCmdBindIndexBuffer(cmd, indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
+  vkCmdDrawIndexed(cmd, indexCount, 1, firstIndex, 0, 0);
 }
 
 void ShadowCasterPass::drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,

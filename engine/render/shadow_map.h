@@ -77,7 +77,7 @@ public:
   // surface along a ray into a closed mesh is a front face, so the map is the same; and the faces turned
   // away from the light, which the depth test would have rejected, are not rasterised (the table's
   // bottom under its top: about a quarter of the map's time).
-  void drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t indexCount,
+  void drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t firstIndex, uint32_t indexCount,
                 const glm::mat4& objectToLightClip, uint32_t casterId, bool closed = false) const;
   // A captured object's mesh: x y z floats and a storage buffer of 3 indices per triangle.
   void drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,
