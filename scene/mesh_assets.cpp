@@ -15,10 +15,10 @@ MeshAsset shape(const MeshObjectDesc& desc) {
   using P = MeshObjectDesc::Primitive;
   const glm::vec3 s(desc.size);
   switch (desc.primitive) {
-  case P::Plane: return {engine::singleLevel(engine::makePlane(s.x, s.z)), desc.material, false};
-  case P::Box: return {engine::singleLevel(engine::makeBox(s.x, s.y, s.z)), desc.material, true};
-  case P::Sphere: return {engine::sphereLevels(s.x), desc.material, true};
-  case P::Torus: return {engine::torusLevels(s.x, s.y), desc.material, true};
+  case P::Plane: return {engine::singleLevel(engine::makePlane(s.x, s.z)), desc.material, false, true};
+  case P::Box: return {engine::singleLevel(engine::makeBox(s.x, s.y, s.z)), desc.material, true, true};
+  case P::Sphere: return {engine::sphereLevels(s.x), desc.material, true, true};
+  case P::Torus: return {engine::torusLevels(s.x, s.y), desc.material, true, false};
   case P::None: break;
   }
   if (isGltfFile(desc.file)) {

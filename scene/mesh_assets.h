@@ -16,6 +16,7 @@ struct MeshAsset {
   std::vector<engine::MeshLevel> levels; // finest first
   MaterialDesc material;
   bool closed = false; // a closed primitive wound outward (box, sphere, torus): drawn with back faces culled
+  bool convex = false; // a box, sphere or plane
   std::optional<image::ImageData> baseColorTexture; // the material's texture, read
   const engine::Mesh& mesh() const { return levels.front().mesh; } // the finest
 };

@@ -70,6 +70,7 @@ Bounds boundsOf(std::span<const float> positions) {
   if (positions.empty()) return b;
   b.centre = 0.5 * (lo + hi);
   b.radius = 0.5 * glm::length(hi - lo);
+  b.halfExtent = 0.5 * (hi - lo);
   return b;
 }
 
@@ -146,7 +147,8 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     const MeshAsset asset = loadMesh(m);
     meshes_.push_back({&m, boundsOf<Bounds>(asset.mesh().positions), asset.material,
                        std::make_unique<engine::PbrMeshPass>(device, asset.levels, asset.closed, uint32_t(scene_.lights.size()),
-                                                             options.colorFormat, asset.baseColorTexture ? &*asset.baseColorTexture : nullptr)});
+                                                             options.colorFormat, asset.baseColorTexture ? &*asset.baseColorTexture : nullptr),
+                       asset.convex});
   }
   // Shadow maps where something can receive a foreign shadow: a mesh, or a second captured object.
   uint32_t shadowed = 0;
@@ -266,6 +268,48 @@ void SceneRenderer::setPrefetch(bool prefetch) {
     for (auto& pass : o.passes) pass->setPrefetch({.enabled = prefetch});
 }
 
+std::vector<std::array<glm::dvec3, 8>> SceneRenderer::receiverCorners(double t) const {
+  std::vector<std::array<glm::dvec3, 8>> all;
+  const auto place = [&](const Bounds& b, const glm::dmat4& m) {
+    std::array<glm::dvec3, 8> c;
+    for (int k = 0; k < 8; ++k) {
+      const glm::dvec3 sign(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+      c[size_t(k)] = glm::dvec3(m * glm::dvec4(b.centre + sign * b.halfExtent, 1.0));
+    }
+    all.push_back(c);
+  };
+  for (const BtfObject& o : objects_) {
+    const engine::Deformation d = deformationAt(*o.desc, t);
+    place(d.identity() ? o.bounds : boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d)), o.desc->objectToWorld(t));
+  }
+  for (const MeshObject& m : meshes_) place(m.bounds, m.desc->transform.at(t));
+  return all;
+}
+
+bool SceneRenderer::mayShadow(size_t i, const glm::dvec3& towardLight, double t, const std::vector<std::array<glm::dvec3, 8>>& corners) const {
+  const MeshObject& mesh = meshes_[i];
+  if (!mesh.convex) return true; // it may shadow itself
+  const glm::dmat4 m = mesh.desc->transform.at(t);
+  const glm::dvec3 l = glm::normalize(towardLight);
+  const double slack = 1e-6 * std::max(mesh.bounds.radius * scaleOf(m), 1e-12); // rounding, not geometry
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {-1.0, 1.0}) {
+      glm::dvec3 local(0.0);
+      local[axis] = side;
+      const glm::dvec3 normal = glm::normalize(glm::dmat3(m) * local);
+      if (glm::dot(normal, l) <= 0) continue; // the face is turned from the light
+      glm::dvec3 onFace = mesh.bounds.centre;
+      onFace[axis] += side * mesh.bounds.halfExtent[axis];
+      const glm::dvec3 p(m * glm::dvec4(onFace, 1.0));
+      bool separates = true;
+      for (size_t r = 0; r < corners.size() && separates; ++r)
+        if (r != objects_.size() + i)
+          for (const glm::dvec3& q : corners[r]) separates = separates && glm::dot(normal, q - p) >= -slack;
+      if (separates) return false;
+    }
+  return true;
+}
+
 std::vector<double> SceneRenderer::shadowKey(double t, size_t light, const Bounds& bounds) const {
   std::vector<double> key;
   const auto add = [&key](const auto& v) { key.insert(key.end(), glm::value_ptr(v), glm::value_ptr(v) + sizeof(v) / sizeof(double)); };
@@ -325,17 +369,27 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
       if (key != shadowKeys_[l]) {
         shadowKeys_[l] = std::move(key);
         ++shadowMapsDrawn_;
-        atlas_->beginMap(frame.cmd());
+        // Only the part of the map that receivers can look up is cleared, drawn and copied.
+        const std::vector<std::array<glm::dvec3, 8>> corners = receiverCorners(t);
+        std::vector<glm::dvec2> footprint;
+        for (const auto& box : corners)
+          for (const glm::dvec3& q : box) footprint.push_back(glm::dvec2(glm::dmat4(lightClip[l]) * glm::dvec4(q, 1.0)));
+        const VkRect2D area = atlas_->receiverArea(footprint);
+        atlas_->beginMap(frame.cmd(), &area);
         for (size_t i = 0; i < objects_.size(); ++i)
           objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
         for (size_t i = 0; i < meshes_.size(); ++i) {
+          if (!mayShadow(i, scene_.lights[l].directionAt(t), t, corners)) { // it would only be drawn over
+            ++shadowCastersSkipped_;
+            continue;
+          }
           // The level of detail whose chord error stays within a map texel.
           const glm::dmat4 m = meshes_[i].desc->transform.at(t);
           const size_t level = meshes_[i].pass->levelFor(double(atlas_->size()) / (2.0 * bounds.radius) * scaleOf(m));
           meshes_[i].pass->castShadow(frame.cmd(), *casters_, lightClip[l] * glm::mat4(m), uint32_t(1 + objects_.size()),
                                       level); // meshes receive every shadow: one id serves them all
         }
-        atlas_->endMap(frame.cmd(), shadowSlot_[l]);
+        atlas_->endMap(frame.cmd(), shadowSlot_[l], &area);
       }
       const float floor = float(1.0 - scene_.lights[l].shadowStrength);
       const float texel = float(2.0 * bounds.radius / atlas_->size());

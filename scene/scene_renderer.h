@@ -8,6 +8,7 @@
 // on gets a shadow map per frame (engine/render/shadow_map.h) over a sphere that holds every object and
 // mesh at that time: captured objects cast shadows on meshes and on each other, meshes on everything;
 // a captured object ignores its own (its textures hold them).
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -78,9 +79,11 @@ public:
   void setPrefetch(bool prefetch);
   bool prefetch() const { return options_.prefetch; }
   const Scene& scene() const { return scene_; }
-  // The centre of the sphere that holds everything at time t: what a viewer's camera orbits.
   // Shadow maps drawn so far; a map is kept while its light and every caster stay where they were.
   size_t shadowMapsDrawn() const { return shadowMapsDrawn_; }
+  // Mesh draws left out of shadow maps so far: convex meshes no receiver lies behind (mayShadow).
+  size_t shadowCastersSkipped() const { return shadowCastersSkipped_; }
+  // The centre of the sphere that holds everything at time t: what a viewer's camera orbits.
   glm::dvec3 focus(double t) const { return sceneBounds(t).centre; }
   double extent(double t) const { return sceneBounds(t).radius; }
   // Holds light `index` at `direction` (toward the light, world frame) from now on (a viewer's drag).
@@ -115,10 +118,12 @@ private:
     std::unique_ptr<format::Model> model;
     std::unique_ptr<engine::TextureSource> textures;
   };
-  // A sphere that holds an object or a mesh, in its own frame.
+  // A sphere that holds an object or a mesh, in its own frame: the centre and half the diagonal of its
+  // axis-aligned box, whose half extents it keeps.
   struct Bounds {
     glm::dvec3 centre{0.0};
     double radius = 0;
+    glm::dvec3 halfExtent{0.0};
   };
   struct BtfObject {
     const BtfObjectDesc* desc;
@@ -132,6 +137,7 @@ private:
     Bounds bounds;
     MaterialDesc material;
     std::unique_ptr<engine::PbrMeshPass> pass;
+    bool convex = false; // a box, sphere or plane: it shadows nothing of itself
   };
 
   const engine::Device* device_;
@@ -147,7 +153,7 @@ private:
   std::vector<uint32_t> shadowSlot_;           // per light: its map in the atlas, or BTFX_NO_SHADOW
   // Per light: what its map was last drawn from (shadowKey); a frame with the same key keeps the map.
   std::vector<std::vector<double>> shadowKeys_;
-  size_t shadowMapsDrawn_ = 0;
+  size_t shadowMapsDrawn_ = 0, shadowCastersSkipped_ = 0;
   // Everything a light's shadow map depends on at time t: its direction, the scene bounds, every caster's
   // transform and analytic deformation.
   std::vector<double> shadowKey(double t, size_t light, const Bounds& bounds) const;
@@ -160,6 +166,13 @@ private:
   void makeBackground();
   // The sphere that holds every object and mesh at time t, world frame.
   Bounds sceneBounds(double t) const;
+  // The corners of every receiver's box in the world at time t: captured objects (deformed as they are
+  // then), then meshes.
+  std::vector<std::array<glm::dvec3, 8>> receiverCorners(double t) const;
+  // Whether mesh `i` may shadow anything under a light from `towardLight`: false where it is convex and
+  // one of its box's faces turned to the light has every other receiver's box on its outer side (a ray
+  // from there toward the light never crosses back; the table under the objects it carries).
+  bool mayShadow(size_t i, const glm::dvec3& towardLight, double t, const std::vector<std::array<glm::dvec3, 8>>& corners) const;
 };
 
 // The view of a version 1 scene's object (or any scene's first object under its first light) at time t:

@@ -1,5 +1,6 @@
 #include "engine/render/shadow_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -35,22 +36,43 @@ void ShadowAtlas::beginFrame(VkCommandBuffer cmd) {
                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
 }
 
-void ShadowAtlas::beginMap(VkCommandBuffer cmd) {
+void ShadowAtlas::beginMap(VkCommandBuffer cmd, const VkRect2D* area) {
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   VkClearColorValue empty;
   empty.uint32[0] = BTFX_SHADOW_EMPTY_TEXEL;
-  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {size_, size_}, empty);
+  beginOffscreenRendering(cmd, color_.view(), depth_.view(), {size_, size_}, empty, false, false, area);
 }
 
-void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot) {
+void ShadowAtlas::endMap(VkCommandBuffer cmd, uint32_t slot, const VkRect2D* area) {
   vkCmdEndRendering(cmd);
   transitionImage(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  const VkRect2D a = area ? *area : VkRect2D{{0, 0}, {size_, size_}};
   VkBufferImageCopy region{};
-  region.bufferOffset = VkDeviceSize(slot) * size_ * size_ * TexelBuffer::texelBytes(kColorFormat);
+  region.bufferOffset = (VkDeviceSize(slot) * size_ * size_ + VkDeviceSize(a.offset.y) * size_ + VkDeviceSize(a.offset.x)) *
+                        TexelBuffer::texelBytes(kColorFormat); // the atlas keeps the map's rows: texel (x, y) at y * size + x
+  region.bufferRowLength = size_;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {size_, size_, 1};
+  region.imageOffset = {a.offset.x, a.offset.y, 0};
+  region.imageExtent = {a.extent.width, a.extent.height, 1};
   vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, texels_.buffer().handle(), 1, &region);
+}
+
+VkRect2D ShadowAtlas::receiverArea(std::span<const glm::dvec2> points) const {
+  // shadow.h's shadowCoord: texel centres at integers. Margin: the normal offset (1.5 texels), the
+  // filter's second texel and rounding.
+  constexpr double kMargin = 4.0;
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (const glm::dvec2& p : points) {
+    const glm::dvec2 texel = (p * 0.5 + 0.5) * double(size_) - 0.5;
+    lo = glm::min(lo, texel), hi = glm::max(hi, texel);
+  }
+  if (points.empty()) return {{0, 0}, {size_, size_}};
+  const auto clampTexel = [this](double v) { return int32_t(std::clamp(v, 0.0, double(size_))); };
+  const int32_t x0 = clampTexel(std::floor(lo.x - kMargin)), y0 = clampTexel(std::floor(lo.y - kMargin));
+  const int32_t x1 = clampTexel(std::ceil(hi.x + kMargin) + 1.0), y1 = clampTexel(std::ceil(hi.y + kMargin) + 1.0);
+  if (x1 <= x0 || y1 <= y0) return {{0, 0}, {1, 1}}; // nothing to receive: one texel, still a valid area
+  return {{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
 }
 
 void ShadowAtlas::endFrame(VkCommandBuffer cmd) {

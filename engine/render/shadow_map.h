@@ -7,6 +7,8 @@
 // whose textures already hold its own shadows, is darkened only by others; CG meshes, which receive
 // every shadow, share one id. ShadowCasterPass holds the depth-only pipelines the casters draw with
 // (PbrMeshPass::castShadow, BtfModelPass::castShadow).
+#include <span>
+
 #include <glm/glm.hpp>
 
 #include "engine/vk/buffer.h"
@@ -37,10 +39,15 @@ public:
 
   // Orders this frame's copies after the fragment reads of frames before it; once per frame, first.
   void beginFrame(VkCommandBuffer cmd);
-  // Clears the map image and begins rendering into it; casters draw between beginMap and endMap.
-  void beginMap(VkCommandBuffer cmd);
-  // Ends rendering and copies the map into `slot`.
-  void endMap(VkCommandBuffer cmd, uint32_t slot);
+  // Clears the map image and begins rendering into it; casters draw between beginMap and endMap. Only
+  // `area` of the map (texels) is cleared, drawn and copied: where receivers look it up
+  // (receiverArea); the rest of the slot keeps what it held. The whole map by default.
+  void beginMap(VkCommandBuffer cmd, const VkRect2D* area = nullptr);
+  // Ends rendering and copies the map's area into `slot`.
+  void endMap(VkCommandBuffer cmd, uint32_t slot, const VkRect2D* area = nullptr);
+  // The texels a lookup at these points (light clip space x, y) can read, with a margin for the
+  // normal offset and the 2 x 2 filter, clamped to the map.
+  VkRect2D receiverArea(std::span<const glm::dvec2> lightClipPoints) const;
   // Makes the copies visible to the frame's fragment shaders; once per frame, after the last map.
   void endFrame(VkCommandBuffer cmd);
 

@@ -14,7 +14,7 @@
 namespace btfx::engine {
 
 void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImageView depthView, VkExtent2D size,
-                             const VkClearColorValue& clear, bool storeDepth, bool loadColor) {
+                             const VkClearColorValue& clear, bool storeDepth, bool loadColor, const VkRect2D* area) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = colorView;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -28,14 +28,14 @@ void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView colorView, VkImage
   depth.storeOp = storeDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  info.renderArea = {{0, 0}, size};
+  const VkRect2D scissor = area ? *area : VkRect2D{{0, 0}, size};
+  info.renderArea = scissor;
   info.layerCount = 1;
   info.colorAttachmentCount = 1;
   info.pColorAttachments = &color;
   info.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &info);
   const VkViewport viewport{0, 0, float(size.width), float(size.height), 0, 1};
-  const VkRect2D scissor{{0, 0}, size};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }

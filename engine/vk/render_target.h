@@ -33,8 +33,10 @@ struct Readback {
 // every offscreen pass shares (RenderTarget, the shadow maps).
 // `storeDepth` keeps the depth attachment's contents for a later copy (RenderTarget with readable depth).
 // `loadColor` keeps the colour attachment's contents instead of clearing them (a background copied in).
+// `area`: the part of the attachments rendered, cleared and stored (render area and scissor; the
+// viewport stays the whole `size`); null: all of them.
 void beginOffscreenRendering(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D size, const VkClearColorValue& clear,
-                             bool storeDepth = false, bool loadColor = false);
+                             bool storeDepth = false, bool loadColor = false, const VkRect2D* area = nullptr);
 
 class RenderTarget {
 public:

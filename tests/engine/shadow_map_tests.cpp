@@ -59,3 +59,18 @@ TEST_CASE("a closed mesh casts the same shadow map with its back faces culled as
     CHECK(culled == both);
   }
 }
+
+TEST_CASE("a shadow map's receiver area holds the points' texels with a margin, clamped to the map") {
+  test::GpuFixture gpu;
+  const engine::ShadowAtlas atlas(gpu.device(), kSize, 1);
+  const std::vector<glm::dvec2> everywhere{{-1.0, -1.0}, {1.0, 1.0}};
+  const VkRect2D all = atlas.receiverArea(everywhere);
+  CHECK((all.offset.x == 0 && all.offset.y == 0 && all.extent.width == kSize && all.extent.height == kSize));
+  const std::vector<glm::dvec2> centre{{0.0, 0.0}, {0.1, -0.05}};
+  const VkRect2D small = atlas.receiverArea(centre);
+  // Texel coordinates (p * 0.5 + 0.5) * 64 - 0.5: 31.5 .. 34.7 across, 29.9 .. 31.5 down; four texels more each way.
+  CHECK(small.offset.x == 27);
+  CHECK(small.offset.y == 25);
+  CHECK(small.offset.x + int32_t(small.extent.width) == 40);
+  CHECK(small.offset.y + int32_t(small.extent.height) == 37);
+}

@@ -58,6 +58,9 @@ TEST_CASE("shadows: CG on captured, captured on CG, and nothing else changes") {
   // Where no shadow falls (and the captured squares cast none on themselves), the same picture.
   CHECK(luminanceAt(a, camera, onLeftSquareInLight) == doctest::Approx(luminanceAt(b, camera, onLeftSquareInLight)).epsilon(1e-4));
   CHECK(luminanceAt(a, camera, onFloorInLight) == doctest::Approx(luminanceAt(b, camera, onFloorInLight)).epsilon(1e-4));
+  // The floor lies below everything it could shadow, so its map draw is left out; the box above the
+  // left square is drawn (its shadow is checked above).
+  CHECK(withShadows.shadowCastersSkipped() == 1);
   const glm::dvec3 rightSquareCentre(1.5, 0, 0);
   CHECK(luminanceAt(a, camera, rightSquareCentre) == doctest::Approx(luminanceAt(b, camera, rightSquareCentre)).epsilon(1e-4));
   CHECK(luminanceAt(b, camera, rightSquareCentre) > 0.3f); // the square is drawn: code 200 is 0.58 linear
