@@ -132,7 +132,10 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
     }
     BtfObject object{&o, {}, it->second.textures.get(), {}, {}};
     object.bounds = boundsOf<Bounds>(object.source->mesh().positions);
-    if (!o.deformedMesh.empty()) object.deformedMesh = readDeformedPositions(o.deformedMesh, object.source->mesh());
+    if (!o.deformedMesh.empty()) {
+      object.deformedMesh = readDeformedPositions(o.deformedMesh, object.source->mesh());
+      object.bounds = boundsOf<Bounds>(object.deformedMesh); // what is drawn
+    }
     const bool deformed = !object.deformedMesh.empty() || o.analyticDeformation();
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
       auto pass = std::make_unique<engine::BtfModelPass>(device, *object.source, options.path,
@@ -214,17 +217,18 @@ SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
   return summary;
 }
 
+SceneRenderer::Bounds SceneRenderer::boundsAt(const BtfObject& o, double t) const {
+  const engine::Deformation d = deformationAt(*o.desc, t);
+  if (d.identity()) return o.bounds;
+  return boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d)); // it moves with its shape
+}
+
 SceneRenderer::Bounds SceneRenderer::sceneBounds(double t) const {
   std::vector<Bounds> world;
   const auto place = [&](const Bounds& b, const glm::dmat4& m) {
     world.push_back({glm::dvec3(m * glm::dvec4(b.centre, 1.0)), b.radius * scaleOf(m)});
   };
-  for (const BtfObject& o : objects_) {
-    Bounds b = o.bounds;
-    const engine::Deformation d = deformationAt(*o.desc, t);
-    if (!d.identity()) b = boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d)); // it moves with its shape
-    place(b, o.desc->objectToWorld(t));
-  }
+  for (const BtfObject& o : objects_) place(boundsAt(o, t), o.desc->objectToWorld(t));
   for (const MeshObject& m : meshes_) place(m.bounds, m.desc->transform.at(t));
   glm::dvec3 lo(1e300), hi(-1e300);
   for (const Bounds& b : world) lo = glm::min(lo, b.centre - b.radius), hi = glm::max(hi, b.centre + b.radius);
@@ -278,10 +282,7 @@ std::vector<std::array<glm::dvec3, 8>> SceneRenderer::receiverCorners(double t) 
     }
     all.push_back(c);
   };
-  for (const BtfObject& o : objects_) {
-    const engine::Deformation d = deformationAt(*o.desc, t);
-    place(d.identity() ? o.bounds : boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d)), o.desc->objectToWorld(t));
-  }
+  for (const BtfObject& o : objects_) place(boundsAt(o, t), o.desc->objectToWorld(t));
   for (const MeshObject& m : meshes_) place(m.bounds, m.desc->transform.at(t));
   return all;
 }

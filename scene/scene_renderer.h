@@ -166,6 +166,8 @@ private:
   void makeBackground();
   // The sphere that holds every object and mesh at time t, world frame.
   Bounds sceneBounds(double t) const;
+  // A captured object's bounds at time t, in its own frame, as it is drawn then (deformed).
+  Bounds boundsAt(const BtfObject& o, double t) const;
   // The corners of every receiver's box in the world at time t: captured objects (deformed as they are
   // then), then meshes.
   std::vector<std::array<glm::dvec3, 8>> receiverCorners(double t) const;
