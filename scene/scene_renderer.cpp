@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "acquire/mesh_io.h"
+#include "acquire/mesh_metrics.h"
 #include "engine/render/btf_view.h"
 #include "engine/render/database_source.h"
 #include "engine/render/deformation.h"
@@ -37,6 +38,18 @@ std::vector<float> readDeformedPositions(const std::filesystem::path& path, cons
   positions.reserve(mesh.positions.size() * 3);
   for (const capture::Vec3& p : mesh.positions) positions.insert(positions.end(), {p.x, p.y, p.z});
   return positions;
+}
+
+// Whether `mesh`'s triangles at `positions` (x y z per vertex) are closed, 2-manifold and wound outward
+// (as acquisition makes meshes): then the faces turned from a light never hold the nearest surface, and
+// a shadow map can cull them.
+bool closedOutward(const format::Mesh& mesh, std::span<const float> positions) {
+  capture::Mesh m;
+  m.positions.reserve(positions.size() / 3);
+  for (size_t i = 0; i + 2 < positions.size(); i += 3) m.positions.push_back({positions[i], positions[i + 1], positions[i + 2]});
+  m.triangles.reserve(mesh.triangleCount());
+  for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) m.triangles.push_back({mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]});
+  return acquire::checkTopology(m).ok();
 }
 
 // The largest factor by which `m` scales lengths.
@@ -136,6 +149,7 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
       object.deformedMesh = readDeformedPositions(o.deformedMesh, object.source->mesh());
       object.bounds = boundsOf<Bounds>(object.deformedMesh); // what is drawn
     }
+    object.closed = closedOutward(object.source->mesh(), object.deformedMesh.empty() ? object.source->mesh().positions : object.deformedMesh);
     const bool deformed = !object.deformedMesh.empty() || o.analyticDeformation();
     for (size_t l = 0; l < scene_.lights.size(); ++l) {
       auto pass = std::make_unique<engine::BtfModelPass>(device, *object.source, options.path,
@@ -378,7 +392,8 @@ void SceneRenderer::record(engine::Frame& frame, double t, const engine::Camera&
         const VkRect2D area = atlas_->receiverArea(footprint);
         atlas_->beginMap(frame.cmd(), &area);
         for (size_t i = 0; i < objects_.size(); ++i)
-          objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i));
+          objects_[i].passes[0]->castShadow(frame, *casters_, lightClip[l] * glm::mat4(objects_[i].desc->objectToWorld(t)), uint32_t(1 + i),
+                                            objects_[i].closed);
         for (size_t i = 0; i < meshes_.size(); ++i) {
           if (!mayShadow(i, scene_.lights[l].directionAt(t), t, corners)) { // it would only be drawn over
             ++shadowCastersSkipped_;

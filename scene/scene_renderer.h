@@ -131,6 +131,7 @@ private:
     engine::TextureSource* source;
     std::vector<std::unique_ptr<engine::BtfModelPass>> passes; // one per light
     std::vector<float> deformedMesh;                           // from deformed_mesh; empty: none
+    bool closed = false; // its mesh is closed, 2-manifold and wound outward: it casts with back faces culled
   };
   struct MeshObject {
     const MeshObjectDesc* desc;

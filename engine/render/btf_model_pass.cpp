@@ -204,9 +204,10 @@ void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, const DrawO
 }
 
 void BtfModelPass::castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip,
-                              uint32_t casterId) const {
+                              uint32_t casterId, bool closed) const {
   frame.keep(positions_);
-  casters.drawBtf(frame.cmd(), positions_->descriptor(), indexBuffer_.descriptor(), uint32_t(indices_.size()), objectToLightClip, casterId);
+  casters.drawBtf(frame.cmd(), positions_->descriptor(), indexBuffer_.descriptor(), uint32_t(indices_.size()), objectToLightClip, casterId,
+                  closed);
 }
 
 void BtfModelPass::setPositions(std::span<const float> positions) {

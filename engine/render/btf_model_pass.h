@@ -76,8 +76,10 @@ public:
   // Draws a deformed copy of the mesh (same topology, x y z per vertex) instead of the model's own, from
   // the next frame drawn on; frames in flight keep the positions they were recorded with.
   void setPositions(std::span<const float> positions);
-  // Records the mesh (deformed, if set) into a shadow map (between ShadowAtlas::beginMap and endMap).
-  void castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId) const;
+  // Records the mesh (deformed, if set) into a shadow map (between ShadowAtlas::beginMap and endMap);
+  // `closed`: it is closed and wound outward, so its back faces are culled (ShadowCasterPass::drawBtf).
+  void castShadow(Frame& frame, const ShadowCasterPass& casters, const glm::mat4& objectToLightClip, uint32_t casterId,
+                  bool closed = false) const;
 
   // Decoding ahead of the camera (decode path; on by default).
   void setPrefetch(const PrefetchOptions& options) { prefetch_.setOptions(options); }

@@ -123,7 +123,8 @@ ShadowCasterPass::ShadowCasterPass(const Device& device)
     : meshVertex_(device, "shadow_mesh.vert"), btfVertex_(device, "shadow_btf.vert"), fragment_(device, "shadow.frag"),
       mesh_(Pipeline::graphics(device, meshVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))),
       closedMesh_(Pipeline::graphics(device, meshVertex_, fragment_, ShadowAtlas::closedGraphicsState(), sizeof(gpu::ShadowConstants))),
-      btf_(Pipeline::graphics(device, btfVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))) {}
+      btf_(Pipeline::graphics(device, btfVertex_, fragment_, ShadowAtlas::graphicsState(), sizeof(gpu::ShadowConstants))),
+      closedBtf_(Pipeline::graphics(device, btfVertex_, fragment_, ShadowAtlas::closedGraphicsState(), sizeof(gpu::ShadowConstants))) {}
 
 void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t firstIndex,
                                 uint32_t indexCount,
@@ -138,11 +139,12 @@ void ShadowCasterPass::drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInf
 }
 
 void ShadowCasterPass::drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,
-                               uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId) const {
+                               uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId, bool closed) const {
   const gpu::ShadowConstants c{objectToLightClip, casterId, 0, 0, 0};
-  btf_.bind(cmd);
-  btf_.pushBuffers(cmd, {positions, indices});
-  btf_.pushConstants(cmd, c);
+  const Pipeline& pipeline = closed ? closedBtf_ : btf_;
+  pipeline.bind(cmd);
+  pipeline.pushBuffers(cmd, {positions, indices});
+  pipeline.pushConstants(cmd, c);
   vkCmdDraw(cmd, indexCount, 1, 0, 0);
 }
 

@@ -86,13 +86,14 @@ public:
   // bottom under its top: about a quarter of the map's time).
   void drawMesh(VkCommandBuffer cmd, const VkDescriptorBufferInfo& vertices, VkBuffer indexBuffer, uint32_t firstIndex, uint32_t indexCount,
                 const glm::mat4& objectToLightClip, uint32_t casterId, bool closed = false) const;
-  // A captured object's mesh: x y z floats and a storage buffer of 3 indices per triangle.
+  // A captured object's mesh: x y z floats and a storage buffer of 3 indices per triangle. `closed`: a
+  // closed mesh wound outward (an acquired one), drawn with its back faces culled as for drawMesh.
   void drawBtf(VkCommandBuffer cmd, const VkDescriptorBufferInfo& positions, const VkDescriptorBufferInfo& indices,
-               uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId) const;
+               uint32_t indexCount, const glm::mat4& objectToLightClip, uint32_t casterId, bool closed = false) const;
 
 private:
   Shader meshVertex_, btfVertex_, fragment_;
-  Pipeline mesh_, closedMesh_, btf_;
+  Pipeline mesh_, closedMesh_, btf_, closedBtf_;
 };
 
 } // namespace btfx::engine

@@ -21,18 +21,26 @@ namespace {
 
 constexpr uint32_t kSize = 64;
 
-// The map `mesh` casts from a light up and to the side, with its back faces culled or not.
-std::vector<uint32_t> castMap(const engine::Device& device, const engine::Mesh& mesh, bool closed, const glm::mat4& objectToWorld) {
+// The map `mesh` casts from a light up and to the side, with its back faces culled or not: as a CG mesh
+// (PbrMeshPass) or as a captured object's mesh (ShadowCasterPass::drawBtf's buffers).
+std::vector<uint32_t> castMap(const engine::Device& device, const engine::Mesh& mesh, bool closed, const glm::mat4& objectToWorld,
+                              bool captured = false) {
   engine::ShadowAtlas atlas(device, kSize, 1);
   engine::ShadowCasterPass casters(device);
   engine::PbrMeshPass pass(device, mesh, closed, 1);
+  const engine::Buffer positions = engine::makeStorageBuffer<float>(device, mesh.positions);
+  const engine::Buffer indices = engine::makeStorageBuffer<uint32_t>(device, mesh.indices);
   const glm::mat4 lightClip(engine::ShadowAtlas::lightViewProjection(glm::dvec3(0.4, 1.0, 0.3), glm::dvec3(0.0), 2.0));
   engine::Buffer readback(device, atlas.bytes(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUse::Readback);
   engine::FrameContext frames(device, 1);
   engine::Frame& frame = frames.begin();
   atlas.beginFrame(frame.cmd());
   atlas.beginMap(frame.cmd());
-  pass.castShadow(frame.cmd(), casters, lightClip * objectToWorld, 7);
+  if (captured)
+    casters.drawBtf(frame.cmd(), positions.descriptor(), indices.descriptor(), uint32_t(mesh.indices.size()), lightClip * objectToWorld, 7,
+                    closed);
+  else
+    pass.castShadow(frame.cmd(), casters, lightClip * objectToWorld, 7);
   atlas.endMap(frame.cmd(), 0);
   atlas.endFrame(frame.cmd());
   engine::recordMemoryBarrier(frame.cmd(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -52,11 +60,14 @@ TEST_CASE("a closed mesh casts the same shadow map with its back faces culled as
   test::GpuFixture gpu;
   const glm::mat4 turned = glm::rotate(glm::mat4(1.0f), 0.5f, glm::vec3(0.3f, 1.0f, 0.2f));
   for (const engine::Mesh& mesh : {engine::makeBox(1.6f, 0.8f, 1.2f), engine::makeSphere(1.0f, 24, 12), engine::makeTorus(1.0f, 0.35f, 32, 12)}) {
-    const std::vector<uint32_t> culled = castMap(gpu.device(), mesh, true, turned), both = castMap(gpu.device(), mesh, false, turned);
-    const size_t covered = size_t(std::count_if(both.begin(), both.end(), [](uint32_t t) { return t != BTFX_SHADOW_EMPTY_TEXEL; }));
-    CHECK(covered > kSize * kSize / 10); // the mesh is in the map
-    CHECK(std::count_if(both.begin(), both.end(), [](uint32_t t) { return (t & 0xFFFFu) == 7u; }) == long(covered));
-    CHECK(culled == both);
+    for (const bool captured : {false, true}) {
+      const std::vector<uint32_t> culled = castMap(gpu.device(), mesh, true, turned, captured),
+                                  both = castMap(gpu.device(), mesh, false, turned, captured);
+      const size_t covered = size_t(std::count_if(both.begin(), both.end(), [](uint32_t t) { return t != BTFX_SHADOW_EMPTY_TEXEL; }));
+      CHECK(covered > kSize * kSize / 10); // the mesh is in the map
+      CHECK(std::count_if(both.begin(), both.end(), [](uint32_t t) { return (t & 0xFFFFu) == 7u; }) == long(covered));
+      CHECK(culled == both);
+    }
   }
 }
 
