@@ -67,7 +67,6 @@ public:
   // The coarsest level whose chord error stays within `tolerance` pixels (or map texels) where one mesh
   // unit spans `pixelsPerUnit` of them (coarsestLevelWithin).
   size_t levelFor(double pixelsPerUnit, double tolerance = 1.0) const;
-  size_t levels() const { return levels_.size(); }
   // Records the draw of `level`; call between RenderTarget::begin() and end().
   void draw(Frame& frame, const PbrLighting& lighting, const glm::mat4& objectToWorld, const PbrMaterial& material,
             size_t level = 0) const;
