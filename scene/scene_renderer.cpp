@@ -234,7 +234,11 @@ SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
 SceneRenderer::Bounds SceneRenderer::boundsAt(const BtfObject& o, double t) const {
   const engine::Deformation d = deformationAt(*o.desc, t);
   if (d.identity()) return o.bounds;
-  return boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d)); // it moves with its shape
+  if (o.deformedBoundsTime != t) { // it moves with its shape
+    o.deformedBounds = boundsOf<Bounds>(engine::deformPositions(o.source->mesh().positions, d));
+    o.deformedBoundsTime = t;
+  }
+  return o.deformedBounds;
 }
 
 SceneRenderer::Bounds SceneRenderer::sceneBounds(double t) const {

@@ -10,6 +10,7 @@
 // a captured object ignores its own (its textures hold them).
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -132,6 +133,10 @@ private:
     std::vector<std::unique_ptr<engine::BtfModelPass>> passes; // one per light
     std::vector<float> deformedMesh;                           // from deformed_mesh; empty: none
     bool closed = false; // its mesh is closed, 2-manifold and wound outward: it casts with back faces culled
+    // boundsAt's last deformed bounds and their time: a frame asks for them several times (the scene's
+    // sphere, each shadow map's receivers), and deforming the mesh is the cost.
+    mutable double deformedBoundsTime = std::numeric_limits<double>::quiet_NaN();
+    mutable Bounds deformedBounds;
   };
   struct MeshObject {
     const MeshObjectDesc* desc;
