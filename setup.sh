@@ -15,6 +15,7 @@ packages=(
   libopenmpi-dev openmpi-bin # mpirun -np N btfx compress (cluster/): polygons split across ranks
   clang-14 libfuzzer-14-dev # scripts/fuzz.sh only (fuzz/): libFuzzer targets with ASan + UBSan
   ccache # compiler cache: a build of files compiled before (a CI run after another) takes them from it
+  gnuplot-nox # btfx bench report (bench/report_plots.cpp): the plots, drawn by gnuplot from the report's CSV files
 )
 
 missing=()

@@ -84,6 +84,7 @@ const char* fidelityGroupName(FidelityGroup g) {
   case FidelityGroup::ViewOff: return "view off";
   case FidelityGroup::LightOff: return "light off";
   case FidelityGroup::BothOff: return "both off";
+  case FidelityGroup::HeldBack: return "held back";
   }
   return "?";
 }
@@ -130,66 +131,91 @@ size_t fidelityFrameCount(const fs::path& truthDir) {
   return JsonField(index, indexPath.string())["views"].size();
 }
 
-FidelityReport runFidelity(const engine::Device& device, const fs::path& truthDir, const fs::path& drawn,
-                           const FidelityOptions& options, const std::function<void()>& onFrame) {
+std::vector<TruthView> loadTruthViews(const fs::path& truthDir, const std::set<std::string>& heldBack) {
   const fs::path indexPath = truthDir / "truth.json";
   const nlohmann::json index = readJsonFile(indexPath);
   const JsonField root(index, indexPath.string());
   if (root["format"].string() != "btfx-truth") root["format"].fail("expected \"btfx-truth\" (a DIR-truth folder of btfx synth)");
   const JsonField views = root["views"];
-
-  FidelityReport report;
-  report.drawn = drawn.string();
-  std::optional<format::Model> model;
-  std::unique_ptr<engine::TextureSource> source;
-  if (drawn.extension() == ".btfdb") {
-    if (options.path == engine::RenderPath::Factored)
-      throw Failure(inputError(drawn.string(), "", "a raw database has no factors: the factored path needs a compressed model"));
-    source = std::make_unique<engine::DatabaseTextureSource>(drawn);
-  } else {
-    model = format::readModel(drawn).take();
-    source = std::make_unique<engine::ModelTextureSource>(device, *model);
-  }
-
-  Worst worst[kFidelityGroups];
+  std::vector<TruthView> out;
   for (size_t i = 0; i < views.size(); ++i) {
     const JsonField v = views[i];
     const std::optional<FidelityGroup> group = groupOfKind(v["kind"].string());
     if (!group) v["kind"].fail("unknown kind (lattice, novel, view_off, light_off, both_off)");
     if (!v.has("mask") || !v.has("background"))
       v.fail("no mask or background: a truth folder from an older btfx synth; run btfx synth again");
-    engine::BtfView view = scene::firstObjectView(scene::readScene(truthDir / v["scene"].string()), 0.0);
-    view.path = options.path;
-    view.alpha = options.alpha;
-    view.background = {0, 0, 0, 0};
-    const int w = view.camera.width, h = view.camera.height;
-    const cv::Mat truth = readTruthImage(truthDir / v["image"].string(), cv::IMREAD_COLOR, w, h);
-    const cv::Mat mask = readTruthImage(truthDir / v["mask"].string(), cv::IMREAD_GRAYSCALE, w, h);
-    const cv::Mat backdrop = image::readLinear(truthDir / v["background"].string(), w, h).take();
+    TruthView t;
+    t.name = fs::path(v["image"].string()).stem().string();
+    t.group = *group == FidelityGroup::Captured && heldBack.count(t.name) ? FidelityGroup::HeldBack : *group;
+    if (*group == FidelityGroup::Captured && v.has("slot")) {
+      const JsonField s = v["slot"];
+      if (s.size() != 4) s.fail("expected [a, b, g, d]");
+      t.slot = std::array<int, 4>{};
+      for (size_t k = 0; k < 4; ++k) (*t.slot)[k] = int(s[k].integer(0, 1 << 16));
+    }
+    t.view = scene::firstObjectView(scene::readScene(truthDir / v["scene"].string()), 0.0);
+    const int w = t.view.camera.width, h = t.view.camera.height;
+    t.truth = readTruthImage(truthDir / v["image"].string(), cv::IMREAD_COLOR, w, h);
+    t.mask = readTruthImage(truthDir / v["mask"].string(), cv::IMREAD_GRAYSCALE, w, h);
+    t.backdrop = image::readLinear(truthDir / v["background"].string(), w, h).take();
+    out.push_back(std::move(t));
+  }
+  for (const std::string& name : heldBack)
+    if (std::none_of(out.begin(), out.end(), [&](const TruthView& t) { return t.name == name && t.group == FidelityGroup::HeldBack; }))
+      throw Failure(inputError(indexPath.string(), "views", "no lattice view " + name + " to hold back"));
+  return out;
+}
 
-    const image::ImageData render = engine::renderView(device, *source, view);
-    const cv::Mat composed = composite(render, backdrop);
-    const ImageFidelity f = compareMasked(composed, truth, mask);
+TruthRender renderTruthView(const engine::Device& device, engine::TextureSource& source, const TruthView& t,
+                            const FidelityOptions& options) {
+  engine::BtfView view = t.view;
+  view.path = options.path;
+  view.alpha = options.alpha;
+  view.background = {0, 0, 0, 0};
+  const image::ImageData render = engine::renderView(device, source, view);
+  TruthRender out;
+  out.composed = composite(render, t.backdrop);
+  out.coverage = cv::Mat(render.height, render.width, CV_8UC1, cv::Scalar(0));
+  size_t covered = 0, masked = 0;
+  for (int y = 0; y < render.height; ++y)
+    for (int x = 0; x < render.width; ++x) {
+      const bool covers = render.pixel(x, y)[3] >= 0.5f;
+      if (covers) out.coverage.at<uint8_t>(y, x) = 255;
+      if (t.mask.at<uint8_t>(y, x) >= 128) {
+        ++masked;
+        if (covers) ++covered;
+      }
+    }
+  out.coveredShare = masked ? double(covered) / double(masked) : 0.0;
+  return out;
+}
+
+FidelityReport compareRenders(const std::vector<TruthView>& views, const std::vector<TruthRender>& renders,
+                              const std::string& drawn, const std::vector<cv::Mat>* against, const fs::path& worstDir) {
+  if (renders.size() != views.size() || (against && against->size() != views.size()))
+    throw Failure(runtimeError("compareRenders: " + std::to_string(renders.size()) + " renders for " + std::to_string(views.size()) + " views"));
+  FidelityReport report;
+  report.drawn = drawn;
+  Worst worst[kFidelityGroups];
+  for (size_t i = 0; i < views.size(); ++i) {
+    const TruthView& t = views[i];
+    const cv::Mat& reference = against ? (*against)[i] : t.truth;
+    const ImageFidelity f = compareMasked(renders[i].composed, reference, t.mask);
     FidelityFrame frame;
-    frame.name = fs::path(v["image"].string()).stem().string();
-    frame.group = *group;
+    frame.name = t.name;
+    frame.group = t.group;
     frame.psnr = f.psnr;
     frame.ssim = f.ssim;
     frame.maskPixels = f.pixels;
-    size_t covered = 0;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        if (mask.at<uint8_t>(y, x) >= 128 && render.pixel(x, y)[3] >= 0.5f) ++covered;
-    frame.coveredShare = f.pixels ? double(covered) / double(f.pixels) : 0.0;
+    frame.coveredShare = renders[i].coveredShare;
     report.frames.push_back(frame);
-    Worst& wst = worst[int(*group)];
-    if (!options.worstDir.empty() && (wst.name.empty() || f.psnr < wst.psnr)) {
+    Worst& wst = worst[int(t.group)];
+    if (!worstDir.empty() && (wst.name.empty() || f.psnr < wst.psnr)) {
       wst.psnr = f.psnr;
       wst.name = frame.name;
-      wst.render = composed;
-      wst.truth = truth;
+      wst.render = renders[i].composed;
+      wst.truth = reference;
     }
-    if (onFrame) onFrame();
   }
 
   auto summarise = [&](auto&& pick) {
@@ -208,21 +234,48 @@ FidelityReport runFidelity(const engine::Device& device, const fs::path& truthDi
   };
   for (int g = 0; g < kFidelityGroups; ++g)
     report.groups[g] = summarise([g](const FidelityFrame& f) { return int(f.group) == g; });
-  report.offLattice = summarise([](const FidelityFrame& f) { return f.group != FidelityGroup::Captured; });
+  report.offLattice = summarise([](const FidelityFrame& f) {
+    return f.group == FidelityGroup::ViewOff || f.group == FidelityGroup::LightOff || f.group == FidelityGroup::BothOff;
+  });
 
-  if (!options.worstDir.empty()) {
-    fs::create_directories(options.worstDir);
+  if (!worstDir.empty()) {
+    fs::create_directories(worstDir);
+    const char* compared = against ? ".reference.png" : ".truth.png";
     for (const Worst& wst : worst) {
       if (wst.name.empty()) continue;
       cv::Mat diff;
       cv::absdiff(wst.render, wst.truth, diff);
       diff.convertTo(diff, CV_8UC3, 4.0); // differences x 4, saturated
-      writePng(options.worstDir / (wst.name + ".render.png"), wst.render);
-      writePng(options.worstDir / (wst.name + ".truth.png"), wst.truth);
-      writePng(options.worstDir / (wst.name + ".diff.png"), diff);
+      writePng(worstDir / (wst.name + ".render.png"), wst.render);
+      writePng(worstDir / (wst.name + compared), wst.truth);
+      writePng(worstDir / (wst.name + ".diff.png"), diff);
     }
   }
   return report;
+}
+
+std::unique_ptr<engine::TextureSource> openDrawn(const engine::Device& device, const fs::path& drawn, engine::RenderPath path,
+                                                 std::optional<format::Model>& model) {
+  if (drawn.extension() == ".btfdb") {
+    if (path == engine::RenderPath::Factored)
+      throw Failure(inputError(drawn.string(), "", "a raw database has no factors: the factored path needs a compressed model"));
+    return std::make_unique<engine::DatabaseTextureSource>(drawn);
+  }
+  model = format::readModel(drawn).take();
+  return std::make_unique<engine::ModelTextureSource>(device, *model);
+}
+
+FidelityReport runFidelity(const engine::Device& device, const fs::path& truthDir, const fs::path& drawn,
+                           const FidelityOptions& options, const std::function<void()>& onFrame) {
+  const std::vector<TruthView> views = loadTruthViews(truthDir);
+  std::optional<format::Model> model;
+  const std::unique_ptr<engine::TextureSource> source = openDrawn(device, drawn, options.path, model);
+  std::vector<TruthRender> renders;
+  for (const TruthView& t : views) {
+    renders.push_back(renderTruthView(device, *source, t, options));
+    if (onFrame) onFrame();
+  }
+  return compareRenders(views, renders, drawn.string(), nullptr, options.worstDir);
 }
 
 std::string formatFidelity(const FidelityReport& r) {

@@ -8,6 +8,7 @@
 
 #include "engine/render/btf_view.h"
 #include "engine/vk/device.h"
+#include "engine/vk/gpu_timer.h"
 #include "engine/vk/render_target.h"
 
 namespace btfx::bench {
@@ -62,7 +63,8 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   pass.setPrefetch({.enabled = o.prefetch});
   engine::RenderTarget target(device, uint32_t(o.width), uint32_t(o.height));
   engine::FrameContext frames(device, 1); // one frame at a time: planning and GPU timed apart
-  std::vector<double> ms, planMs, gpuMs, used, decoded, ahead;
+  engine::GpuTimer timer(device, 3);      // the decode's dispatches, then the draw
+  std::vector<double> ms, planMs, gpuMs, decodeMs, drawMs, used, decoded, ahead;
   double coldMs = 0, coldDecoded = 0;
   for (int f = 0; f < o.warmup + o.frames; ++f) {
     const engine::BtfView view = orbit.view(o.azimuth + (moving ? o.degreesPerFrame * f : 0), o.elevation, o.width, o.height);
@@ -71,10 +73,14 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
     engine::FrameStats stats;
     auto recorded = t0;
     engine::Frame& fr = frames.begin();
+    timer.reset(fr.cmd());
+    timer.mark(fr.cmd(), 0);
     stats = pass.prepare(fr, frame.conditions);
+    timer.mark(fr.cmd(), 1);
     target.begin(fr.cmd(), view.background);
     pass.draw(fr, frame.objectToClip);
     target.end(fr.cmd());
+    timer.mark(fr.cmd(), 2);
     recorded = std::chrono::steady_clock::now();
     frames.submit();
     frames.wait();
@@ -84,6 +90,9 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     planMs.push_back(std::chrono::duration<double, std::milli>(recorded - t0).count());
     gpuMs.push_back(std::chrono::duration<double, std::milli>(t1 - recorded).count());
+    const std::vector<double> passes = timer.intervalsMs();
+    decodeMs.push_back(passes[0]);
+    drawMs.push_back(passes[1]);
     used.push_back(double(stats.texturesUsed));
     decoded.push_back(double(stats.texturesDecoded));
     ahead.push_back(double(stats.texturesAhead));
@@ -98,6 +107,8 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   r.worstMs = *std::max_element(ms.begin(), ms.end());
   r.planMs = percentile(planMs, 0.5);
   r.gpuMs = percentile(gpuMs, 0.5);
+  r.decodeGpuMs = percentile(decodeMs, 0.5);
+  r.drawGpuMs = percentile(drawMs, 0.5);
   r.texturesUsed = percentile(used, 0.5);
   for (double d : decoded) r.texturesDecoded += d / double(decoded.size());
   for (double d : ahead) r.texturesAhead += d / double(ahead.size());

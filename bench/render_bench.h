@@ -32,6 +32,9 @@ struct RenderBenchRow {
   double terms = 0;         // mean terms per channel tensor of the model timed
   double medianMs = 0, p90Ms = 0, p99Ms = 0, worstMs = 0;
   double planMs = 0, gpuMs = 0; // medians: CPU planning and recording; submission to completion
+  // Medians of the GPU's own timestamps (0 where the device has none): the decode's dispatches (paths
+  // that decode) and the draw.
+  double decodeGpuMs = 0, drawGpuMs = 0;
   double texturesUsed = 0;      // median per frame
   double texturesDecoded = 0;   // mean per frame: decodes come in bursts
   double texturesAhead = 0;     // mean per frame: of those, decoded ahead of the camera (decode_prefetch.h)

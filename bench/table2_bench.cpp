@@ -109,7 +109,7 @@ TensorResult measureChannel(const PolygonTextures& p, size_t c, const Variant& v
 
 // Colour as one more mode: one (texel, view, light, colour) tensor per polygon, DC per texture and
 // colour, the rule summed over the three channels' textures. Reported per channel.
-TensorResult measureColourTensor(const PolygonTextures& p, double bytesPerTerm) {
+TensorResult measureColourTensor(const PolygonTextures& p, double bytesPerTerm, const StoppingRule& rule) {
   const Grid& g = p.grid;
   const size_t channels = p.channels;
   const double t0 = threadCpuSeconds();
@@ -118,7 +118,9 @@ TensorResult measureColourTensor(const PolygonTextures& p, double bytesPerTerm) 
     for (size_t t = 0; t < g.textures(); ++t)
       for (size_t x = 0; x < g.texels; ++x)
         a.data[(x * g.textures() + t) * channels + c] = double(p.values[(c * g.textures() + t) * g.texels + x]);
-  const ChannelResult r = compressPacked(std::move(a), g.textures() * channels, paperChannelOptions(Method::Tpe3));
+  ChannelOptions co = paperChannelOptions(Method::Tpe3);
+  co.rule = rule;
+  const ChannelResult r = compressPacked(std::move(a), g.textures() * channels, co);
   TensorResult u;
   u.seconds = threadCpuSeconds() - t0;
   u.channels = channels;
@@ -138,9 +140,10 @@ TensorResult measureColourTensor(const PolygonTextures& p, double bytesPerTerm) 
 // C2 = (R+G-2B)/sqrt6, each compressed by tpe3 under the same per-channel rule. Orthonormal, so the RGB
 // error is exactly the sum of the three channels' errors and the total bound equals the per-channel RGB
 // rows'; it is re-measured in RGB from the decode. `channelTerms` gets the terms of Y, C1 and C2.
-TensorResult measureLumChroma(const PolygonTextures& p, double bytesPerTerm, double channelTerms[3]) {
+TensorResult measureLumChroma(const PolygonTextures& p, double bytesPerTerm, double channelTerms[3], const StoppingRule& rule) {
   const Grid& g = p.grid;
-  const ChannelOptions co = paperChannelOptions(Method::Tpe3);
+  ChannelOptions co = paperChannelOptions(Method::Tpe3);
+  co.rule = rule;
   const size_t n = g.textures() * g.texels;
   const double t0 = threadCpuSeconds();
   std::vector<float> ycc(p.values.begin(), p.values.begin() + std::ptrdiff_t(3 * n));
@@ -319,6 +322,7 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     const size_t count = variantCount(options, v);
     if (count == 0 || !wanted(options, v.name)) continue;
     ChannelOptions co = paperChannelOptions(v.method);
+    co.rule = options.rule;
     co.separateDc = v.separateDc;
     co.project = v.project;
     co.refine = v.refine;
@@ -359,7 +363,7 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     std::vector<TensorResult> units(options.polygons);
     const auto start = std::chrono::steady_clock::now();
     parallelFor(options.polygons, options.threads, [&](size_t i) {
-      units[i] = measureColourTensor(source(i), bytesPerTerm);
+      units[i] = measureColourTensor(source(i), bytesPerTerm, options.rule);
       step();
     });
     // Per polygon: one tensor holds all channels.
@@ -374,7 +378,7 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     std::vector<std::array<double, 3>> channelTerms(options.polygons);
     const auto start = std::chrono::steady_clock::now();
     parallelFor(options.polygons, options.threads, [&](size_t i) {
-      units[i] = measureLumChroma(source(i), bytesPerTerm, channelTerms[i].data());
+      units[i] = measureLumChroma(source(i), bytesPerTerm, channelTerms[i].data(), options.rule);
       step();
     });
     BenchRow row = summariseRow("tpe3+lumchroma", bytesPerTerm, units);
@@ -412,11 +416,11 @@ std::vector<BenchRow> runTable2(const BenchOptions& requested, const std::functi
     // the rule, the smallest, its unmet count kept.
     std::vector<TensorResult> units(choices[0]->size());
     for (size_t t = 0; t < units.size(); ++t) {
-      const TensorResult* best = nullptr;
+      const TensorResult* best = &(*choices[0])[t];
       double seconds = 0, phaseSeconds[kPhaseCount] = {};
       for (const std::vector<TensorResult>* choice : choices) {
         const TensorResult& u = (*choice)[t];
-        const bool better = !best || (u.unmet == 0 && best->unmet != 0) || ((u.unmet == 0) == (best->unmet == 0) && u.bytes < best->bytes);
+        const bool better = (u.unmet == 0 && best->unmet != 0) || ((u.unmet == 0) == (best->unmet == 0) && u.bytes < best->bytes);
         if (better) best = &u;
         seconds += u.seconds;
         for (size_t ph = 0; ph < kPhaseCount; ++ph) phaseSeconds[ph] += u.phaseSeconds[ph];

@@ -26,6 +26,8 @@ struct BenchOptions {
   // A raw database to benchmark instead of the synthetic BTF (its first `polygons` polygons; the
   // database's grid and channels replace data's).
   std::string database;
+  // Every row's stopping rule (the paper's by default: RSS 15 per texture).
+  compress::StoppingRule rule = compress::paperStoppingRule();
 };
 
 struct BenchRow {

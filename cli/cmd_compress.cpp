@@ -91,8 +91,9 @@ Command addCompressCommand(CLI::App& root) {
               }
             }
             format::writeModel(o->output, model);
-            size_t terms = 0, unmet = 0, switched = 0;
+            size_t terms = 0, unmet = 0, switched = 0, nonConverged = 0;
             for (const format::ModelChannel& t : model.tensors) {
+              nonConverged += t.nonConverged;
               terms += t.method == format::Method::Tucker ? t.tucker.ranks[0] : t.terms.terms();
               unmet += t.residualSquared > t.targetSquared ? 1 : 0;
               switched += !options.best && t.method != method ? 1 : 0;
@@ -103,6 +104,7 @@ Command addCompressCommand(CLI::App& root) {
                 ++alphaTensors;
                 alphaTerms += a->terms.terms();
                 unmet += a->residualSquared > a->targetSquared ? 1 : 0;
+                nonConverged += a->nonConverged;
               }
             const std::string alpha =
                 alphaTensors ? ", alpha on " + std::to_string(alphaTensors) + " polygons (" +
@@ -114,6 +116,8 @@ Command addCompressCommand(CLI::App& root) {
                         model.polygonCount(), model.channels, o->method.c_str(),
                         double(terms) / double(model.tensors.size()), alpha.c_str(), switchedNote.c_str(),
                         unmet ? (", " + std::to_string(unmet) + " tensors stopped by --max-terms").c_str() : "");
+            // Counted where the tensors were compressed: across ranks each rank's own count stays with it.
+            if (nonConverged && !mpi) std::printf("%zu power searches stopped at the iteration cap without converging\n", nonConverged);
             // Timings are this run's report; the model's bytes depend only on the database and the options.
             double cpu = 0;
             for (double s : timings.polygonCpuSeconds) cpu += s;

@@ -31,5 +31,7 @@ Command addAcquireCommand(CLI::App& root);
 Command addBenchRenderCommand(CLI::App& root);
 // Adds `bench fidelity` under `bench`.
 Command addBenchFidelityCommand(CLI::App& root);
+// Adds `bench report` under `bench`.
+Command addBenchReportCommand(CLI::App& root);
 
 } // namespace btfx::cli

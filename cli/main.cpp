@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
       cli::addAcquireCommand(root),
       cli::addBenchRenderCommand(root),   // after addBenchCommand: it adds to `bench`
       cli::addBenchFidelityCommand(root), // the same
+      cli::addBenchReportCommand(root),   // the same
   };
 
   try {

@@ -28,6 +28,7 @@ ModelChannel compressOne(const Grid& grid, std::span<const float> values, const 
   m.terms = std::move(r.terms);
   m.tucker = std::move(r.tucker);
   m.powerIterations = uint32_t(r.stats.powerIterations);
+  m.nonConverged = uint32_t(r.stats.nonConverged);
   m.residualSquared = r.stats.residualSquared;
   m.targetSquared = r.stats.targetSquared;
   return m;

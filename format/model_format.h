@@ -30,6 +30,9 @@ struct ModelChannel {
   uint32_t powerIterations = 0;
   double residualSquared = 0; // ||A - decode||^2 measured after quantisation
   double targetSquared = 0;   // the stopping rule's bound
+  // Power searches that stopped at the iteration cap (counted, never hidden). Not stored: 0 in a model
+  // read from a file (`btfx compress` and `btfx bench report` report it as they compress).
+  uint32_t nonConverged = 0;
 };
 
 struct Model {

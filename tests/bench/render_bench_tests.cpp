@@ -63,6 +63,9 @@ TEST_CASE("bench render: one row per term count, path and camera, in order, each
     CHECK(r.medianMs > 0);
     CHECK(r.texturesUsed > 0);
     CHECK(r.coldMs > 0);
+    // lavapipe has timestamps: the draw takes time on the GPU, the decode no less than nothing.
+    CHECK(r.drawGpuMs > 0);
+    CHECK(r.decodeGpuMs >= 0);
     if (r.path == "decode" && r.camera == "still") CHECK(r.coldDecoded == r.texturesUsed); // what its cold frame decoded
     if (i >= 4) CHECK(r.terms == 1);
   }

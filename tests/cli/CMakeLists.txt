@@ -574,3 +574,17 @@ btfx_cli_test(scene_unknown_camera RC 2 STDERR "no camera named \"side\"; the sc
               ARGS render ${scratch}/scenes/table.json --camera side -o ${scratch}/scene_nothing.png)
 set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_model)
 
+
+# btfx bench report (issue 16): the quick run as a smoke check, not a timing. The command checks the report
+# it wrote (every file there, every CSV row filled with finite numbers, every plot a PNG, report.md's plots
+# present) and exits 1 otherwise. Its rows: 8 methods x 5 thresholds on the sweep's polygons and the 7 model
+# methods on all of them; 7 models x 2 paths x 2 cameras x 2 sizes timed; 4 plots.
+btfx_cli_test(bench_report_quick RC 0 LABELS gpu
+              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 47 compression rows, 56 timing rows, [0-9]+ error rows, 4 plots"
+              ARGS bench report --quick -o ${scratch}/report --validate)
+# About 3 min under the CI build's sanitizers: started early, beside the demos, not last.
+set_tests_properties(cli.bench_report_quick PROPERTIES COST 5000)
+btfx_cli_test(bench_report_no_truth RC 2 STDERR "view-truth/truth\\.json: the capture's ground truth is missing"
+              ARGS bench report --capture ${CMAKE_CURRENT_SOURCE_DIR}/view -o ${scratch}/report-no-truth)
+btfx_cli_test(bench_report_bad_method RC 2 STDERR "--methods: unknown method tpe5"
+              ARGS bench report --quick --methods tpe3,tpe5 -o ${scratch}/report-bad-method)
