@@ -10,6 +10,7 @@
 # The btfx command's `bench` and `demo` subcommands only parse options and call these.
 add_library(btfx_bench STATIC
   synthetic_btf.cpp
+  percentile.cpp
   table2_bench.cpp
   render_bench.cpp
   scene_bench.cpp

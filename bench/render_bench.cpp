@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "bench/percentile.h"
 #include "engine/render/btf_view.h"
 #include "engine/vk/device.h"
 #include "engine/vk/gpu_timer.h"
@@ -23,11 +24,6 @@ double meanTerms(const format::Model& model) {
   double sum = 0;
   for (const format::ModelChannel& t : model.tensors) sum += double(t.terms.terms());
   return model.tensors.empty() ? 0 : sum / double(model.tensors.size());
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5))];
 }
 
 // A camera orbiting the model's bounding sphere, filling the frame.
@@ -148,6 +144,7 @@ RenderBenchResult runRenderBench(const engine::Device& device, const format::Mod
     for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored})
       for (const bool moving : {false, true}) {
         if (std::find(options.paths.begin(), options.paths.end(), engine::renderPathName(path)) == options.paths.end()) continue;
+        if (std::find(options.cameras.begin(), options.cameras.end(), moving ? "moving" : "still") == options.cameras.end()) continue;
         result.rows.push_back(timeRow(device, source, model, path, moving, orbit, options));
         if (onRow) onRow(result.rows.back());
       }

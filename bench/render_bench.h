@@ -24,6 +24,7 @@ struct RenderBenchOptions {
   double elevation = 20;      // camera elevation (degrees)
   std::vector<size_t> terms;  // also time the model cut to each of these term counts
   std::vector<std::string> paths{"decode", "factored"}; // render paths to time (engine::renderPathName)
+  std::vector<std::string> cameras{"still", "moving"};  // cameras to time
   bool prefetch = true;       // decode path: decode ahead of the camera (engine/render/decode_prefetch.h)
 };
 

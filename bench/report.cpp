@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -14,6 +15,7 @@
 #include "base/error.h"
 #include "base/progress.h"
 #include "bench/held_back.h"
+#include "bench/percentile.h"
 #include "bench/render_bench.h"
 #include "bench/report_plots.h"
 #include "bench/table2_bench.h"
@@ -28,6 +30,10 @@
 namespace btfx::bench {
 namespace fs = std::filesystem;
 namespace {
+
+void writeText(const fs::path& path, const std::string& text) {
+  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
+}
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -61,9 +67,6 @@ const MethodSpec& methodSpec(const std::string& name) {
   throw Failure(inputError("", "--methods", "unknown method " + name + " (" + known + ")"));
 }
 
-void writeText(const fs::path& path, const std::string& text) {
-  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
-}
 
 ReportAcquisition acquisitionRow(const acquire::AcquireReport& r, int size) {
   ReportAcquisition a;
@@ -262,11 +265,7 @@ ReportRenderError errorRow(const std::string& method, engine::RenderPath path, F
   return e;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 } // namespace
 
@@ -520,7 +519,8 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
   // Rendering speed: every model at 1280x720 and at the capture's size, repeats interleaved over methods.
   const int captureSize = report.acquisitions.front().imageSize;
   const std::pair<int, int> sizes[] = {{1280, 720}, {captureSize, captureSize}};
-  std::map<std::string, std::vector<RenderBenchRow>> runs; // key: method|path|camera|size
+  using TimingKey = std::tuple<std::string, std::string, std::string, int, int>; // method, path, camera, size
+  std::map<TimingKey, std::vector<RenderBenchRow>> runs;
   for (int rep = 0; rep < o.repeats; ++rep)
     for (const auto& [name, model] : paperModels)
       for (const auto& [w, h] : sizes) {
@@ -529,16 +529,11 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
         b.frames = o.frames;
         b.warmup = o.quick ? 1 : 3;
         const RenderBenchResult result = runRenderBench(*device, model, b);
-        for (const RenderBenchRow& row : result.rows)
-          runs[name + "|" + row.path + "|" + row.camera + "|" + std::to_string(w) + "x" + std::to_string(h)].push_back(row);
+        for (const RenderBenchRow& row : result.rows) runs[{name, row.path, row.camera, w, h}].push_back(row);
       }
   for (const auto& [key, rows] : runs) {
     ReportRenderTiming t;
-    const size_t a = key.find('|'), b = key.find('|', a + 1), c = key.find('|', b + 1);
-    t.method = key.substr(0, a);
-    t.path = key.substr(a + 1, b - a - 1);
-    t.camera = key.substr(b + 1, c - b - 1);
-    std::sscanf(key.c_str() + c + 1, "%dx%d", &t.width, &t.height);
+    std::tie(t.method, t.path, t.camera, t.width, t.height) = key;
     t.repeats = rows.size();
     std::vector<double> medians;
     for (const RenderBenchRow& r : rows) medians.push_back(r.medianMs);
@@ -571,7 +566,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
       RenderBenchOptions b;
       b.frames = o.frames;
       b.warmup = o.quick ? 1 : 3;
-      b.degreesPerFrame = 0; // the still rows only matter here
+      b.cameras = {"still"};
       const RenderBenchResult timing = runRenderBench(*device, m, b);
       for (engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
         const Rendered r = renderViews(*device, source, views, path, isLattice);

@@ -22,6 +22,7 @@ void writeText(const fs::path& path, const std::string& text) {
   writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
 }
 
+
 // One curve of points, written as a block of a gnuplot data file (blocks are selected by `index`).
 struct Curve {
   std::string title;

@@ -1,5 +1,7 @@
 #include "bench/scene_bench.h"
 
+#include "bench/percentile.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -11,11 +13,7 @@
 namespace btfx::bench {
 namespace {
 
-double median(std::vector<double> v, double p = 0.5) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5))];
-}
+double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 size_t shadowed(const scene::Scene& s) {
   if (s.meshes.empty() && s.objects.size() < 2) return 0;
@@ -66,7 +64,7 @@ std::vector<SceneBenchRow> runSceneBench(const engine::Device& device, const sce
         return x;
       };
       r.medianMs = median(field(&scene::SceneFrameStats::frameMs));
-      r.p90Ms = median(field(&scene::SceneFrameStats::frameMs), 0.9);
+      r.p90Ms = percentile(field(&scene::SceneFrameStats::frameMs), 0.9);
       r.planMs = median(field(&scene::SceneFrameStats::planMs));
       r.decodeMs = median(field(&scene::SceneFrameStats::decodeMs));
       r.shadowMs = median(field(&scene::SceneFrameStats::shadowMs));
