@@ -44,4 +44,8 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::byt
   file.commit();
 }
 
+void writeTextAtomic(const std::filesystem::path& path, std::string_view text) {
+  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
+}
+
 } // namespace btfx

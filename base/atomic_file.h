@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "base/error.h"
 #include "base/temporary.h"
@@ -33,8 +34,9 @@ private:
   std::FILE* file_ = nullptr;
 };
 
-// Whole-file helper: writes bytes to path atomically.
+// Whole-file helpers: write bytes, or text as it is (no newline conversion), to path atomically.
 void writeFileAtomic(const std::filesystem::path& path, std::span<const std::byte> bytes);
+void writeTextAtomic(const std::filesystem::path& path, std::string_view text);
 
 // Writes an output that some other library produces by file name (an image codec, a mesh writer):
 // write(tempPath) must create the file; it is renamed onto target only if write returns normally.

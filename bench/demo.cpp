@@ -38,10 +38,6 @@ std::string formatted(const char* fmt, double a, double b = 0) {
   return buf;
 }
 
-void writeText(const fs::path& path, const std::string& text) {
-  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
-}
-
 } // namespace
 
 std::filesystem::path DemoObjectFiles::image(const std::string& view) const {
@@ -80,7 +76,7 @@ std::vector<DemoStage> table2Stage(const fs::path& out, size_t polygons, const s
   const auto t0 = Clock::now();
   const std::vector<BenchRow> rows = runTable2(o);
   const double total = msSince(t0);
-  writeText(out / "table2.csv", formatTable2Csv(rows));
+  writeTextAtomic(out / "table2.csv", formatTable2Csv(rows));
   if (print) print(formatTable2(rows) + "\n");
   std::vector<DemoStage> stages;
   for (const BenchRow& r : rows)
@@ -219,7 +215,7 @@ nlohmann::json composedScene(const format::Mesh& mesh, int width, int height) {
 
 DemoStage composedSceneStage(const engine::Device& device, const fs::path& out, int width, int height) {
   const format::Model model = format::readModel(out / "post.btfm").take();
-  writeText(out / "scene.json", composedScene(model.mesh, width, height).dump(2) + "\n");
+  writeTextAtomic(out / "scene.json", composedScene(model.mesh, width, height).dump(2) + "\n");
   const auto t0 = Clock::now();
   scene::SceneRenderer renderer(device, scene::readScene(out / "scene.json"), {});
   for (int frame = 0; frame < 2; ++frame)
@@ -254,7 +250,7 @@ DemoReport runDemo(const DemoOptions& o, const std::function<void(const std::str
       stages.push_back(composedSceneStage(*device, o.out, o.width, o.height));
   }
 
-  writeText(o.out / "report.csv", demoReportCsv(stages));
+  writeTextAtomic(o.out / "report.csv", demoReportCsv(stages));
   report.validationMessages = device->validationMessageCount();
   return report;
 }

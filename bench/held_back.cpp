@@ -59,7 +59,7 @@ HeldBackCapture holdBack(const fs::path& capture, const std::vector<std::array<i
   for (const fs::directory_entry& e : fs::directory_iterator(capture / "images"))
     if (!leftOut.count(e.path().stem().string())) fs::create_symlink(fs::absolute(e.path()), out / "images" / e.path().filename());
   const std::string text = rig.dump(1) + "\n";
-  writeFileAtomic(out / "rig.json", std::as_bytes(std::span(text.data(), text.size())));
+  writeTextAtomic(out / "rig.json", text);
   held.capture = out;
   return held;
 }

@@ -31,10 +31,6 @@ namespace btfx::bench {
 namespace fs = std::filesystem;
 namespace {
 
-void writeText(const fs::path& path, const std::string& text) {
-  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
-}
-
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -267,6 +263,22 @@ ReportRenderError errorRow(const std::string& method, engine::RenderPath path, F
 
 double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
+// The render benchmark's options for each path at w x h: the decode path's frames are cheap, the
+// factored path's take up to seconds, so it times fewer (ReportOptions::factoredFrames).
+std::vector<RenderBenchOptions> benchOptions(const ReportOptions& o, int w, int h, const std::vector<std::string>& cameras) {
+  RenderBenchOptions decode;
+  decode.width = w, decode.height = h;
+  decode.cameras = cameras;
+  decode.paths = {"decode"};
+  decode.frames = o.frames;
+  decode.warmup = o.quick ? 1 : 3;
+  RenderBenchOptions factored = decode;
+  factored.paths = {"factored"};
+  factored.frames = o.factoredFrames;
+  factored.warmup = 1;
+  return {decode, factored};
+}
+
 } // namespace
 
 const std::vector<std::string>& reportMethodNames() {
@@ -292,6 +304,7 @@ ReportOptions resolvedReportOptions(const ReportOptions& in) {
   if (std::find(o.thresholds.begin(), o.thresholds.end(), 1.0) == o.thresholds.end()) o.thresholds.push_back(1.0);
   if (o.frames <= 0) o.frames = o.quick ? 2 : 10;
   if (o.repeats <= 0) o.repeats = o.quick ? 1 : 3;
+  if (o.factoredFrames <= 0) o.factoredFrames = std::max(1, o.frames / 3);
   return o;
 }
 
@@ -301,7 +314,10 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
   report.options = resolvedReportOptions(requested);
   const ReportOptions& o = report.options;
   const auto say = [&](const std::string& line) {
-    if (print) print(line);
+    char stamp[32];
+    const int seconds = int(secondsSince(t0));
+    std::snprintf(stamp, sizeof stamp, "[%2d:%02d] ", seconds / 60, seconds % 60);
+    if (print) print(stamp + line);
   };
   if (o.out.empty()) throw Failure(inputError("", "-o", "the report folder is required"));
   const fs::path work = o.out / "work";
@@ -390,6 +406,9 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
     report.acquisitions.push_back(acquisitionRow(r, size));
     if (i > 0) fs::remove(db), fs::remove(acquire::meshPathFor(db));
   }
+  // Each table's CSV is written as soon as it is complete: a run stopped early keeps what it measured.
+  writeTextAtomic(o.out / "acquisition.csv", reportAcquisitionCsv(report));
+  writeTextAtomic(o.out / "acquisition_stages.csv", reportAcquisitionStagesCsv(report));
   report.databaseBytes = size_t(fs::file_size(database));
   format::DatabaseReader db = format::DatabaseReader::open(database).take();
   report.databasePolygons = db.info().polygonCount();
@@ -498,6 +517,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
     report.compression.push_back(row);
     paperModels.emplace(name, std::move(model));
   }
+  writeTextAtomic(o.out / "compression.csv", reportCompressionCsv(report));
 
   // Rendering: image error per method and path at every condition, against the truth and the database.
   for (const auto& [name, model] : paperModels) {
@@ -515,6 +535,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
     }
     say("rendered " + name + " at " + std::to_string(views.size()) + " conditions, both paths");
   }
+  writeTextAtomic(o.out / "render_error.csv", reportErrorCsv(report));
 
   // Rendering speed: every model at 1280x720 and at the capture's size, repeats interleaved over methods.
   const int captureSize = report.acquisitions.front().imageSize;
@@ -524,12 +545,10 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
   for (int rep = 0; rep < o.repeats; ++rep)
     for (const auto& [name, model] : paperModels)
       for (const auto& [w, h] : sizes) {
-        RenderBenchOptions b;
-        b.width = w, b.height = h;
-        b.frames = o.frames;
-        b.warmup = o.quick ? 1 : 3;
-        const RenderBenchResult result = runRenderBench(*device, model, b);
-        for (const RenderBenchRow& row : result.rows) runs[{name, row.path, row.camera, w, h}].push_back(row);
+        for (const RenderBenchOptions& b : benchOptions(o, w, h, {"still", "moving"})) {
+          const RenderBenchResult result = runRenderBench(*device, model, b);
+          for (const RenderBenchRow& row : result.rows) runs[{name, row.path, row.camera, w, h}].push_back(row);
+        }
       }
   for (const auto& [key, rows] : runs) {
     ReportRenderTiming t;
@@ -548,6 +567,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
     t.texelsPerSecond = mid.coldMs > 0 ? mid.coldDecoded * double(db.info().grid.texels) / (1e-3 * mid.coldMs) : 0;
     report.timings.push_back(t);
   }
+  writeTextAtomic(o.out / "rendering.csv", reportTimingCsv(report));
   say("timed " + std::to_string(paperModels.size()) + " models on both paths, " + std::to_string(o.repeats) + " repeats");
 
   // Frame time against error as tpe3's terms are cut (the model a looser rule would give).
@@ -563,11 +583,11 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
       for (const format::ModelChannel& t : m.tensors) terms += double(t.terms.terms());
       terms /= double(std::max<size_t>(m.tensors.size(), 1));
       engine::ModelTextureSource source(*device, m);
-      RenderBenchOptions b;
-      b.frames = o.frames;
-      b.warmup = o.quick ? 1 : 3;
-      b.cameras = {"still"};
-      const RenderBenchResult timing = runRenderBench(*device, m, b);
+      RenderBenchResult timing;
+      for (const RenderBenchOptions& b : benchOptions(o, 1280, 720, {"still"})) {
+        RenderBenchResult r = runRenderBench(*device, m, b);
+        timing.rows.insert(timing.rows.end(), r.rows.begin(), r.rows.end());
+      }
       for (engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
         const Rendered r = renderViews(*device, source, views, path, isLattice);
         const FidelityReport f = compareSubset(views, r, nullptr, "tpe3", isLattice);
@@ -590,15 +610,10 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
   device->throwOnValidationMessages();
 
   // The files.
-  writeText(o.out / "acquisition.csv", reportAcquisitionCsv(report));
-  writeText(o.out / "acquisition_stages.csv", reportAcquisitionStagesCsv(report));
-  writeText(o.out / "compression.csv", reportCompressionCsv(report));
-  writeText(o.out / "rendering.csv", reportTimingCsv(report));
-  writeText(o.out / "render_error.csv", reportErrorCsv(report));
-  writeText(o.out / "terms.csv", reportTermsCsv(report));
+  writeTextAtomic(o.out / "terms.csv", reportTermsCsv(report));
   report.plots = drawReportPlots(report, o.out);
   report.seconds = secondsSince(t0);
-  writeText(o.out / "report.md", formatReportMarkdown(report));
+  writeTextAtomic(o.out / "report.md", formatReportMarkdown(report));
   return report;
 }
 

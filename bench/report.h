@@ -43,6 +43,9 @@ struct ReportOptions {
   // 4, 2, 1, 1/2, 1/4, i.e. an RSS per texture of 30, 21.2, 15, 10.6 and 7.5.
   std::vector<double> thresholds;
   int frames = 0, repeats = 0; // timed frames per render row and repeats of the timing (0: 10 and 3, quick 2 and 1)
+  // Timed frames per factored-path row (0: a third of `frames`, at least 1): its frames take 0.1 to 3 s
+  // where the decode path's take 5 to 40 ms, and their spread is small.
+  int factoredFrames = 0;
   bool validation = false;
   bool keepWork = false;       // keep work/ (captures, databases) after the run
 };

@@ -208,7 +208,8 @@ std::string formatReportMarkdown(const Report& r) {
 
   s << "## Rendering\n\n### Speed\n\n";
   s << "Every model at the paper's threshold, `btfx bench render`'s rows: a still and a moving camera (2 degrees a frame), "
-    << o.frames << " timed frames each. `plan_ms` is the CPU's planning and recording, `gpu_ms` submission to completion, "
+    << o.frames << " timed frames each on the decode path and " << o.factoredFrames
+    << " on the factored path (its frames take up to seconds). `plan_ms` is the CPU's planning and recording, `gpu_ms` submission to completion, "
        "and of that `gpu_decode_ms` and `gpu_draw_ms` are the decode's dispatches and the draw by the GPU's timestamps (the "
        "factored path decodes inside its draw). `decode_mtexels_per_s`: texels decoded per second in the row's cold first "
        "frame.\n\n";

@@ -18,10 +18,6 @@ namespace btfx::bench {
 namespace fs = std::filesystem;
 namespace {
 
-void writeText(const fs::path& path, const std::string& text) {
-  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
-}
-
 
 // One curve of points, written as a block of a gnuplot data file (blocks are selected by `index`).
 struct Curve {
@@ -69,10 +65,10 @@ std::string plot(const fs::path& dir, const std::string& name, const Axes& axes,
     ++index;
   }
   if (!extraData.empty()) {
-    writeText(dir / (name + "-marks.dat"), extraData);
+    writeTextAtomic(dir / (name + "-marks.dat"), extraData);
     clauses += ", \\\n     " + extraClause;
   }
-  writeText(dir / (name + ".dat"), data);
+  writeTextAtomic(dir / (name + ".dat"), data);
   std::string gp = "# btfx bench report: " + axes.title + "\n# Run in this folder: gnuplot " + name + ".gp\n";
   gp += "set terminal pngcairo size 960,640 enhanced font 'sans,11'\n";
   gp += "set output '" + name + ".png'\n";
@@ -83,7 +79,7 @@ std::string plot(const fs::path& dir, const std::string& name, const Axes& axes,
   if (axes.logY) gp += "set logscale y\n";
   gp += "set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n" + preamble;
   gp += "plot " + clauses + "\n";
-  writeText(dir / (name + ".gp"), gp);
+  writeTextAtomic(dir / (name + ".gp"), gp);
   runGnuplot(dir / (name + ".gp"));
   return name + ".png";
 }

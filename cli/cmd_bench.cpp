@@ -103,7 +103,7 @@ Command addBenchCommand(CLI::App& root) {
             for (const std::string& line : bench::table2SkippedRows(options)) std::printf("%s\n", line.c_str());
             if (!o->csv.empty()) {
               const std::string csv = bench::formatTable2Csv(rows);
-              writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
+              writeTextAtomic(o->csv, csv);
             }
           }};
 }

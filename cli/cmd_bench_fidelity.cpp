@@ -71,7 +71,7 @@ Command addBenchFidelityCommand(CLI::App& root) {
             }
             if (!o->csv.empty()) {
               const std::string csv = bench::formatFidelityCsv(report);
-              writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
+              writeTextAtomic(o->csv, csv);
             }
             device->throwOnValidationMessages();
             const bench::FidelityGroupSummary& captured = report.groups[int(bench::FidelityGroup::Captured)];

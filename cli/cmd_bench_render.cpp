@@ -64,7 +64,7 @@ Command addBenchRenderCommand(CLI::App& root) {
               device->throwOnValidationMessages();
               if (!o->csv.empty()) {
                 const std::string csv = bench::formatSceneBenchCsv(rows);
-                writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
+                writeTextAtomic(o->csv, csv);
               }
               return;
             }
@@ -84,7 +84,7 @@ Command addBenchRenderCommand(CLI::App& root) {
             device->throwOnValidationMessages();
             if (!o->csv.empty()) {
               const std::string csv = bench::formatRenderBenchCsv(result.rows);
-              writeFileAtomic(o->csv, std::as_bytes(std::span(csv.data(), csv.size())));
+              writeTextAtomic(o->csv, csv);
             }
           }};
 }

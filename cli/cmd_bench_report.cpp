@@ -36,6 +36,8 @@ Command addBenchReportCommand(CLI::App& root) {
                   "4,2,1,0.5,0.25: RSS per texture 30 to 7.5; 1 is always added)")
       ->delimiter(',');
   app->add_option("--frames", o->frames, "Timed frames per render row (default 10; --quick 2)")->check(CLI::Range(1, 1000));
+  app->add_option("--factored-frames", o->factoredFrames, "Timed frames per factored-path row (default a third of --frames, at least 1)")
+      ->check(CLI::Range(1, 1000));
   app->add_option("--repeats", o->repeats, "Repeats of the render timings (default 3; --quick 1)")->check(CLI::Range(1, 100));
   app->add_flag("--keep-work", o->keepWork, "Keep REPORT/work (captures and databases) after the run");
   app->add_flag("--validate", o->validation, "Run with the Vulkan validation layer");

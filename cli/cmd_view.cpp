@@ -155,7 +155,7 @@ void viewScene(const engine::Device& device, const ViewOptions& o) {
     }
   }
   if (!o.screenshot.empty()) viewer.screenshot(o.screenshot, frames);
-  if (!o.frameTimes.empty()) writeFileAtomic(o.frameTimes, std::as_bytes(std::span(timesCsv.data(), timesCsv.size())));
+  if (!o.frameTimes.empty()) writeTextAtomic(o.frameTimes, timesCsv);
   frames.wait();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto [median, worst] = clock.medianWorst();

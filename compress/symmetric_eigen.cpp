@@ -1,5 +1,9 @@
 #include "compress/symmetric_eigen.h"
 
+#include <algorithm>
+#include <limits>
+
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 namespace btfx::compress {
@@ -20,6 +24,18 @@ SymmetricEigen symmetricEigen(const Eigen::MatrixXd& a) {
 }
 
 Eigen::MatrixXd solvePositiveSemidefinite(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double relativeTolerance) {
+  // A well-conditioned A has one solution: a Cholesky factorisation finds it at a tenth of an eigen
+  // decomposition's cost. Each pivot L_ii^2 is at least the smallest eigenvalue's scale in practice; the
+  // factorisation is trusted only when every pivot stays far (1e3 times) above the rank-loss floor.
+  const Eigen::LLT<Eigen::MatrixXd> llt(a);
+  if (llt.info() == Eigen::Success) {
+    double largest = 0, smallestPivot = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      largest = std::max(largest, a(i, i));
+      smallestPivot = std::min(smallestPivot, llt.matrixLLT()(i, i) * llt.matrixLLT()(i, i));
+    }
+    if (smallestPivot > 1e3 * relativeTolerance * largest) return llt.solve(b);
+  }
   const SymmetricEigen e = symmetricEigen(a);
   const double floor = e.values.size() > 0 ? relativeTolerance * std::max(e.values(0), 0.0) : 0.0;
   Eigen::VectorXd inverse(e.values.size());

@@ -15,7 +15,8 @@ struct SymmetricEigen {
 SymmetricEigen symmetricEigen(const Eigen::MatrixXd& a);
 
 // The minimum-norm least-squares solution X of A X = B for a symmetric positive semidefinite A:
-// eigenvalues below `relativeTolerance` times the largest count as zero (rank loss).
+// eigenvalues below `relativeTolerance` times the largest count as zero (rank loss). A well-conditioned A
+// is solved by Cholesky instead (the same, unique solution).
 Eigen::MatrixXd solvePositiveSemidefinite(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double relativeTolerance = 1e-12);
 
 } // namespace btfx::compress

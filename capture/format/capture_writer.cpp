@@ -64,7 +64,7 @@ void CaptureWriter::commit() {
     if (!rig_.isMissing(s) && !written_[slotIndex(rig_, s)])
       throw Failure(runtimeError("CaptureWriter: " + slotFileName(s) + " not written"));
   const std::string text = rigToJson(rig_).dump(1) + "\n";
-  writeFileAtomic(staging_.path() / "rig.json", std::as_bytes(std::span(text.data(), text.size())));
+  writeTextAtomic(staging_.path() / "rig.json", text);
   staging_.commit();
 }
 

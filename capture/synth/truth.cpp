@@ -25,10 +25,6 @@ nlohmann::json rowMajor(const Eigen::MatrixXd& m) {
   return a;
 }
 
-void writeText(const fs::path& path, const std::string& text) {
-  writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
-}
-
 struct TruthView {
   std::string name, kind;
   ViewCamera camera;
@@ -164,7 +160,7 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
   material["ambient"] = scene.lighting().ambient;
   material["backdrop"] = "lamp-independent, capture/render/scene.cpp backdropRadiance";
   material["evaluate"] = "btfx::capture::makeBuiltinObject(object, triangles).material->at(p, n)";
-  writeText(dir / "material.json", material.dump(1) + "\n");
+  writeTextAtomic(dir / "material.json", material.dump(1) + "\n");
 
   const std::vector<TruthView> views = chooseViews(rig, o);
   fs::create_directory(dir / "views");
@@ -192,7 +188,7 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
     write(".png", encodeSrgb8(linear.data(), v.camera.width, v.camera.height, 0, 0, 0));
     write(".background.png", encodeSrgb8(background.data(), v.camera.width, v.camera.height, 0, 0, 0));
     write(".mask.png", mask);
-    writeText(dir / "views" / (v.name + ".json"), sceneJson(v.camera, v.lightWorld).dump(1) + "\n");
+    writeTextAtomic(dir / "views" / (v.name + ".json"), sceneJson(v.camera, v.lightWorld).dump(1) + "\n");
     progress.advance();
   });
 
@@ -223,7 +219,7 @@ size_t writeTruth(const fs::path& dir, const std::string& captureName, const Sce
     if (v.kind == "lattice") e["slot"] = {v.slot.a, v.slot.b, v.slot.g, v.slot.d};
     index["views"].push_back(e);
   }
-  writeText(dir / "truth.json", index.dump(1) + "\n");
+  writeTextAtomic(dir / "truth.json", index.dump(1) + "\n");
   return views.size();
 }
 

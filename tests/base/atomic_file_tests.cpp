@@ -76,7 +76,7 @@ TEST_CASE("a temporary of a run whose process is gone is removed by the next wri
   std::ofstream(dir / "model.tmp-1-0.btfm") << "a live process's";        // pid 1 exists: left alone
   std::ofstream(dir / "other.tmp-2000000000-7.btfm") << "another output's";
   std::ofstream(dir / "model.tmp-x-7.btfm") << "not a temporary name";
-  writeFileAtomic(target, std::as_bytes(std::span("new", 3)));
+  writeTextAtomic(target, "new");
   CHECK(slurp(target) == "new");
   CHECK_FALSE(fs::exists(dir / "model.tmp-2000000000-7.btfm"));
   CHECK_FALSE(fs::exists(dir / "model.tmp-2000000001-0.btfm"));
