@@ -42,6 +42,7 @@ struct MethodSpec {
   compress::ColourSpace colour = compress::ColourSpace::Rgb;
   bool refine = false, weighted = false;
   bool model = true; // false: a table2_bench row only
+  bool factorDc = false;
 };
 
 const MethodSpec kMethods[] = {
@@ -52,6 +53,7 @@ const MethodSpec kMethods[] = {
     {"tpe3+lumchroma", format::Method::Tpe3, compress::ColourSpace::LumChroma},
     {"tpe3+refine", format::Method::Tpe3, compress::ColourSpace::Rgb, true},
     {"tpe3+weighted", format::Method::Tpe3, compress::ColourSpace::Rgb, false, true},
+    {"tpe3+dcfactored", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, true, true},
     {"tpe3+colour", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, false},
 };
 
@@ -170,6 +172,7 @@ compress::CompressOptions compressOptions(const MethodSpec& m, double threshold)
   o.channel = compress::paperChannelOptions(m.method);
   o.channel.rule.rssPerTexture = kPaperRss * std::sqrt(threshold);
   o.channel.refine = m.refine;
+  o.channel.factorDc = m.factorDc;
   o.channel.missing = m.weighted ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
   o.colourSpace = m.colour;
   return o;

@@ -231,7 +231,7 @@ std::string formatReportMarkdown(const Report& r) {
   s << md(acquisitionTable(r));
   s << md(stagesTable(r));
 
-  s << "## How to make it again\n\n    btfx bench report -o REPORT            # the default-rig post box (about an hour on 2 cores; --methods, --sweep-polygons, --repeats shorten it)\n"
+  s << "## How to make it again\n\n    btfx bench report -o REPORT            # the default-rig post box (about 20 minutes on 2 quiet cores; --methods, --sweep-polygons, --repeats shorten it)\n"
        "    btfx bench report --quick -o REPORT    # the smoke run CI makes\n"
        "    btfx bench report --capture DIR -o REPORT   # a capture of your own, with DIR-truth beside it\n\n"
        "The CSV files hold every table; `plots/NAME.gp` redraws a plot (`cd plots && gnuplot NAME.gp`).\n";

@@ -22,7 +22,7 @@ Command addCompressCommand(CLI::App& root) {
     double rssPerTexture = 0, eps = 0;
     size_t maxTerms = 256, threads = 0;
     bool refine = false, doubleSearch = false;
-    std::string colour = "rgb";
+    std::string colour = "rgb", dc = "dense";
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
@@ -47,6 +47,11 @@ Command addCompressCommand(CLI::App& root) {
                   "colour channels as stored: rgb | lumchroma (orthonormal luminance and two chroma channels; same rule)")
       ->check(CLI::IsMember({"rgb", "lumchroma"}))
       ->capture_default_str();
+  app->add_option("--dc", o->dc,
+                  "each texture's mean (DC) stored as: dense (2 bytes per texture, the paper's) | factored (its fewest leading view x light "
+                  "singular terms within a hundredth of the rule's target; the rest stays in the checked AC part)")
+      ->check(CLI::IsMember({"dense", "factored"}))
+      ->capture_default_str();
   app->add_flag("--double-search", o->doubleSearch,
                 "run the power method's passes in double instead of float (slower; error norms and the rule are double either way)");
   return {app, [o, rss, eps] {
@@ -57,6 +62,7 @@ Command addCompressCommand(CLI::App& root) {
             options.best = o->method == "best";
             options.channel.refine = o->refine;
             options.channel.doubleSearch = o->doubleSearch;
+            options.channel.factorDc = o->dc == "factored";
             options.colourSpace = o->colour == "lumchroma" ? format::ColourSpace::LumChroma : format::ColourSpace::Rgb;
             options.channel.missing = o->missing == "weighted" ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
             options.channel.rule.maxTerms = o->maxTerms;

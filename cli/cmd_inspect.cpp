@@ -59,7 +59,7 @@ Command addInspectCommand(CLI::App& root) {
               double dims = 0;
               for (size_t d : t.terms.dims) dims += double(d);
               s.bytes += (tucker ? double(format::tuckerBytes(t.tucker)) : double(t.terms.terms()) * 2 * dims) +
-                         2.0 * double(t.dc.q.size());
+                         2.0 * double(t.dc.factored() ? t.dc.factors.q[0].size() + t.dc.factors.q[1].size() : t.dc.q.size());
               const double ratio = t.targetSquared > 0 ? t.residualSquared / t.targetSquared : 0;
               s.worstRatio = std::max(s.worstRatio, ratio);
               s.unmet += ratio > 1 ? 1 : 0;

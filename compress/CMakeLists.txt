@@ -9,6 +9,7 @@ add_library(btfx_compress STATIC
   svd_baseline.cpp
   symmetric_eigen.cpp
   quantize.cpp
+  factored_dc.cpp
   packing.cpp
   colour_space.cpp
   channel_compressor.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "base/cpu_time.h"
+#include "compress/factored_dc.h"
 #include "compress/missing.h"
 #include "compress/refine.h"
 #include "compress/subspace.h"
@@ -85,7 +86,11 @@ ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOpt
   const size_t maxTerms = options.rule.maxTerms;
 
   if (options.separateDc) {
-    r.dc = quantizeDc(textureMeans(ac));
+    const std::vector<double> means = textureMeans(ac);
+    if (options.factorDc && ac.order() >= 3) // (texels, views, lights...): views are mode 1
+      r.dc = factorDc(means, ac.dims[1], means.size() / ac.dims[1], ac.dims[0], options.dcShare * target);
+    else
+      r.dc = quantizeDc(means);
     subtractDc(ac, dequantizeDc(r.dc)); // the DC's rounding stays in the AC part, which is checked
   }
 

@@ -28,6 +28,13 @@ struct ChannelOptions {
   StoppingRule rule = paperStoppingRule();
   // DC separation (paper section 4) for TPE; the paper's SVD figures (Table 2) have none.
   bool separateDc = true;
+  // Beyond the paper (factored_dc.h): the separated DC stored as its fewest leading singular terms whose
+  // error stays within `dcShare` of the rule's target, where that is smaller than 2 bytes per texture.
+  // Methods whose packed tensor has a view mode (tpe3, tpe4, tucker); svd keeps a dense DC.
+  // A hundredth is smallest of 0.001 to 1 on the default-rig post box (60 polygons, tpe3 at the rule:
+  // 8.3% smaller than dense; 0.1 gave 7.8%, 1.0 4.2%): a term the DC leaves costs the AC part more.
+  bool factorDc = false;
+  double dcShare = 0.01;
   // Expand in the leading subspaces of each mode (subspace.h) instead of the full tensor.
   bool project = true;
   // Share of the target energy the projection may discard; the core expansion gets the rest.

@@ -20,6 +20,7 @@ constexpr size_t kEntryBytes = 64;
 constexpr size_t kAlign = 16;
 constexpr uint32_t kEntryHasDc = 1;
 constexpr uint32_t kEntryOpaque = 2; // alpha entries only: the polygon has no alpha (no terms, no arrays)
+constexpr uint32_t kEntryFactoredDc = 4; // with kEntryHasDc: the DC block holds factors (version 4)
 constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
 constexpr uint32_t kFlagLumChroma = 2; // header: the three colour channels are lum/chroma (colour_space.h)
 
@@ -50,6 +51,21 @@ uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms) {
   return n * terms * 2;
 }
 uint64_t scaleBytes(const std::vector<size_t>& dims, uint64_t terms) { return (dims.size() + 1) * terms * 4; }
+
+// A factored DC's block: int16 x^0 [K][V], int16 x^1 [K][L], zeros to a 4-byte boundary, then f32 alpha[K],
+// scale0[K], scale1[K].
+uint64_t factoredDcVectorBytes(const Grid& g, uint64_t terms) { return (2 * terms * (g.views() + g.lights()) + 3) / 4 * 4; }
+uint64_t factoredDcBytes(const Grid& g, uint64_t terms) { return factoredDcVectorBytes(g, terms) + 12 * terms; }
+
+void writeDc(std::byte* at, const QuantizedDc& dc, const Grid& g) {
+  if (!dc.factored()) {
+    copyOut(at, dc.q);
+    return;
+  }
+  std::byte* s = at + factoredDcVectorBytes(g, dc.factors.terms());
+  copyOut(copyOut(at, dc.factors.q[0]), dc.factors.q[1]);
+  copyOut(copyOut(copyOut(s, dc.factors.alpha), dc.factors.scales[0]), dc.factors.scales[1]);
+}
 
 // Tucker arrays: factors U0, U1, U2 then the core (int16); scales start with u32 ranks r0, r1, r2, 0.
 constexpr uint64_t kTuckerRankBytes = 16;
@@ -132,8 +148,16 @@ std::vector<std::byte> encodeModel(const Model& model) {
     cursor = layouts[i].factors + entryFactorBytes(t, dims);
     layouts[i].scales = placeBlock(cursor, entryScaleBytes(t, dims));
     cursor = layouts[i].scales + entryScaleBytes(t, dims);
-    layouts[i].dc = placeBlock(cursor, g.textures() * 2);
-    cursor = layouts[i].dc + (t.dc.q.empty() ? 0 : g.textures() * 2);
+    if (t.dc.factored()) {
+      const QuantizedExpansion& f = t.dc.factors;
+      if (f.dims != std::vector<size_t>{g.views(), g.lights()} || f.terms() > std::min(g.views(), g.lights()))
+        throw Failure(inputError({}, "tensor " + std::to_string(i), "DC factors do not match the grid"));
+      layouts[i].dc = placeBlock(cursor, factoredDcBytes(g, f.terms()));
+      cursor = layouts[i].dc + factoredDcBytes(g, f.terms());
+    } else {
+      layouts[i].dc = placeBlock(cursor, g.textures() * 2);
+      cursor = layouts[i].dc + (t.dc.q.empty() ? 0 : g.textures() * 2);
+    }
   }
   const uint64_t payloadBytes = alignUp(cursor, kAlign);
 
@@ -166,13 +190,13 @@ std::vector<std::byte> encodeModel(const Model& model) {
     const ModelChannel& t = *entries[i];
     w.put(uint32_t(t.method));
     w.put(entryTerms(t));
-    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc));
+    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc | (t.dc.factored() ? kEntryFactoredDc : 0)));
     w.put(t.powerIterations);
     w.put(layouts[i].factors);
     w.put(layouts[i].scales);
     w.put(layouts[i].dc);
-    w.put(t.dc.scale);
-    w.put(uint32_t(0)); // reserved (version 2 stored compression seconds here)
+    w.put(t.dc.factored() ? 0.0f : t.dc.scale); // a factored DC's scale follows from its factors
+    w.put(uint32_t(t.dc.factors.terms())); // DC terms (version 2 stored compression seconds here)
     w.put(t.residualSquared);
     w.put(t.targetSquared);
   }
@@ -203,13 +227,13 @@ std::vector<std::byte> encodeModel(const Model& model) {
       s += kTuckerRankBytes;
       for (const std::vector<float>& sc : k.scales) s = copyOut(s, sc);
       copyOut(s, k.coreScales);
-      copyOut(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q);
+      writeDc(bytes.data() + payloadOffset + layouts[i].dc, t.dc, g);
       continue;
     }
     for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
     std::byte* s = copyOut(bytes.data() + payloadOffset + layouts[i].scales, t.terms.alpha);
     for (const std::vector<float>& sc : t.terms.scales) s = copyOut(s, sc);
-    copyOut(bytes.data() + payloadOffset + layouts[i].dc, t.dc.q);
+    writeDc(bytes.data() + payloadOffset + layouts[i].dc, t.dc, g);
   }
   const uint32_t crc = crc32(std::span<const std::byte>(bytes).first(bytes.size() - 4));
   std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
@@ -321,9 +345,10 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     r.get(scales);
     r.get(dc);
     r.get(t.dc.scale);
-    uint32_t reserved = 0; // version 2: compression seconds, which a reader ignores
+    uint32_t reserved = 0; // version 4: DC terms; 3: zero; 2: compression seconds, which a reader ignores
     r.get(reserved);
-    if (version >= 3 && reserved != 0) return bad(file, field, "reserved word is not zero");
+    const uint32_t dcTerms = version >= 4 && (entryFlags & kEntryFactoredDc) ? reserved : 0;
+    if (version >= 3 && reserved != dcTerms) return bad(file, field, "reserved word is not zero");
     r.get(t.residualSquared);
     r.get(t.targetSquared);
     if (isAlpha && entryFlags == kEntryOpaque) {
@@ -332,11 +357,17 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     }
     if (method > uint32_t(kLastMethod)) return bad(file, field, "unknown method " + std::to_string(method));
     if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
-    if (entryFlags & ~kEntryHasDc) return bad(file, field, "unknown flags");
+    const uint32_t knownFlags = kEntryHasDc | (version >= 4 ? kEntryFactoredDc : 0);
+    if (entryFlags & ~knownFlags) return bad(file, field, "unknown flags");
+    const bool factoredDc = entryFlags & kEntryFactoredDc;
+    if (factoredDc && (!(entryFlags & kEntryHasDc) || dcTerms == 0 || dcTerms > std::min(model.grid.views(), model.grid.lights())))
+      return bad(file, field, "factored DC terms out of range");
+    if (factoredDc && t.dc.scale != 0.0f) return bad(file, field, "a factored DC's scale is not zero");
     t.method = Method(method);
     t.powerIterations = iterations;
     const std::vector<size_t> mdims = packedDims(t.method, model.grid);
-    uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms), db = model.grid.textures() * 2;
+    uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms);
+    const uint64_t db = factoredDc ? factoredDcBytes(model.grid, dcTerms) : model.grid.textures() * 2;
     uint64_t ranks[3] = {};
     if (t.method == Method::Tucker) {
       uint32_t rankHeader[4] = {};
@@ -392,7 +423,25 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       for (float v : sc)
         if (!std::isfinite(v)) return bad(file, field, "scale not finite");
     }
-    if (entryFlags & kEntryHasDc) {
+    if (factoredDc) {
+      QuantizedExpansion& f = t.dc.factors;
+      f.dims = {model.grid.views(), model.grid.lights()};
+      f.q.resize(2);
+      f.scales.resize(2);
+      ByteReader d(payload.subspan(dc, db));
+      d.getArray(f.q[0], size_t(dcTerms) * f.dims[0]);
+      d.getArray(f.q[1], size_t(dcTerms) * f.dims[1]);
+      ByteReader ds(payload.subspan(dc + factoredDcVectorBytes(model.grid, dcTerms), 12 * uint64_t(dcTerms)));
+      ds.getArray(f.alpha, dcTerms);
+      for (std::vector<float>& sc : f.scales) ds.getArray(sc, dcTerms);
+      for (float v : f.alpha)
+        if (!std::isfinite(v)) return bad(file, field, "DC coefficient not finite");
+      for (const auto& sc : f.scales)
+        for (float v : sc)
+          if (!std::isfinite(v)) return bad(file, field, "DC scale not finite");
+      expandDc(t.dc);
+      if (!std::isfinite(t.dc.scale)) return bad(file, field, "DC out of float range");
+    } else if (entryFlags & kEntryHasDc) {
       ByteReader d(payload.subspan(dc, db));
       d.getArray(t.dc.q, model.grid.textures());
       if (!std::isfinite(t.dc.scale)) return bad(file, field, "DC scale not finite");

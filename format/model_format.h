@@ -16,7 +16,7 @@
 
 namespace btfx::format {
 
-constexpr uint32_t kModelVersion = 3; // 3: no timing in the file (reproducible bytes); 2: elevation starts, presence, alpha, tucker
+constexpr uint32_t kModelVersion = 4; // 4: factored DC; 3: no timing in the file (reproducible bytes); 2: elevation starts, presence, alpha, tucker
 constexpr uint32_t kOldestModelVersion = 2; // still read
 constexpr uint32_t kMaxModelTerms = 4096;             // per channel tensor; far above any rule in use
 constexpr uint64_t kStorageWindow = 128ull << 20;     // lavapipe's maxStorageBufferRange

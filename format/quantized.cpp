@@ -23,4 +23,30 @@ int16_t quantizeValue(double x, float scale) {
   return int16_t(std::clamp(v, -kQuantMax, kQuantMax));
 }
 
+void expandDc(QuantizedDc& dc) {
+  const QuantizedExpansion& f = dc.factors;
+  if (f.terms() == 0 || f.dims.size() != 2) return;
+  const size_t views = f.dims[0], lights = f.dims[1];
+  std::vector<double> dense(views * lights, 0.0);
+  for (size_t k = 0; k < f.terms(); ++k) {
+    const double s0 = double(f.scales[0][k]) / kQuantMax, s1 = double(f.scales[1][k]) / kQuantMax;
+    for (size_t v = 0; v < views; ++v) {
+      const double a = double(f.alpha[k]) * s0 * double(f.q[0][k * views + v]);
+      for (size_t l = 0; l < lights; ++l) dense[v * lights + l] += a * s1 * double(f.q[1][k * lights + l]);
+    }
+  }
+  dc.scale = vectorScale(dense.data(), dense.size());
+  dc.q.resize(dense.size());
+  for (size_t i = 0; i < dense.size(); ++i) dc.q[i] = quantizeValue(dense[i], dc.scale);
+}
+
+size_t dcBytes(const QuantizedDc& dc) {
+  if (dc.factored()) {
+    size_t elements = 0;
+    for (size_t n : dc.factors.dims) elements += n;
+    return (2 * dc.factors.terms() * elements + 3) / 4 * 4 + 12 * dc.factors.terms();
+  }
+  return dc.q.empty() ? 0 : 2 * dc.q.size() + 4;
+}
+
 } // namespace btfx::format

@@ -20,11 +20,23 @@ struct QuantizedExpansion {
   size_t terms() const { return alpha.size(); }
 };
 
-// DC values stored as int16 with one float scale per channel tensor (2 bytes per texture).
+// DC values, one per texture: int16 with one float scale per channel tensor (2 bytes per texture), or
+// factored (beyond the paper): DC[v * L + l] = sum_k alpha_k x_k^0[v] x_k^1[l] over `factors`, dims
+// {views V, lights L}, quantised like any expansion (2 (V + L) + 12 bytes per term). A factored DC's q and
+// scale hold its expansion quantised as a dense DC (expandDc): the compressor and every reader use that.
 struct QuantizedDc {
   float scale = 0;
   std::vector<int16_t> q;
+  QuantizedExpansion factors; // no terms for a dense DC
+  bool factored() const { return factors.terms() > 0; }
 };
+
+// Sets dc.q and dc.scale from dc.factors: the expansion summed in double in term order, then quantised.
+// The same bytes on every machine.
+void expandDc(QuantizedDc& dc);
+// Bytes a DC takes in a model file: 0 without one; 2 per texture and the scale, dense; factored, its
+// int16 vectors (padded to 4 bytes) and 3 floats per term.
+size_t dcBytes(const QuantizedDc& dc);
 
 // A Tucker tensor (compress/tucker.h): three bases and a core.
 struct QuantizedTucker {

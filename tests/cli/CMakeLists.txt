@@ -157,7 +157,7 @@ btfx_cli_test(compress_make_db RC 0 STDOUT "3 synthetic polygons"
 btfx_cli_test(compress_tpe3 RC 0 STDOUT "cz\\.btfm: 3 polygons x 3 channels, tpe3, [0-9.]+ terms per tensor, alpha on [1-3] polygons"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz.btfm --method tpe3 --threads 2)
 btfx_cli_test(inspect_tpe3 RC 0
-              STDOUT "version 3, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*alpha:tpe3 .*tpe3 +9 "
+              STDOUT "version 4, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*alpha:tpe3 .*tpe3 +9 "
               ARGS inspect ${scratch}/cz.btfm)
 # Reproducible bytes: the same database and options give the same model with 1 or 2 threads (timing is
 # printed, not stored).
@@ -580,7 +580,7 @@ set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_
 # present) and exits 1 otherwise. Its rows: 8 methods x 5 thresholds on the sweep's polygons and the 7 model
 # methods on all of them; 7 models x 2 paths x 2 cameras x 2 sizes timed; 4 plots.
 btfx_cli_test(bench_report_quick RC 0 LABELS gpu
-              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 47 compression rows, 56 timing rows, [0-9]+ error rows, 4 plots"
+              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 53 compression rows, 64 timing rows, [0-9]+ error rows, 4 plots"
               ARGS bench report --quick -o ${scratch}/report --validate)
 # About 3 min under the CI build's sanitizers: started early, beside the demos, not last.
 set_tests_properties(cli.bench_report_quick PROPERTIES COST 5000)

@@ -35,7 +35,9 @@ compress) # INPUTS: a raw database
     for c in rgb lumchroma; do run compress "$db" -o "$scratch/m.btfm" --method "$m" --colour "$c" --max-terms 8; done
     run compress "$db" -o "$scratch/m.btfm" --method "$m" --missing weighted --max-terms 8
     run compress "$db" -o "$scratch/m.btfm" --method "$m" --refine --max-terms 8
+    run compress "$db" -o "$scratch/m.btfm" --method "$m" --dc factored --max-terms 8
   done
+  run inspect "$scratch/m.btfm"
   run compress "$db" -o "$scratch/m.btfm" --double-search --max-terms 8
   run inspect "$scratch/m.btfm"
   ;;

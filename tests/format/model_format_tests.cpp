@@ -93,8 +93,8 @@ TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
     return decodeModel(b, "m.btfm");
   };
   CHECK(with(8, 1).error().describe() ==
-        "m.btfm: version: version 1 (this btfx reads 2 to 3; re-run `btfx compress`)");
-  CHECK(with(8, 4).error().field == "version");
+        "m.btfm: version: version 1 (this btfx reads 2 to 4; re-run `btfx compress`)");
+  CHECK(with(8, 5).error().field == "version");
   CHECK(with(16, 0xFFFFFFFFu).error().field == "polygon count");
   CHECK(with(28, 0x7FFFFFFFu).error().field == "texel count");
   CHECK_FALSE(with(20, 1000000).ok()); // vertex count that the file cannot hold
@@ -106,10 +106,10 @@ TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
   CHECK_FALSE(decodeModel(longer).ok());
 }
 
-TEST_CASE("a model's bytes hold no timing: the same model encodes to the same bytes, version 3") {
+TEST_CASE("a model's bytes hold no timing: the same model encodes to the same bytes, version 4") {
   const std::vector<std::byte> a = encodeModel(smallModel()), b = encodeModel(smallModel());
   CHECK(a == b);
-  CHECK(at<uint32_t>(a, 8) == 3);
+  CHECK(at<uint32_t>(a, 8) == 4);
 }
 
 TEST_CASE("the checked-in version-2 model (made by btfx at 0c02048..b51d769) still reads") {
@@ -123,10 +123,10 @@ TEST_CASE("the checked-in version-2 model (made by btfx at 0c02048..b51d769) sti
     CHECK(t.method == Method::Tpe3);
     CHECK(t.terms.terms() == 4);
   }
-  // Written again it is version 3 and decodes to the same samples.
-  const std::vector<std::byte> v3 = encodeModel(m);
-  CHECK(at<uint32_t>(v3, 8) == 3);
-  const Model again = decodeModel(v3).take();
+  // Written again it is version 4 and decodes to the same samples.
+  const std::vector<std::byte> v4 = encodeModel(m);
+  CHECK(at<uint32_t>(v4, 8) == 4);
+  const Model again = decodeModel(v4).take();
   for (size_t c = 0; c < 3; ++c) CHECK(decodeModelChannel(m.grid, m.tensors[c]) == decodeModelChannel(again.grid, again.tensors[c]));
 }
 
@@ -282,4 +282,34 @@ TEST_CASE("a lum/chroma model keeps its flag, decodes back to RGB within the sum
   grey.channels = 1;
   grey.tensors.resize(1);
   CHECK_THROWS_AS(encodeModel(grey), Failure);
+}
+
+TEST_CASE("a factored DC round-trips to the same samples, and hostile DC fields are refused") {
+  const PolygonTextures p = test::smoothDcPolygon();
+  Model m;
+  m.grid = p.grid;
+  m.channels = 3;
+  m.mesh = test::fanMesh(1);
+  ChannelOptions options = paperChannelOptions(Method::Tpe3);
+  options.factorDc = true;
+  m.tensors = compressPolygon(p, options, "p");
+  REQUIRE(m.tensors[0].dc.factored());
+  const std::vector<std::byte> good = encodeModel(m);
+  const Model back = decodeModel(good).take();
+  for (size_t c = 0; c < 3; ++c) {
+    CHECK(back.tensors[c].dc.factored() == m.tensors[c].dc.factored());
+    CHECK(back.tensors[c].dc.factors.q == m.tensors[c].dc.factors.q);
+    CHECK(back.tensors[c].dc.q == m.tensors[c].dc.q);
+    CHECK(decodeModelChannel(back.grid, back.tensors[c]) == decodeModelChannel(m.grid, m.tensors[c]));
+  }
+  // Tensor 0's entry: flags at +8, DC scale at +40, DC terms (the reserved word) at +44.
+  const size_t entry = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
+  const uint32_t terms = at<uint32_t>(good, entry + 44);
+  CHECK(terms == m.tensors[0].dc.factors.terms());
+  CHECK(decodeModel(withValidCrc(good, entry + 44, 0), "m").error().describe() == "m: tensor 0: factored DC terms out of range");
+  CHECK(decodeModel(withValidCrc(good, entry + 44, 1000), "m").error().message == "factored DC terms out of range");
+  CHECK(decodeModel(withValidCrc(good, entry + 8, 4), "m").error().message == "factored DC terms out of range");
+  CHECK(decodeModel(withValidCrc(good, entry + 40, 0x3F800000u), "m").error().message == "a factored DC's scale is not zero");
+  // Read as version 3, the DC terms are a reserved word that must be zero.
+  CHECK(decodeModel(withValidCrc(good, 8, 3), "m").error().message == "reserved word is not zero");
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Small synthetic databases and models for the compress and format tests (ASan-friendly sizes).
+#include <cmath>
 #include <filesystem>
 
 #include "format/btf_database.h"
@@ -35,6 +36,26 @@ inline std::filesystem::path freshDir(const char* name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// One polygon on smallBtf's grid whose texture means vary smoothly with view and light, as a turntable
+// capture's do (a few singular terms hold them), with a texture pattern that a few terms hold too.
+inline format::PolygonTextures smoothDcPolygon() {
+  format::PolygonTextures p;
+  p.grid = smallBtf().grid;
+  const size_t texels = p.grid.texels, views = p.grid.views(), lights = p.grid.lights();
+  p.values.resize(p.channels * p.grid.textures() * texels);
+  p.present.assign(p.grid.textures(), 1);
+  for (size_t c = 0; c < p.channels; ++c)
+    for (size_t v = 0; v < views; ++v)
+      for (size_t l = 0; l < lights; ++l) {
+        const double dc = 110 + 20 * double(c) + 40 * std::cos(0.3 * double(v)) * std::sin(0.2 * double(l) + 0.5) +
+                          15 * std::cos(0.1 * double(l) * double(c + 1));
+        for (size_t i = 0; i < texels; ++i)
+          p.values[((c * views + v) * lights + l) * texels + i] =
+              float(dc + 25 * std::sin(0.4 * double(i)) * std::cos(0.3 * double(l)) + 10 * std::cos(0.7 * double(i) + 0.2 * double(v)));
+      }
+  return p;
 }
 
 } // namespace btfx::test
