@@ -42,7 +42,7 @@ struct MethodSpec {
   compress::ColourSpace colour = compress::ColourSpace::Rgb;
   bool refine = false, weighted = false;
   bool model = true; // false: a table2_bench row only
-  bool factorDc = false;
+  bool factorDc = false, fewerBits = false;
 };
 
 const MethodSpec kMethods[] = {
@@ -54,6 +54,9 @@ const MethodSpec kMethods[] = {
     {"tpe3+refine", format::Method::Tpe3, compress::ColourSpace::Rgb, true},
     {"tpe3+weighted", format::Method::Tpe3, compress::ColourSpace::Rgb, false, true},
     {"tpe3+dcfactored", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, true, true},
+    {"tpe3+bits", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, true, false, true},
+    // Every compactness option at once: lum/chroma, a factored DC, the fewest bits.
+    {"tpe3+compact", format::Method::Tpe3, compress::ColourSpace::LumChroma, false, false, true, true, true},
     {"tpe3+colour", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, false},
 };
 
@@ -173,6 +176,7 @@ compress::CompressOptions compressOptions(const MethodSpec& m, double threshold)
   o.channel.rule.rssPerTexture = kPaperRss * std::sqrt(threshold);
   o.channel.refine = m.refine;
   o.channel.factorDc = m.factorDc;
+  o.channel.fewerBits = m.fewerBits;
   o.channel.missing = m.weighted ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
   o.colourSpace = m.colour;
   return o;

@@ -22,7 +22,7 @@ Command addCompressCommand(CLI::App& root) {
     double rssPerTexture = 0, eps = 0;
     size_t maxTerms = 256, threads = 0;
     bool refine = false, doubleSearch = false;
-    std::string colour = "rgb", dc = "dense";
+    std::string colour = "rgb", dc = "dense", bits = "16";
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
@@ -52,6 +52,11 @@ Command addCompressCommand(CLI::App& root) {
                   "singular terms within a hundredth of the rule's target; the rest stays in the checked AC part)")
       ->check(CLI::IsMember({"dense", "factored"}))
       ->capture_default_str();
+  app->add_option("--bits", o->bits,
+                  "bits per stored factor number: 16 (the paper's) | auto (the fewest of 8, 10, 12 with which each tensor still meets the rule; "
+                  "16 where none does; tucker stays 16)")
+      ->check(CLI::IsMember({"16", "auto"}))
+      ->capture_default_str();
   app->add_flag("--double-search", o->doubleSearch,
                 "run the power method's passes in double instead of float (slower; error norms and the rule are double either way)");
   return {app, [o, rss, eps] {
@@ -63,6 +68,7 @@ Command addCompressCommand(CLI::App& root) {
             options.channel.refine = o->refine;
             options.channel.doubleSearch = o->doubleSearch;
             options.channel.factorDc = o->dc == "factored";
+            options.channel.fewerBits = o->bits == "auto";
             options.colourSpace = o->colour == "lumchroma" ? format::ColourSpace::LumChroma : format::ColourSpace::Rgb;
             options.channel.missing = o->missing == "weighted" ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
             options.channel.rule.maxTerms = o->maxTerms;

@@ -58,7 +58,7 @@ Command addInspectCommand(CLI::App& root) {
               s.iterations += t.powerIterations;
               double dims = 0;
               for (size_t d : t.terms.dims) dims += double(d);
-              s.bytes += (tucker ? double(format::tuckerBytes(t.tucker)) : double(t.terms.terms()) * 2 * dims) +
+              s.bytes += (tucker ? double(format::tuckerBytes(t.tucker)) : double(t.terms.terms()) * dims * t.terms.bits / 8) +
                          2.0 * double(t.dc.factored() ? t.dc.factors.q[0].size() + t.dc.factors.q[1].size() : t.dc.q.size());
               const double ratio = t.targetSquared > 0 ? t.residualSquared / t.targetSquared : 0;
               s.worstRatio = std::max(s.worstRatio, ratio);

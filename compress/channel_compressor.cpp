@@ -139,6 +139,19 @@ ChannelResult compressPackedTo(Tensor ac, double targetSquared, const ChannelOpt
     stats.residualSquared = residualSquared(ac, stored, r.terms.terms());
     clock.mark(PhaseVerify);
     stats.metTarget = stats.residualSquared <= target;
+    if (stats.metTarget && options.fewerBits) {
+      for (uint32_t bits : format::kCodeBits) {
+        if (bits >= 16) break;
+        QuantizedExpansion fewer = quantize(full, bits);
+        const double residual = residualSquared(ac, dequantize(fewer), fewer.terms());
+        if (residual <= target) {
+          r.terms = std::move(fewer);
+          stats.residualSquared = residual;
+          break;
+        }
+      }
+      clock.mark(PhaseVerify);
+    }
     if (stats.metTarget || r.terms.terms() >= maxTerms) break;
     // Quantisation (or the projection's estimate) left the rule unmet by a hair: aim lower and go on.
     tpeTarget -= (stats.residualSquared - target) + 0.01 * target;

@@ -35,6 +35,10 @@ struct ChannelOptions {
   // 8.3% smaller than dense; 0.1 gave 7.8%, 1.0 4.2%): a term the DC leaves costs the AC part more.
   bool factorDc = false;
   double dcShare = 0.01;
+  // Beyond the paper: store the factor codes at the fewest bits of format::kCodeBits (8, 10, 12) with
+  // which the quantised expansion still meets the rule, checked on the residual like 16 bits; 16 where
+  // none does. svd, tpe3 and tpe4 (tucker's factors stay 16-bit).
+  bool fewerBits = false;
   // Expand in the leading subspaces of each mode (subspace.h) instead of the full tensor.
   bool project = true;
   // Share of the target energy the projection may discard; the core expansion gets the rest.

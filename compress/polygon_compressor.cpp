@@ -111,9 +111,7 @@ std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const Channe
 
 size_t storedBytes(const ModelChannel& c) {
   if (c.method == Method::Tucker) return tuckerBytes(c.tucker) + 16 + format::dcBytes(c.dc);
-  size_t dims = 0;
-  for (size_t d : c.terms.dims) dims += d;
-  return c.terms.terms() * (2 * dims + 4 * (c.terms.dims.size() + 1)) + format::dcBytes(c.dc);
+  return format::expansionBytes(c.terms) + format::dcBytes(c.dc);
 }
 
 std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,

@@ -7,8 +7,9 @@ namespace btfx::compress {
 using format::quantizeValue;
 using format::vectorScale;
 
-QuantizedExpansion quantize(const Expansion& e) {
+QuantizedExpansion quantize(const Expansion& e, uint32_t bits) {
   QuantizedExpansion out;
+  out.bits = bits;
   out.dims = e.dims;
   out.alpha.assign(e.alpha.begin(), e.alpha.end());
   out.q.resize(e.order());
@@ -19,9 +20,9 @@ QuantizedExpansion quantize(const Expansion& e) {
     out.scales[m].resize(e.terms());
     for (size_t r = 0; r < e.terms(); ++r) {
       const double* x = e.factors[m].data() + r * n;
-      const float s = vectorScale(x, n);
+      const float s = vectorScale(x, n, bits);
       out.scales[m][r] = s;
-      for (size_t i = 0; i < n; ++i) out.q[m][r * n + i] = quantizeValue(x[i], s);
+      for (size_t i = 0; i < n; ++i) out.q[m][r * n + i] = quantizeValue(x[i], s, bits);
     }
   }
   return out;

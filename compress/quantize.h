@@ -14,9 +14,9 @@ using format::kQuantMax;
 using format::QuantizedDc;
 using format::QuantizedExpansion;
 
-// Quantises every vector of `e` with its own scale. Non-finite input is a programmer error (checked
-// upstream).
-QuantizedExpansion quantize(const Expansion& e);
+// Quantises every vector of `e` with its own scale to `bits`-bit codes (format::kCodeBits). Non-finite
+// input is a programmer error (checked upstream).
+QuantizedExpansion quantize(const Expansion& e, uint32_t bits = 16);
 
 // The expansion the stored numbers decode to, in double (what a reader reconstructs).
 Expansion dequantize(const QuantizedExpansion& q);

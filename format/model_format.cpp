@@ -21,6 +21,10 @@ constexpr size_t kAlign = 16;
 constexpr uint32_t kEntryHasDc = 1;
 constexpr uint32_t kEntryOpaque = 2; // alpha entries only: the polygon has no alpha (no terms, no arrays)
 constexpr uint32_t kEntryFactoredDc = 4; // with kEntryHasDc: the DC block holds factors (version 4)
+// Bits 3-4: the depth of the factor codes (version 4): 0 = 16 bits, 1 = 12, 2 = 10, 3 = 8.
+constexpr uint32_t kEntryDepthShift = 3, kEntryDepthMask = 3u << kEntryDepthShift;
+constexpr uint32_t kDepthBits[4] = {16, 12, 10, 8};
+uint32_t depthCode(uint32_t bits) { return bits == 12 ? 1 : bits == 10 ? 2 : bits == 8 ? 3 : 0; }
 constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
 constexpr uint32_t kFlagLumChroma = 2; // header: the three colour channels are lum/chroma (colour_space.h)
 
@@ -45,11 +49,53 @@ struct Layout {
   uint64_t factors = 0, scales = 0, dc = 0;
 };
 
-uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms) {
+uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms, uint32_t bits = 16) {
   uint64_t n = 0;
   for (size_t d : dims) n += d;
-  return n * terms * 2;
+  return (n * terms * bits + 7) / 8;
 }
+
+// Codes of fewer than 16 bits, packed: each in-memory q = c 2^(16-b) stored as c, b-bit two's complement,
+// least significant bit first, one stream over the modes in order.
+class BitWriter {
+public:
+  BitWriter(std::byte* out, uint32_t bits) : out_(out), bits_(bits) {}
+  void put(int16_t q) {
+    const uint32_t c = uint32_t(int32_t(q) >> (16 - bits_)) & ((1u << bits_) - 1);
+    acc_ |= uint64_t(c) << used_;
+    used_ += bits_;
+    while (used_ >= 8) *out_++ = std::byte(acc_ & 0xFF), acc_ >>= 8, used_ -= 8;
+  }
+  void flush() {
+    if (used_ > 0) *out_++ = std::byte(acc_ & 0xFF), acc_ = 0, used_ = 0;
+  }
+
+private:
+  std::byte* out_;
+  uint32_t bits_;
+  uint64_t acc_ = 0;
+  uint32_t used_ = 0;
+};
+
+class BitReader {
+public:
+  BitReader(std::span<const std::byte> in, uint32_t bits) : in_(in), bits_(bits) {}
+  int16_t get() {
+    while (used_ < bits_) acc_ |= uint64_t(std::to_integer<uint8_t>(in_[at_++])) << used_, used_ += 8;
+    const uint32_t c = uint32_t(acc_ & ((1u << bits_) - 1));
+    acc_ >>= bits_;
+    used_ -= bits_;
+    const int32_t v = int32_t(c << (32 - bits_)) >> (32 - bits_); // sign-extended
+    return int16_t(v * (1 << (16 - bits_)));
+  }
+
+private:
+  std::span<const std::byte> in_;
+  uint32_t bits_;
+  size_t at_ = 0;
+  uint64_t acc_ = 0;
+  uint32_t used_ = 0;
+};
 uint64_t scaleBytes(const std::vector<size_t>& dims, uint64_t terms) { return (dims.size() + 1) * terms * 4; }
 
 // A factored DC's block: int16 x^0 [K][V], int16 x^1 [K][L], zeros to a 4-byte boundary, then f32 alpha[K],
@@ -75,7 +121,7 @@ uint64_t tuckerFactorBytes(const std::vector<size_t>& dims, const uint64_t r[3])
 uint64_t tuckerScaleBytes(const uint64_t r[3]) { return kTuckerRankBytes + 4 * (2 * r[0] + r[1] + r[2]); }
 
 uint64_t entryFactorBytes(const ModelChannel& t, const std::vector<size_t>& dims) {
-  if (t.method != Method::Tucker) return factorBytes(dims, t.terms.terms());
+  if (t.method != Method::Tucker) return factorBytes(dims, t.terms.terms(), t.terms.bits);
   const uint64_t r[3] = {t.tucker.ranks[0], t.tucker.ranks[1], t.tucker.ranks[2]};
   return tuckerFactorBytes(dims, r);
 }
@@ -142,7 +188,7 @@ std::vector<std::byte> encodeModel(const Model& model) {
     const ModelChannel& t = *entries[i];
     const std::vector<size_t> dims = packedDims(t.method, g);
     if (t.method == Method::Tucker ? !tuckerConsistent(t.tucker, dims)
-                                   : t.terms.dims != dims || t.terms.terms() > kMaxModelTerms)
+                                   : t.terms.dims != dims || t.terms.terms() > kMaxModelTerms || !validCodeBits(t.terms.bits))
       throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
     layouts[i].factors = placeBlock(cursor, entryFactorBytes(t, dims));
     cursor = layouts[i].factors + entryFactorBytes(t, dims);
@@ -190,7 +236,8 @@ std::vector<std::byte> encodeModel(const Model& model) {
     const ModelChannel& t = *entries[i];
     w.put(uint32_t(t.method));
     w.put(entryTerms(t));
-    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc | (t.dc.factored() ? kEntryFactoredDc : 0)));
+    const uint32_t depth = t.method == Method::Tucker ? 0 : depthCode(t.terms.bits) << kEntryDepthShift;
+    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc | (t.dc.factored() ? kEntryFactoredDc : 0)) | depth);
     w.put(t.powerIterations);
     w.put(layouts[i].factors);
     w.put(layouts[i].scales);
@@ -230,7 +277,14 @@ std::vector<std::byte> encodeModel(const Model& model) {
       writeDc(bytes.data() + payloadOffset + layouts[i].dc, t.dc, g);
       continue;
     }
-    for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
+    if (t.terms.bits == 16) {
+      for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
+    } else {
+      BitWriter packed(f, t.terms.bits);
+      for (const std::vector<int16_t>& q : t.terms.q)
+        for (int16_t v : q) packed.put(v);
+      packed.flush();
+    }
     std::byte* s = copyOut(bytes.data() + payloadOffset + layouts[i].scales, t.terms.alpha);
     for (const std::vector<float>& sc : t.terms.scales) s = copyOut(s, sc);
     writeDc(bytes.data() + payloadOffset + layouts[i].dc, t.dc, g);
@@ -357,7 +411,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     }
     if (method > uint32_t(kLastMethod)) return bad(file, field, "unknown method " + std::to_string(method));
     if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
-    const uint32_t knownFlags = kEntryHasDc | (version >= 4 ? kEntryFactoredDc : 0);
+    const uint32_t knownFlags = kEntryHasDc | (version >= 4 ? kEntryFactoredDc | kEntryDepthMask : 0);
     if (entryFlags & ~knownFlags) return bad(file, field, "unknown flags");
     const bool factoredDc = entryFlags & kEntryFactoredDc;
     if (factoredDc && (!(entryFlags & kEntryHasDc) || dcTerms == 0 || dcTerms > std::min(model.grid.views(), model.grid.lights())))
@@ -366,7 +420,9 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     t.method = Method(method);
     t.powerIterations = iterations;
     const std::vector<size_t> mdims = packedDims(t.method, model.grid);
-    uint64_t fb = factorBytes(mdims, terms), sb = scaleBytes(mdims, terms);
+    const uint32_t bits = kDepthBits[(entryFlags & kEntryDepthMask) >> kEntryDepthShift];
+    if (bits != 16 && t.method == Method::Tucker) return bad(file, field, "a tucker entry's factors are 16-bit");
+    uint64_t fb = factorBytes(mdims, terms, bits), sb = scaleBytes(mdims, terms);
     const uint64_t db = factoredDc ? factoredDcBytes(model.grid, dcTerms) : model.grid.textures() * 2;
     uint64_t ranks[3] = {};
     if (t.method == Method::Tucker) {
@@ -412,9 +468,18 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       t.terms.scales.resize(3);
     } else {
     t.terms.dims = mdims;
+    t.terms.bits = bits;
     t.terms.q.resize(mdims.size());
     t.terms.scales.resize(mdims.size());
-    for (size_t m = 0; m < mdims.size(); ++m) f.getArray(t.terms.q[m], size_t(terms) * mdims[m]);
+    if (bits == 16) {
+      for (size_t m = 0; m < mdims.size(); ++m) f.getArray(t.terms.q[m], size_t(terms) * mdims[m]);
+    } else {
+      BitReader packed(payload.subspan(factors, fb), bits);
+      for (size_t m = 0; m < mdims.size(); ++m) {
+        t.terms.q[m].resize(size_t(terms) * mdims[m]);
+        for (int16_t& v : t.terms.q[m]) v = packed.get();
+      }
+    }
     s.getArray(t.terms.alpha, terms);
     for (size_t m = 0; m < mdims.size(); ++m) s.getArray(t.terms.scales[m], terms);
     for (float v : t.terms.alpha)
@@ -424,19 +489,19 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
         if (!std::isfinite(v)) return bad(file, field, "scale not finite");
     }
     if (factoredDc) {
-      QuantizedExpansion& f = t.dc.factors;
-      f.dims = {model.grid.views(), model.grid.lights()};
-      f.q.resize(2);
-      f.scales.resize(2);
+      QuantizedExpansion& dcf = t.dc.factors;
+      dcf.dims = {model.grid.views(), model.grid.lights()};
+      dcf.q.resize(2);
+      dcf.scales.resize(2);
       ByteReader d(payload.subspan(dc, db));
-      d.getArray(f.q[0], size_t(dcTerms) * f.dims[0]);
-      d.getArray(f.q[1], size_t(dcTerms) * f.dims[1]);
+      d.getArray(dcf.q[0], size_t(dcTerms) * dcf.dims[0]);
+      d.getArray(dcf.q[1], size_t(dcTerms) * dcf.dims[1]);
       ByteReader ds(payload.subspan(dc + factoredDcVectorBytes(model.grid, dcTerms), 12 * uint64_t(dcTerms)));
-      ds.getArray(f.alpha, dcTerms);
-      for (std::vector<float>& sc : f.scales) ds.getArray(sc, dcTerms);
-      for (float v : f.alpha)
+      ds.getArray(dcf.alpha, dcTerms);
+      for (std::vector<float>& sc : dcf.scales) ds.getArray(sc, dcTerms);
+      for (float v : dcf.alpha)
         if (!std::isfinite(v)) return bad(file, field, "DC coefficient not finite");
-      for (const auto& sc : f.scales)
+      for (const auto& sc : dcf.scales)
         for (float v : sc)
           if (!std::isfinite(v)) return bad(file, field, "DC scale not finite");
       expandDc(t.dc);

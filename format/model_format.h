@@ -1,8 +1,8 @@
 #pragma once
 // The compressed model file (`btfx compress` writes it, the engine and `btfx inspect` read it):
-// versioned, checksummed, mesh included, every factor array 16-byte aligned inside one payload that the
-// engine can map as storage buffers without repacking (no array straddles a 128 MiB boundary, lavapipe's
-// maxStorageBufferRange). Byte layout: format/FORMATS.md.
+// versioned, checksummed, mesh included, every factor array 16-byte aligned inside one payload, none
+// straddling a 128 MiB boundary (lavapipe's maxStorageBufferRange): 16-bit arrays can be bound as storage
+// buffers as they lie, codes of fewer bits are unpacked at load. Byte layout: format/FORMATS.md.
 #include <cstdint>
 #include <filesystem>
 #include <optional>

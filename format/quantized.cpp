@@ -11,16 +11,32 @@ size_t tuckerBytes(const QuantizedTucker& t) {
   return n;
 }
 
-float vectorScale(const double* x, size_t n) {
+namespace {
+double codeStep(uint32_t bits) { return double(1u << (16 - bits)); }
+double largestCode(uint32_t bits) { return double((1u << (bits - 1)) - 1); }
+} // namespace
+
+float vectorScale(const double* x, size_t n, uint32_t bits) {
   double big = 0;
   for (size_t i = 0; i < n; ++i) big = std::max(big, std::abs(x[i]));
-  return float(big);
+  if (bits >= 16) return float(big);
+  return float(big * kQuantMax / (largestCode(bits) * codeStep(bits)));
 }
 
-int16_t quantizeValue(double x, float scale) {
+int16_t quantizeValue(double x, float scale, uint32_t bits) {
   if (scale == 0.0f) return 0;
-  const double v = std::round(x / double(scale) * kQuantMax);
-  return int16_t(std::clamp(v, -kQuantMax, kQuantMax));
+  if (bits >= 16) {
+    const double v = std::round(x / double(scale) * kQuantMax);
+    return int16_t(std::clamp(v, -kQuantMax, kQuantMax));
+  }
+  const double c = std::round(x / double(scale) * kQuantMax / codeStep(bits));
+  return int16_t(std::clamp(c, -largestCode(bits), largestCode(bits)) * codeStep(bits));
+}
+
+size_t expansionBytes(const QuantizedExpansion& e) {
+  size_t codes = 0;
+  for (size_t n : e.dims) codes += n * e.terms();
+  return (codes * e.bits + 7) / 8 + 4 * e.terms() * (e.dims.size() + 1);
 }
 
 void expandDc(QuantizedDc& dc) {

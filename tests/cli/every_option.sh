@@ -36,6 +36,7 @@ compress) # INPUTS: a raw database
     run compress "$db" -o "$scratch/m.btfm" --method "$m" --missing weighted --max-terms 8
     run compress "$db" -o "$scratch/m.btfm" --method "$m" --refine --max-terms 8
     run compress "$db" -o "$scratch/m.btfm" --method "$m" --dc factored --max-terms 8
+    run compress "$db" -o "$scratch/m.btfm" --method "$m" --bits auto --max-terms 8
   done
   run inspect "$scratch/m.btfm"
   run compress "$db" -o "$scratch/m.btfm" --double-search --max-terms 8

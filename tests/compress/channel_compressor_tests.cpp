@@ -138,3 +138,43 @@ TEST_CASE("colour as one more mode meets the rule summed over the channels") {
   CHECK(r.dc.q.size() == g.textures() * p.channels); // DC per texture and colour
   CHECK(r.terms.dims == std::vector<size_t>{g.texels, g.views(), g.lights(), p.channels});
 }
+
+TEST_CASE("codes of 8, 10 and 12 bits are multiples of their step, and the largest decodes to the vector's maximum") {
+  const std::vector<double> x = {0.5, -1.25, 0.001, 1.0, -0.75};
+  for (uint32_t bits : {8u, 10u, 12u, 16u}) {
+    const float scale = vectorScale(x.data(), x.size(), bits);
+    const int step = 1 << (16 - bits);
+    double worst = 0;
+    for (double v : x) {
+      const int16_t q = quantizeValue(v, scale, bits);
+      CHECK(q % step == 0);
+      const double back = double(scale) * double(q) / kQuantMax;
+      worst = std::max(worst, std::abs(back - v));
+    }
+    const double largest = double(scale) * double(quantizeValue(-1.25, scale, bits)) / kQuantMax;
+    CHECK(largest == doctest::Approx(-1.25).epsilon(1e-6));
+    CHECK(worst <= 1.25 / double((1 << (bits - 1)) - 1) * 0.5 * (1 + 1e-6));
+  }
+}
+
+TEST_CASE("fewer bits meet the rule on the residual and never take more bytes than 16") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 2);
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+    ChannelOptions sixteen = paperChannelOptions(m);
+    ChannelOptions fewer = sixteen;
+    fewer.fewerBits = true;
+    for (size_t c = 0; c < 3; ++c) {
+      const ChannelResult a = compressChannel(p.grid, p.channel(c), sixteen);
+      const ChannelResult b = compressChannel(p.grid, p.channel(c), fewer);
+      CHECK(b.stats.metTarget);
+      CHECK(b.terms.terms() == a.terms.terms());
+      CHECK(expansionBytes(b.terms) <= expansionBytes(a.terms));
+      const std::vector<double> got = decodeChannel(p.grid, b);
+      double rss = 0;
+      for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - p.channel(c)[k]) * (got[k] - p.channel(c)[k]);
+      CHECK(rss == doctest::Approx(b.stats.residualSquared).epsilon(1e-6));
+      CHECK(rss <= b.stats.targetSquared);
+      if (c == 0) MESSAGE(methodName(m) << ": " << b.terms.bits << " bits, " << expansionBytes(a.terms) << " -> " << expansionBytes(b.terms) << " bytes");
+    }
+  }
+}

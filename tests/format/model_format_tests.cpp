@@ -313,3 +313,31 @@ TEST_CASE("a factored DC round-trips to the same samples, and hostile DC fields 
   // Read as version 3, the DC terms are a reserved word that must be zero.
   CHECK(decodeModel(withValidCrc(good, 8, 3), "m").error().message == "reserved word is not zero");
 }
+
+TEST_CASE("factor codes of 12, 10 and 8 bits round-trip packed, and a tucker entry's depth is refused") {
+  Model m = smallModel();
+  // Polygon 0 (tpe3) at 12, 10 and 8 bits per channel, polygon 1 (svd) at 8: re-quantised from the 16-bit codes.
+  const uint32_t depths[6] = {12, 10, 8, 8, 8, 8};
+  for (size_t i = 0; i < 6; ++i) {
+    QuantizedExpansion& q = m.tensors[i].terms;
+    const Expansion e = dequantize(q);
+    q = quantize(e, depths[i]);
+  }
+  const std::vector<std::byte> good = encodeModel(m);
+  CHECK(good.size() < encodeModel(smallModel()).size());
+  const Model back = decodeModel(good).take();
+  for (size_t i = 0; i < m.tensors.size(); ++i) {
+    CHECK(back.tensors[i].terms.bits == m.tensors[i].terms.bits);
+    CHECK(back.tensors[i].terms.q == m.tensors[i].terms.q);
+    CHECK(back.tensors[i].terms.scales == m.tensors[i].terms.scales);
+    CHECK(decodeModelChannel(back.grid, back.tensors[i]) == decodeModelChannel(m.grid, m.tensors[i]));
+  }
+  for (size_t n = 0; n < good.size(); n += 7) CHECK_FALSE(decodeModel(std::span(good).first(n)).ok());
+  // Polygon 2's first entry is tucker: a depth there is refused; a depth in a version-3 file is an unknown flag.
+  const size_t table = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
+  const size_t tucker = table + 64 * 6;
+  REQUIRE(at<uint32_t>(good, tucker) == uint32_t(Method::Tucker));
+  CHECK(decodeModel(withValidCrc(good, tucker + 8, at<uint32_t>(good, tucker + 8) | (3u << 3)), "m").error().message ==
+        "a tucker entry's factors are 16-bit");
+  CHECK(decodeModel(withValidCrc(good, 8, 3), "m").error().message == "unknown flags");
+}
