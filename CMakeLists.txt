@@ -42,6 +42,7 @@ find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 set(MPI_CXX_SKIP_MPICXX ON) # the C API only (the C++ bindings are deprecated)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
+find_package(zstd CONFIG REQUIRED) # Debian's libzstd-dev: the models' coded factor blocks (format/model_format.cpp)
 
 # Dependency arrows point one way (the README's diagram; tests/layering checks every include):
 # base <- image, format; format <- compress <- cluster (MPI); image <- capture <- acquire (+ format); format, image <- engine;

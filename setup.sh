@@ -12,6 +12,7 @@ packages=(
   xvfb
   libtinygltf-dev # glTF 2.0 meshes in scenes (scene/gltf_mesh.cpp)
   zlib1g-dev # CRC-32 of the file formats (format/crc32.cpp)
+  libzstd-dev # zstd-coded factor blocks of compressed models (btfx compress --zstd, format/model_format.cpp)
   libopenmpi-dev openmpi-bin # mpirun -np N btfx compress (cluster/): polygons split across ranks
   clang-14 libfuzzer-14-dev # scripts/fuzz.sh only (fuzz/): libFuzzer targets with ASan + UBSan
   ccache # compiler cache: a build of files compiled before (a CI run after another) takes them from it

@@ -21,7 +21,7 @@ Command addCompressCommand(CLI::App& root) {
     std::string database, output, method = "tpe3", missing = "dc";
     double rssPerTexture = 0, eps = 0;
     size_t maxTerms = 256, threads = 0;
-    bool refine = false, doubleSearch = false;
+    bool refine = false, doubleSearch = false, zstd = false;
     std::string colour = "rgb", dc = "dense", bits = "16";
   };
   auto o = std::make_shared<Options>();
@@ -57,6 +57,7 @@ Command addCompressCommand(CLI::App& root) {
                   "16 where none does; tucker stays 16)")
       ->check(CLI::IsMember({"16", "auto"}))
       ->capture_default_str();
+  app->add_flag("--zstd", o->zstd, "zstd-code each tensor's factor numbers in the file (lossless; decoded at load)");
   app->add_flag("--double-search", o->doubleSearch,
                 "run the power method's passes in double instead of float (slower; error norms and the rule are double either way)");
   return {app, [o, rss, eps] {
@@ -102,6 +103,7 @@ Command addCompressCommand(CLI::App& root) {
                 model = compress::compressDatabase(db, options, onPolygon, &timings);
               }
             }
+            model.entropyCoded = o->zstd;
             format::writeModel(o->output, model);
             size_t terms = 0, unmet = 0, switched = 0, nonConverged = 0;
             for (const format::ModelChannel& t : model.tensors) {

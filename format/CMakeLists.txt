@@ -14,5 +14,5 @@ add_library(btfx_format STATIC
   tucker_terms.cpp
 )
 target_include_directories(btfx_format PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btfx_format PUBLIC btfx_base PRIVATE ZLIB::ZLIB)
+target_link_libraries(btfx_format PUBLIC btfx_base PRIVATE ZLIB::ZLIB zstd::libzstd_shared)
 btfx_target_defaults(btfx_format)

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <memory>
+
+#include <zstd.h>
 
 #include "base/atomic_file.h"
 #include "format/byte_io.h"
@@ -24,6 +27,10 @@ constexpr uint32_t kEntryFactoredDc = 4; // with kEntryHasDc: the DC block holds
 // Bits 3-4: the depth of the factor codes (version 4): 0 = 16 bits, 1 = 12, 2 = 10, 3 = 8.
 constexpr uint32_t kEntryDepthShift = 3, kEntryDepthMask = 3u << kEntryDepthShift;
 constexpr uint32_t kDepthBits[4] = {16, 12, 10, 8};
+// Bit 5: the factor block is zstd-coded (version 4): u32 coded size n, then one zstd frame of n bytes whose
+// content is the block as it would be stored uncoded.
+constexpr uint32_t kEntryCoded = 1u << 5;
+constexpr int kZstdLevel = 9; // level 19 saves 1% more at a tenth of the speed (measured on a compact model)
 uint32_t depthCode(uint32_t bits) { return bits == 12 ? 1 : bits == 10 ? 2 : bits == 8 ? 3 : 0; }
 constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
 constexpr uint32_t kFlagLumChroma = 2; // header: the three colour channels are lum/chroma (colour_space.h)
@@ -47,6 +54,7 @@ uint64_t placeBlock(uint64_t offset, uint64_t size) {
 
 struct Layout {
   uint64_t factors = 0, scales = 0, dc = 0;
+  std::vector<std::byte> coded; // the zstd-coded factor block (u32 size, frame) when the model is coded
 };
 
 uint64_t factorBytes(const std::vector<size_t>& dims, uint64_t terms, uint32_t bits = 16) {
@@ -120,6 +128,21 @@ uint64_t tuckerFactorBytes(const std::vector<size_t>& dims, const uint64_t r[3])
 }
 uint64_t tuckerScaleBytes(const uint64_t r[3]) { return kTuckerRankBytes + 4 * (2 * r[0] + r[1] + r[2]); }
 
+// The factor block of an entry as stored uncoded, written at f (entryFactorBytes of them).
+void writeFactors(std::byte* f, const ModelChannel& t) {
+  if (t.method == Method::Tucker) {
+    for (const std::vector<int16_t>& q : t.tucker.q) f = copyOut(f, q);
+    copyOut(f, t.tucker.core);
+  } else if (t.terms.bits == 16) {
+    for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
+  } else {
+    BitWriter packed(f, t.terms.bits);
+    for (const std::vector<int16_t>& q : t.terms.q)
+      for (int16_t v : q) packed.put(v);
+    packed.flush();
+  }
+}
+
 uint64_t entryFactorBytes(const ModelChannel& t, const std::vector<size_t>& dims) {
   if (t.method != Method::Tucker) return factorBytes(dims, t.terms.terms(), t.terms.bits);
   const uint64_t r[3] = {t.tucker.ranks[0], t.tucker.ranks[1], t.tucker.ranks[2]};
@@ -190,8 +213,25 @@ std::vector<std::byte> encodeModel(const Model& model) {
     if (t.method == Method::Tucker ? !tuckerConsistent(t.tucker, dims)
                                    : t.terms.dims != dims || t.terms.terms() > kMaxModelTerms || !validCodeBits(t.terms.bits))
       throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
-    layouts[i].factors = placeBlock(cursor, entryFactorBytes(t, dims));
-    cursor = layouts[i].factors + entryFactorBytes(t, dims);
+    uint64_t stored = entryFactorBytes(t, dims);
+    if (model.entropyCoded && stored > 0) {
+      std::vector<std::byte> raw(stored);
+      writeFactors(raw.data(), t);
+      std::vector<std::byte>& coded = layouts[i].coded;
+      coded.resize(4 + ZSTD_compressBound(raw.size()));
+      // The frame carries its content size and checksum: a block that decodes is the block written.
+      const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
+      ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, kZstdLevel);
+      ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
+      const size_t n = ZSTD_compress2(cctx.get(), coded.data() + 4, coded.size() - 4, raw.data(), raw.size());
+      if (ZSTD_isError(n)) throw Failure(runtimeError(std::string("zstd: ") + ZSTD_getErrorName(n)));
+      const uint32_t size = uint32_t(n);
+      std::memcpy(coded.data(), &size, 4);
+      coded.resize(4 + n);
+      stored = coded.size();
+    }
+    layouts[i].factors = placeBlock(cursor, stored);
+    cursor = layouts[i].factors + stored;
     layouts[i].scales = placeBlock(cursor, entryScaleBytes(t, dims));
     cursor = layouts[i].scales + entryScaleBytes(t, dims);
     if (t.dc.factored()) {
@@ -237,7 +277,8 @@ std::vector<std::byte> encodeModel(const Model& model) {
     w.put(uint32_t(t.method));
     w.put(entryTerms(t));
     const uint32_t depth = t.method == Method::Tucker ? 0 : depthCode(t.terms.bits) << kEntryDepthShift;
-    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc | (t.dc.factored() ? kEntryFactoredDc : 0)) | depth);
+    const uint32_t coded = layouts[i].coded.empty() ? 0 : kEntryCoded;
+    w.put(uint32_t(t.dc.q.empty() ? 0 : kEntryHasDc | (t.dc.factored() ? kEntryFactoredDc : 0)) | depth | coded);
     w.put(t.powerIterations);
     w.put(layouts[i].factors);
     w.put(layouts[i].scales);
@@ -264,10 +305,10 @@ std::vector<std::byte> encodeModel(const Model& model) {
     if (!entries[i]) continue;
     const ModelChannel& t = *entries[i];
     std::byte* f = bytes.data() + payloadOffset + layouts[i].factors;
+    if (layouts[i].coded.empty()) writeFactors(f, t);
+    else copyOut(f, layouts[i].coded);
     if (t.method == Method::Tucker) {
       const QuantizedTucker& k = t.tucker;
-      for (const std::vector<int16_t>& q : k.q) f = copyOut(f, q);
-      copyOut(f, k.core);
       std::byte* s = bytes.data() + payloadOffset + layouts[i].scales;
       const uint32_t ranks[4] = {uint32_t(k.ranks[0]), uint32_t(k.ranks[1]), uint32_t(k.ranks[2]), 0};
       std::memcpy(s, ranks, kTuckerRankBytes);
@@ -276,14 +317,6 @@ std::vector<std::byte> encodeModel(const Model& model) {
       copyOut(s, k.coreScales);
       writeDc(bytes.data() + payloadOffset + layouts[i].dc, t.dc, g);
       continue;
-    }
-    if (t.terms.bits == 16) {
-      for (const std::vector<int16_t>& q : t.terms.q) f = copyOut(f, q);
-    } else {
-      BitWriter packed(f, t.terms.bits);
-      for (const std::vector<int16_t>& q : t.terms.q)
-        for (int16_t v : q) packed.put(v);
-      packed.flush();
     }
     std::byte* s = copyOut(bytes.data() + payloadOffset + layouts[i].scales, t.terms.alpha);
     for (const std::vector<float>& sc : t.terms.scales) s = copyOut(s, sc);
@@ -411,7 +444,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     }
     if (method > uint32_t(kLastMethod)) return bad(file, field, "unknown method " + std::to_string(method));
     if (terms > kMaxModelTerms) return bad(file, field, "term count out of range");
-    const uint32_t knownFlags = kEntryHasDc | (version >= 4 ? kEntryFactoredDc | kEntryDepthMask : 0);
+    const uint32_t knownFlags = kEntryHasDc | (version >= 4 ? kEntryFactoredDc | kEntryDepthMask | kEntryCoded : 0);
     if (entryFlags & ~knownFlags) return bad(file, field, "unknown flags");
     const bool factoredDc = entryFlags & kEntryFactoredDc;
     if (factoredDc && (!(entryFlags & kEntryHasDc) || dcTerms == 0 || dcTerms > std::min(model.grid.views(), model.grid.lights())))
@@ -437,16 +470,33 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       fb = tuckerFactorBytes(mdims, ranks);
       sb = tuckerScaleBytes(ranks);
     }
-    if (!fits(factors, fb) || factors % 2 || !fits(scales, sb) || scales % 4 ||
+    // A coded factor block: u32 size n, then a zstd frame of n bytes that decodes to exactly fb bytes.
+    std::vector<std::byte> decoded;
+    uint64_t storedFactors = fb;
+    if ((entryFlags & kEntryCoded) && fb > 0) {
+      uint32_t n = 0;
+      if (!fits(factors, 4)) return bad(file, field, "array outside the payload");
+      std::memcpy(&n, payload.data() + factors, 4);
+      storedFactors = 4 + uint64_t(n);
+      if (!fits(factors, storedFactors)) return bad(file, field, "array outside the payload");
+      decoded.resize(fb);
+      const size_t got = ZSTD_decompress(decoded.data(), decoded.size(), payload.data() + factors + 4, n);
+      if (ZSTD_isError(got) || got != fb) return bad(file, field, "coded factors do not decode to the entry's factor block");
+    } else if (entryFlags & kEntryCoded) {
+      return bad(file, field, "coded flag on an entry without factors");
+    }
+    if (entryFlags & kEntryCoded) model.entropyCoded = true;
+    const std::span<const std::byte> factorBlock = decoded.empty() ? payload.subspan(factors, fb) : std::span<const std::byte>(decoded);
+    if (!fits(factors, storedFactors) || factors % 2 || !fits(scales, sb) || scales % 4 ||
         ((entryFlags & kEntryHasDc) && (!fits(dc, db) || dc % 2)))
       return bad(file, field, "array outside the payload");
-    for (const Span a : {Span{factors, fb, i}, Span{scales, sb, i}, Span{dc, (entryFlags & kEntryHasDc) ? db : 0, i}}) {
+    for (const Span a : {Span{factors, storedFactors, i}, Span{scales, sb, i}, Span{dc, (entryFlags & kEntryHasDc) ? db : 0, i}}) {
       if (a.size == 0) continue;
       if (a.offset / kStorageWindow != (a.offset + a.size - 1) / kStorageWindow)
         return bad(file, field, "array straddles a 128 MiB storage window");
       arrays.push_back(a);
     }
-    ByteReader f(payload.subspan(factors, fb)), s(payload.subspan(scales, sb));
+    ByteReader f(factorBlock), s(payload.subspan(scales, sb));
     if (t.method == Method::Tucker) {
       QuantizedTucker& k = t.tucker;
       k.dims = mdims;
@@ -474,7 +524,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
     if (bits == 16) {
       for (size_t m = 0; m < mdims.size(); ++m) f.getArray(t.terms.q[m], size_t(terms) * mdims[m]);
     } else {
-      BitReader packed(payload.subspan(factors, fb), bits);
+      BitReader packed(factorBlock, bits);
       for (size_t m = 0; m < mdims.size(); ++m) {
         t.terms.q[m].resize(size_t(terms) * mdims[m]);
         for (int16_t& v : t.terms.q[m]) v = packed.get();

@@ -53,6 +53,9 @@ struct Model {
   // that is opaque everywhere. An alpha channel decodes like a colour channel (decodeModelChannel, the
   // same factor layout and methods) to alpha in [0, 1] per texel and texture.
   std::vector<std::optional<ModelChannel>> alpha;
+  // Beyond the paper: every entry's factor block zstd-coded in the file (lossless; readers decode it at
+  // load, entry by entry). Set by a reader when the file's entries are coded.
+  bool entropyCoded = false;
 
   size_t polygonCount() const { return mesh.triangleCount(); }
   size_t presenceWords() const { return (grid.textures() + 31) / 32; }

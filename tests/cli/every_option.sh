@@ -39,6 +39,8 @@ compress) # INPUTS: a raw database
     run compress "$db" -o "$scratch/m.btfm" --method "$m" --bits auto --max-terms 8
   done
   run inspect "$scratch/m.btfm"
+  run compress "$db" -o "$scratch/m.btfm" --method best --colour lumchroma --dc factored --bits auto --zstd --max-terms 8
+  run inspect "$scratch/m.btfm"
   run compress "$db" -o "$scratch/m.btfm" --double-search --max-terms 8
   run inspect "$scratch/m.btfm"
   ;;

@@ -341,3 +341,31 @@ TEST_CASE("factor codes of 12, 10 and 8 bits round-trip packed, and a tucker ent
         "a tucker entry's factors are 16-bit");
   CHECK(decodeModel(withValidCrc(good, 8, 3), "m").error().message == "unknown flags");
 }
+
+TEST_CASE("zstd-coded factor blocks round-trip losslessly and smaller, and hostile coded blocks are refused") {
+  Model m = smallModel();
+  const std::vector<std::byte> plain = encodeModel(m);
+  m.entropyCoded = true;
+  const std::vector<std::byte> good = encodeModel(m);
+  MESSAGE("plain " << plain.size() << " bytes, coded " << good.size());
+  CHECK(good.size() < plain.size());
+  const Model back = decodeModel(good).take();
+  CHECK(back.entropyCoded);
+  CHECK_FALSE(decodeModel(plain).take().entropyCoded);
+  for (size_t i = 0; i < m.tensors.size(); ++i) {
+    CHECK(back.tensors[i].terms.q == m.tensors[i].terms.q);
+    CHECK(back.tensors[i].tucker.core == m.tensors[i].tucker.core);
+    CHECK(decodeModelChannel(back.grid, back.tensors[i]) == decodeModelChannel(m.grid, m.tensors[i]));
+  }
+  CHECK(encodeModel(back) == good); // the same bytes again
+  for (size_t n = 0; n < good.size(); n += 5) CHECK_FALSE(decodeModel(std::span(good).first(n)).ok());
+  // Tensor 0's coded block: its size word past the payload, then one byte of its frame changed.
+  const size_t table = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
+  const size_t block = at<uint64_t>(good, 64) + at<uint64_t>(good, table + 16);
+  CHECK(decodeModel(withValidCrc(good, block, 0x7FFFFFFFu), "m").error().message == "array outside the payload");
+  std::vector<std::byte> changed = good;
+  changed[block + 4 + at<uint32_t>(good, block) / 2] ^= std::byte{0x5A};
+  const Result<Model> bad = decodeModel(withValidCrc(changed, good.size() - 8, at<uint32_t>(changed, good.size() - 8)), "m");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().field == "tensor 0");
+}
