@@ -30,7 +30,7 @@ constexpr uint32_t kDepthBits[4] = {16, 12, 10, 8};
 // Bit 5: the factor block is zstd-coded (version 4): u32 coded size n, then one zstd frame of n bytes whose
 // content is the block as it would be stored uncoded.
 constexpr uint32_t kEntryCoded = 1u << 5;
-constexpr int kZstdLevel = 9; // level 19 saves 1% more at a tenth of the speed (measured on a compact model)
+constexpr int kZstdLevel = 9; // level 19 saves 1.1% more and is 9x slower (the zstd CLI on a 3 MB compact model)
 uint32_t depthCode(uint32_t bits) { return bits == 12 ? 1 : bits == 10 ? 2 : bits == 8 ? 3 : 0; }
 constexpr uint32_t kFlagAlpha = 1;   // header: one alpha entry per polygon follows the colour entries
 constexpr uint32_t kFlagLumChroma = 2; // header: the three colour channels are lum/chroma (colour_space.h)
