@@ -46,18 +46,18 @@ struct MethodSpec {
 };
 
 const MethodSpec kMethods[] = {
-    {"svd", format::Method::Svd},
-    {"tpe3", format::Method::Tpe3},
-    {"tpe4", format::Method::Tpe4},
-    {"tucker", format::Method::Tucker},
-    {"tpe3+lumchroma", format::Method::Tpe3, compress::ColourSpace::LumChroma},
-    {"tpe3+refine", format::Method::Tpe3, compress::ColourSpace::Rgb, true},
-    {"tpe3+weighted", format::Method::Tpe3, compress::ColourSpace::Rgb, false, true},
-    {"tpe3+dcfactored", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, true, true},
-    {"tpe3+bits", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, true, false, true},
+    {.name = "svd", .method = format::Method::Svd},
+    {.name = "tpe3", .method = format::Method::Tpe3},
+    {.name = "tpe4", .method = format::Method::Tpe4},
+    {.name = "tucker", .method = format::Method::Tucker},
+    {.name = "tpe3+lumchroma", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma},
+    {.name = "tpe3+refine", .method = format::Method::Tpe3, .refine = true},
+    {.name = "tpe3+weighted", .method = format::Method::Tpe3, .weighted = true},
+    {.name = "tpe3+dcfactored", .method = format::Method::Tpe3, .factorDc = true},
+    {.name = "tpe3+bits", .method = format::Method::Tpe3, .fewerBits = true},
     // Every compactness option at once: lum/chroma, a factored DC, the fewest bits.
-    {"tpe3+compact", format::Method::Tpe3, compress::ColourSpace::LumChroma, false, false, true, true, true},
-    {"tpe3+colour", format::Method::Tpe3, compress::ColourSpace::Rgb, false, false, false},
+    {.name = "tpe3+compact", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true},
+    {.name = "tpe3+colour", .method = format::Method::Tpe3, .model = false},
 };
 
 const MethodSpec& methodSpec(const std::string& name) {

@@ -206,6 +206,13 @@ std::vector<std::byte> encodeModel(const Model& model) {
   const uint64_t presenceOffset = placeBlock(0, presenceBytes);
   std::vector<Layout> layouts(entries.size());
   uint64_t cursor = presenceOffset + presenceBytes;
+  // One zstd context for every entry of a coded model. The frame carries its content size and checksum:
+  // a block that decodes is the block written.
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(model.entropyCoded ? ZSTD_createCCtx() : nullptr, ZSTD_freeCCtx);
+  if (cctx) {
+    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, kZstdLevel);
+    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
+  }
   for (size_t i = 0; i < entries.size(); ++i) {
     if (!entries[i]) continue;
     const ModelChannel& t = *entries[i];
@@ -219,10 +226,6 @@ std::vector<std::byte> encodeModel(const Model& model) {
       writeFactors(raw.data(), t);
       std::vector<std::byte>& coded = layouts[i].coded;
       coded.resize(4 + ZSTD_compressBound(raw.size()));
-      // The frame carries its content size and checksum: a block that decodes is the block written.
-      const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
-      ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, kZstdLevel);
-      ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
       const size_t n = ZSTD_compress2(cctx.get(), coded.data() + 4, coded.size() - 4, raw.data(), raw.size());
       if (ZSTD_isError(n)) throw Failure(runtimeError(std::string("zstd: ") + ZSTD_getErrorName(n)));
       const uint32_t size = uint32_t(n);
@@ -398,6 +401,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
   if (const std::string problem = meshProblem(model.mesh); !problem.empty()) return bad(file, "mesh", problem);
   const std::span<const std::byte> payload = bytes.subspan(payloadOffset, payloadBytes);
   auto fits = [&](uint64_t off, uint64_t size) { return off <= payload.size() && size <= payload.size() - off; };
+  std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> dctx(nullptr, ZSTD_freeDCtx);
 
   const uint64_t presenceBytes = uint64_t(polygons) * words * 4;
   if (presenceOffset % 4 || !fits(presenceOffset, presenceBytes)) return bad(file, "presence", "array outside the payload");
@@ -480,7 +484,8 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       storedFactors = 4 + uint64_t(n);
       if (!fits(factors, storedFactors)) return bad(file, field, "array outside the payload");
       decoded.resize(fb);
-      const size_t got = ZSTD_decompress(decoded.data(), decoded.size(), payload.data() + factors + 4, n);
+      if (!dctx) dctx.reset(ZSTD_createDCtx()); // one context for every coded entry of the file
+      const size_t got = ZSTD_decompressDCtx(dctx.get(), decoded.data(), decoded.size(), payload.data() + factors + 4, n);
       if (ZSTD_isError(got) || got != fb) return bad(file, field, "coded factors do not decode to the entry's factor block");
     } else if (entryFlags & kEntryCoded) {
       return bad(file, field, "coded flag on an entry without factors");
