@@ -204,9 +204,9 @@ struct TermSearch {
     for (size_t m = 0; m < a.order(); ++m) x[m].resize(a.dims[m]);
   }
 
-  std::optional<double> run(double residualNorm) {
+  // `term` numbers the start vectors (the expansion's size when deflation is implicit).
+  std::optional<double> run(double residualNorm, size_t term) {
     const size_t d = a.order();
-    const size_t term = e.terms();
     const double floor = kDegenerateContraction * residualNorm;
     for (int restart = 0; restart <= kMaxRestarts; ++restart) {
       for (size_t m = 0; m < d; ++m) startVector(x[m], options.start, options.seed, term, restart, m);
@@ -306,16 +306,61 @@ void sortTerms(Expansion& e) {
   e = std::move(sorted);
 }
 
+// Float searches of order >= 3 deflate an explicit float copy of the residual once per term
+// (one pass over it) instead of correcting every contraction for every earlier term; the implicit form's
+// corrections and its deflated inner matrix grew with the term count and took a third of the search.
+// The float residual carries rounding of about 1e-7 of the data's scale per term, far below any rule's
+// target, and the rule is checked on the exact residual after quantisation (channel_compressor).
+double expandExplicit(const Tensor& a, double targetSquared, size_t maxTerms, const PowerOptions& options,
+                      Expansion& e, PowerStats& stats) {
+  const double aSquared = squaredNorm(a.data);
+  Tensor r;
+  r.dims = a.dims;
+  double residual = aSquared;
+  if (e.terms() > 0) {
+    Tensor exact;
+    exact.dims = a.dims;
+    exact.data = a.data;
+    accumulate(e, e.terms(), -1.0, exact);
+    residual = squaredNorm(exact.data);
+    r.single.assign(exact.data.begin(), exact.data.end());
+  } else {
+    r.single = a.single;
+  }
+  const Expansion none(a.dims); // deflation is in r
+  TermSearch search(r, none, options, stats);
+  const size_t n0 = a.dims[0], rest = a.size() / n0;
+  Eigen::VectorXf tail; // alpha times the outer product of modes 1..d-1
+  std::vector<double> kron(rest);
+  using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<RowMatrixF> rm(r.single.data(), Eigen::Index(n0), Eigen::Index(rest));
+  while (e.terms() < maxTerms && residual > targetSquared && residual > kRoundoffEnergy * aSquared) {
+    const std::optional<double> alpha = search.run(std::sqrt(std::max(residual, 0.0)), e.terms());
+    if (!alpha || *alpha * *alpha <= kNegligibleTerm * aSquared) break;
+    e.append(*alpha, search.x);
+    residual -= *alpha * *alpha;
+    kron[0] = *alpha;
+    size_t len = 1;
+    for (size_t m = 1; m < a.order(); ++m) len = outerProductInPlace(kron.data(), len, search.x[m]);
+    tail = Eigen::Map<const Eigen::VectorXd>(kron.data(), Eigen::Index(rest)).cast<float>();
+    const Eigen::VectorXf u = Eigen::Map<const Eigen::VectorXd>(search.x[0].data(), Eigen::Index(n0)).cast<float>();
+    rm.noalias() -= u * tail.transpose();
+  }
+  sortTerms(e);
+  return std::max(residual, 0.0);
+}
+
 } // namespace
 
 double expandPowerMethod(const Tensor& a, double targetSquared, size_t maxTerms, const PowerOptions& options,
                          Expansion& e, PowerStats& stats) {
   assert(a.order() >= 1 && e.dims == a.dims);
+  if (a.order() >= 3 && !a.single.empty()) return expandExplicit(a, targetSquared, maxTerms, options, e, stats);
   const double aSquared = squaredNorm(a.data);
   double residual = e.terms() ? gramResidual(a, e, aSquared) : aSquared;
   TermSearch search(a, e, options, stats);
   while (e.terms() < maxTerms && residual > targetSquared && residual > kRoundoffEnergy * aSquared) {
-    const std::optional<double> alpha = search.run(std::sqrt(std::max(residual, 0.0)));
+    const std::optional<double> alpha = search.run(std::sqrt(std::max(residual, 0.0)), e.terms());
     // A term this small is round-off: the running residual (a norm identity) cancels near exhaustion,
     // so it can stay above the round-off floor after the data is spent.
     if (!alpha || *alpha * *alpha <= kNegligibleTerm * aSquared) break;

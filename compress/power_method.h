@@ -2,9 +2,11 @@
 // Tensor product expansion by the power method with deflation (Murakami et al., paper section 4),
 // for tensors of any order. Each term is found by alternating power updates (each mode's vector is the
 // normalised contraction of the residual with the other modes' vectors, updated one mode after
-// another so every step raises alpha), then deflated. The residual is never materialised: a contraction
-// of R = A - sum_r alpha_r x_r is the contraction of A minus the earlier terms' contributions, which
-// need only inner products of short vectors.
+// another so every step raises alpha), then deflated. A search in double never materialises the
+// residual: a contraction of R = A - sum_r alpha_r x_r is the contraction of A minus the earlier terms'
+// contributions, which need only inner products of short vectors. A float search of order >= 3 (the
+// tensor has its float copy, Tensor::single) keeps an explicit float residual instead, deflated by one
+// pass per term: its contractions then cost the same for the 50th term as for the first.
 #include <cstddef>
 #include <cstdint>
 

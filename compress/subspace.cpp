@@ -12,19 +12,19 @@ namespace btfx::compress {
 namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Matrix = Eigen::MatrixXd;
 
 // Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T, formed in float
-// (twice the SIMD width of double) from a float copy of the data and returned in double. It only picks
-// the bases: their eigenvectors are orthonormalised in double, and the truncation is measured exactly,
-// in double, as ||A||^2 - ||core||^2 (projectLeadingSubspaces).
-Matrix modeGram(const Tensor& t, size_t m, std::vector<float>& single) {
+// (twice the SIMD width of double) from the float copy `single` of the data (made here, for
+// projectMode too). It only picks the bases: their eigenvectors are orthonormalised in double, and the
+// truncation is measured exactly, in double, as ||A||^2 - ||core||^2 (projectLeadingSubspaces).
+Eigen::MatrixXf modeGram(const Tensor& t, size_t m, std::vector<float>& single) {
   const size_t n = t.dims[m];
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
   for (size_t k = m + 1; k < t.order(); ++k) after *= t.dims[k];
   single.assign(t.data.begin(), t.data.end());
-  using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Eigen::MatrixXf g = Eigen::MatrixXf::Zero(Eigen::Index(n), Eigen::Index(n));
   if (after == 1) { // the last mode: the unfolding is one (before x n) row-major matrix X, G = X^T X
     Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
@@ -35,12 +35,14 @@ Matrix modeGram(const Tensor& t, size_t m, std::vector<float>& single) {
       g.selfadjointView<Eigen::Lower>().rankUpdate(slice);
     }
   }
-  const Eigen::MatrixXf full = g.selfadjointView<Eigen::Lower>();
-  return full.cast<double>();
+  return g; // lower triangle
 }
 
-// t x_m B^T: replaces mode m (size n) with r = B.cols() by contracting with the basis.
-Tensor projectMode(const Tensor& t, size_t m, const Matrix& basis) {
+// t x_m B^T: replaces mode m (size n) with r = B.cols() by contracting with the basis, in float from
+// t's float copy `single` (modeGram's), into double. The core's entries then carry float round-off,
+// about 1e-7 of the data's scale: the truncation, measured from the core, is off by about 1e-7 of
+// ||A||^2, far below any rule's target; the rule is checked on the exact residual (channel_compressor).
+Tensor projectMode(const Tensor& t, const std::vector<float>& single, size_t m, const Matrix& basis) {
   const size_t n = t.dims[m], r = size_t(basis.cols());
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
@@ -48,15 +50,18 @@ Tensor projectMode(const Tensor& t, size_t m, const Matrix& basis) {
   std::vector<size_t> dims = t.dims;
   dims[m] = r;
   Tensor out(dims);
+  const Eigen::MatrixXf b = basis.cast<float>();
+  thread_local RowMatrixF product;
   if (after == 1) { // the last mode: one (before x n) by (n x r) product instead of `before` tiny ones
-    Eigen::Map<const RowMatrix> x(t.data.data(), Eigen::Index(before), Eigen::Index(n));
-    Eigen::Map<RowMatrix>(out.data.data(), Eigen::Index(before), Eigen::Index(r)).noalias() = x * basis;
+    Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
+    product.noalias() = x * b;
+    Eigen::Map<RowMatrix>(out.data.data(), Eigen::Index(before), Eigen::Index(r)) = product.cast<double>();
     return out;
   }
   for (size_t p = 0; p < before; ++p) {
-    Eigen::Map<const RowMatrix> slice(t.data.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
-    Eigen::Map<RowMatrix> dst(out.data.data() + p * r * after, Eigen::Index(r), Eigen::Index(after));
-    dst.noalias() = basis.transpose() * slice;
+    Eigen::Map<const RowMatrixF> slice(single.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
+    product.noalias() = b.transpose() * slice;
+    Eigen::Map<RowMatrix>(out.data.data() + p * r * after, Eigen::Index(r), Eigen::Index(after)) = product.cast<double>();
   }
   return out;
 }
@@ -77,25 +82,28 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   for (size_t m : order) {
     const size_t n = a.dims[m];
     if (n < 8) continue; // too small for a projection to pay
-    const SymmetricEigen eig = symmetricEigen(modeGram(*current, m, single)); // descending
-    const Eigen::VectorXd& values = eig.values;
-    // Smallest rank whose discarded tail stays within the budget.
-    size_t discard = 0;
+    // Smallest rank whose discarded tail stays within the budget; no vectors where the mode stays whole.
     double tail = 0;
-    while (discard < n && tail + std::max(values(Eigen::Index(n - 1 - discard)), 0.0) <= perMode)
-      tail += std::max(values(Eigen::Index(n - 1 - discard++)), 0.0);
-    const size_t rank = std::max<size_t>(n - discard, 1);
-    if (double(rank) > keepFraction * double(n)) continue;
-    const Matrix basis = eig.vectors.leftCols(Eigen::Index(rank));
+    const auto chooseRank = [&](const Eigen::VectorXd& values) -> Eigen::Index {
+      size_t discard = 0;
+      tail = 0;
+      while (discard < n && tail + std::max(values(Eigen::Index(n - 1 - discard)), 0.0) <= perMode)
+        tail += std::max(values(Eigen::Index(n - 1 - discard++)), 0.0);
+      const size_t rank = std::max<size_t>(n - discard, 1);
+      return double(rank) > keepFraction * double(n) ? 0 : Eigen::Index(rank);
+    };
+    const SymmetricEigen eig = symmetricEigenSingle(modeGram(*current, m, single), chooseRank);
+    const size_t rank = size_t(eig.vectors.cols());
+    if (rank == 0) continue;
     p.truncationSquared += tail;
-    p.core = projectMode(*current, m, basis);
+    p.core = projectMode(*current, single, m, eig.vectors);
     current = &p.core;
     p.bases[m].resize(n * rank);
-    Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = basis;
+    Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = eig.vectors;
   }
   if (current == &a) p.core = a;
-  // The float Gram's eigenvalues estimate the discarded energy to about 1e-7 of the data's; the exact
-  // figure, since the bases are orthonormal, is ||A||^2 - ||P(A)||^2.
+  // The float eigenvalues estimate the discarded energy to about 1e-7 of the data's; the measured
+  // figure, since the bases are orthonormal, is ||A||^2 - ||P(A)||^2 (to the float projection's round-off).
   else p.truncationSquared = std::max(aSquared - squaredNorm(p.core.data), 0.0);
   return p;
 }

@@ -17,7 +17,9 @@ struct SubspaceProjection {
   Tensor core;                            // dims[m] = ranks[m]
   std::vector<std::vector<double>> bases; // bases[m]: dims[m] x ranks[m], row-major; empty = identity
   std::vector<size_t> fullDims;
-  double truncationSquared = 0; // ||A - P(A)||^2, the sum of discarded Gram eigenvalues
+  // ||A - P(A)||^2, measured as ||A||^2 - ||core||^2 with the core projected in float: to about 1e-7 of
+  // ||A||^2, far below any rule's target (the rule itself is checked on the exact residual).
+  double truncationSquared = 0;
 };
 
 // Projects `a`, discarding per mode at most budgetSquared / order of energy (smallest ranks that do),

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 namespace btfx::compress {
 
@@ -19,6 +20,28 @@ SymmetricEigen symmetricEigen(const Eigen::MatrixXd& a) {
     v.cwiseAbs().maxCoeff(&big);
     if (v(big) < 0) v = -v;
     out.vectors.col(j) = v;
+  }
+  return out;
+}
+
+SymmetricEigen symmetricEigenSingle(const Eigen::MatrixXf& a,
+                                    const std::function<Eigen::Index(const Eigen::VectorXd& values)>& keep) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> eig(a); // ascending
+  const Eigen::Index n = a.rows();
+  SymmetricEigen out{Eigen::VectorXd(n), Eigen::MatrixXd()};
+  for (Eigen::Index j = 0; j < n; ++j) out.values(j) = double(eig.eigenvalues()(n - 1 - j));
+  const Eigen::Index vectors = std::clamp<Eigen::Index>(keep(out.values), 0, n);
+  if (vectors == 0) return out;
+  Eigen::MatrixXd v(n, vectors);
+  for (Eigen::Index j = 0; j < vectors; ++j) v.col(j) = eig.eigenvectors().col(n - 1 - j).cast<double>();
+  // Q spans the same columns in order; each column keeps its eigenvector's sign (Householder may flip it).
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(v);
+  out.vectors = qr.householderQ() * Eigen::MatrixXd::Identity(n, vectors);
+  for (Eigen::Index j = 0; j < vectors; ++j) {
+    if (out.vectors.col(j).dot(v.col(j)) < 0) out.vectors.col(j) = -out.vectors.col(j);
+    Eigen::Index big = 0;
+    out.vectors.col(j).cwiseAbs().maxCoeff(&big);
+    if (out.vectors(big, j) < 0) out.vectors.col(j) = -out.vectors.col(j);
   }
   return out;
 }

@@ -20,7 +20,8 @@ struct Tensor {
   Tensor() = default;
   explicit Tensor(std::vector<size_t> modeSizes);
   size_t order() const { return dims.size(); }
-  size_t size() const { return data.size(); }
+  // A float-only tensor (data empty, single set) is a search's working residual (power_method.cpp).
+  size_t size() const { return data.empty() ? single.size() : data.size(); }
   void makeSingle() { single.assign(data.begin(), data.end()); }
 };
 

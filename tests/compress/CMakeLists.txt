@@ -7,4 +7,5 @@ btfx_add_test_suite(btfx_compress_tests LABELS cpu SOURCES
   missing_tests.cpp
   tucker_tests.cpp
   factored_dc_tests.cpp
+  subspace_tests.cpp
   LIBS btfx_compress btfx_bench)

@@ -203,3 +203,27 @@ TEST_CASE("float search passes agree with double accumulation within 1e-5 relati
   a.single.clear();
   CHECK(relativeError(a, ef) < 2e-3);
 }
+
+TEST_CASE("a float search continued from earlier terms deflates them and matches the double search") {
+  // The float search keeps an explicit residual: continuing an expansion must start it from A minus the
+  // terms handed in, so the continued expansion meets the tighter target with the double search's terms.
+  uint64_t s = 53;
+  Tensor a({14, 9, 11});
+  for (double& v : a.data) v = test::pseudoRandom(s);
+  for (size_t i = 0; i < a.size(); ++i) a.data[i] += 2.0 * std::sin(double(i % 14) * 0.4) * std::cos(double(i / 14) * 0.05);
+  const PowerOptions options{.maxIterations = 500, .tolerance = 1e-10};
+  PowerStats sd, sf;
+  Expansion ed = expand(a, 0.5, 100, sd, options);
+  const double loose = double(ed.terms());
+  expandPowerMethod(a, 0.3 * 0.3 * squaredNorm(a.data), 100, options, ed, sd);
+  Tensor single = a;
+  single.makeSingle();
+  Expansion ef = expand(single, 0.5, 100, sf, options);
+  CHECK(double(ef.terms()) == loose);
+  const double running = expandPowerMethod(single, 0.3 * 0.3 * squaredNorm(a.data), 100, options, ef, sf);
+  CHECK(ef.terms() > loose);
+  CHECK(ef.terms() == ed.terms());
+  CHECK(relativeError(a, ef) <= 0.3 * (1 + 1e-4));
+  CHECK(running == doctest::Approx(residualSquared(a, ef, ef.terms())).epsilon(1e-4));
+  for (size_t r = 0; r < ed.terms(); ++r) CHECK(ef.alpha[r] == doctest::Approx(ed.alpha[r]).epsilon(1e-4));
+}
