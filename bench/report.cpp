@@ -43,6 +43,8 @@ struct MethodSpec {
   bool refine = false, weighted = false;
   bool model = true; // false: a table2_bench row only
   bool factorDc = false, fewerBits = false;
+  bool best = false; // per tensor, the fewest bytes of svd, tpe3 and tpe4 (`.method` only names the row's base)
+  bool zstd = false; // factor blocks entropy-coded (Model::entropyCoded); bytes count the coded blocks
 };
 
 const MethodSpec kMethods[] = {
@@ -57,6 +59,8 @@ const MethodSpec kMethods[] = {
     {.name = "tpe3+bits", .method = format::Method::Tpe3, .fewerBits = true},
     // Every compactness option at once: lum/chroma, a factored DC, the fewest bits.
     {.name = "tpe3+compact", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true},
+    // The smallest model btfx makes: every compactness option, the best method per tensor, zstd-coded.
+    {.name = "best+compact+zstd", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true, .best = true, .zstd = true},
     {.name = "tpe3+colour", .method = format::Method::Tpe3, .model = false},
 };
 
@@ -179,7 +183,16 @@ compress::CompressOptions compressOptions(const MethodSpec& m, double threshold)
   o.channel.fewerBits = m.fewerBits;
   o.channel.missing = m.weighted ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
   o.colourSpace = m.colour;
+  o.best = m.best;
   return o;
+}
+
+// compressDatabase's model as the row stores it: entropy-coded where the row asks.
+format::Model compressRowModel(format::DatabaseReader& db, const MethodSpec& m, double threshold,
+                               const std::function<void()>& progress, compress::CompressTimings* timings) {
+  format::Model model = compress::compressDatabase(db, compressOptions(m, threshold), progress, timings);
+  model.entropyCoded = m.zstd;
+  return model;
 }
 
 ReportCompression compressionRow(const MethodSpec& m, double threshold, const format::Model& model,
@@ -207,8 +220,13 @@ ReportCompression compressionRow(const MethodSpec& m, double threshold, const fo
     }
   for (double s : timings.polygonCpuSeconds) cpu += s;
   r.terms = r.tensors ? terms / double(r.tensors) : 0;
-  r.bytesPerPolygon = r.polygons ? bytes / double(r.polygons) : 0;
   r.modelBytes = double(format::encodeModel(model).size());
+  if (model.entropyCoded) { // zstd codes only the factor blocks: take off what it saved
+    format::Model plain = model;
+    plain.entropyCoded = false;
+    bytes -= double(format::encodeModel(plain).size()) - r.modelBytes;
+  }
+  r.bytesPerPolygon = r.polygons ? bytes / double(r.polygons) : 0;
   r.ratioToDatabase = r.modelBytes > 0 ? double(databaseBytes) / r.modelBytes : 0;
   r.cpuMsPerPolygon = r.polygons ? 1e3 * cpu / double(r.polygons) : 0;
   r.wallSeconds = timings.wallSeconds;
@@ -491,7 +509,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
         continue;
       }
       compress::CompressTimings timings;
-      const format::Model model = compress::compressDatabase(sweepDb, compressOptions(m, threshold), {}, &timings);
+      const format::Model model = compressRowModel(sweepDb, m, threshold, {}, &timings);
       ReportCompression row = compressionRow(m, threshold, model, timings, sweepSquared, sweepBytes);
       measureRenders(model, row);
       sayRow(row);
@@ -508,7 +526,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
     format::Model model;
     {
       Progress progress("compress " + name, report.databasePolygons);
-      model = compress::compressDatabase(db, compressOptions(m, 1.0), [&] { progress.advance(); }, &timings);
+      model = compressRowModel(db, m, 1.0, [&] { progress.advance(); }, &timings);
     }
     ReportCompression row = compressionRow(m, 1.0, model, timings, dataSquared, report.databaseBytes);
     row.sweep = false;

@@ -54,8 +54,9 @@ struct ReportOptions {
 ReportOptions resolvedReportOptions(const ReportOptions& options);
 
 // The method rows the report can run: svd, tpe3, tpe4, tucker, tpe3+lumchroma, tpe3+refine,
-// tpe3+weighted, tpe3+dcfactored, tpe3+bits, tpe3+compact (lum/chroma, factored DC and fewest bits; models
-// the engine draws) and tpe3+colour (colour as a fourth mode: a benchmark row of
+// tpe3+weighted, tpe3+dcfactored, tpe3+bits, tpe3+compact (lum/chroma, factored DC and fewest bits),
+// best+compact+zstd (the same with the best method per tensor and zstd-coded factors; models the engine
+// draws) and tpe3+colour (colour as a fourth mode: a benchmark row of
 // table2_bench.h, rate and tensor error only).
 const std::vector<std::string>& reportMethodNames();
 
