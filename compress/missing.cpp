@@ -7,26 +7,35 @@ namespace btfx::compress {
 std::vector<float> imputeMissing(const Grid& grid, std::span<const float> values, std::span<const uint8_t> present) {
   const size_t texels = grid.texels, views = grid.views(), lights = grid.lights();
   std::vector<float> out(values.begin(), values.end());
-  // Mean over the captured textures whose texture index passes `select`, into mean; false when none.
-  std::vector<double> mean(texels);
-  auto meanOver = [&](auto select) {
-    std::fill(mean.begin(), mean.end(), 0.0);
-    size_t count = 0;
-    for (size_t t = 0; t < views * lights; ++t)
-      if (present[t] && select(t)) {
-        ++count;
-        for (size_t i = 0; i < texels; ++i) mean[i] += values[t * texels + i];
-      }
-    for (double& m : mean) m /= double(std::max<size_t>(count, 1));
-    return count > 0;
-  };
+  // Sums of the captured textures per view, per light and over all, in one pass in texture order (the
+  // order a per-texture mean would add them in, so the means are the same to the last bit).
+  std::vector<double> viewSum(views * texels, 0.0), lightSum(lights * texels, 0.0), allSum(texels, 0.0);
+  std::vector<size_t> viewCount(views, 0), lightCount(lights, 0);
+  size_t allCount = 0;
+  bool anyMissing = false;
+  for (size_t t = 0; t < views * lights; ++t) {
+    if (!present[t]) {
+      anyMissing = true;
+      continue;
+    }
+    const size_t view = t / lights, light = t % lights;
+    ++viewCount[view], ++lightCount[light], ++allCount;
+    const float* v = values.data() + t * texels;
+    for (size_t i = 0; i < texels; ++i) {
+      viewSum[view * texels + i] += v[i];
+      lightSum[light * texels + i] += v[i];
+      allSum[i] += v[i];
+    }
+  }
+  if (!anyMissing) return out;
   for (size_t t = 0; t < views * lights; ++t) {
     if (present[t]) continue;
     const size_t view = t / lights, light = t % lights;
-    if (!meanOver([&](size_t s) { return s / lights == view; }) &&
-        !meanOver([&](size_t s) { return s % lights == light; }))
-      meanOver([](size_t) { return true; });
-    for (size_t i = 0; i < texels; ++i) out[t * texels + i] = float(mean[i]);
+    const double* sum = allSum.data();
+    size_t count = allCount;
+    if (viewCount[view]) sum = viewSum.data() + view * texels, count = viewCount[view];
+    else if (lightCount[light]) sum = lightSum.data() + light * texels, count = lightCount[light];
+    for (size_t i = 0; i < texels; ++i) out[t * texels + i] = float(sum[i] / double(std::max<size_t>(count, 1)));
   }
   return out;
 }

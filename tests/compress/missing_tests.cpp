@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "compress/missing.h"
 #include "compress/polygon_compressor.h"
@@ -21,6 +22,40 @@ TEST_CASE("the first fill takes the same view's captured textures, then the same
   CHECK(f == std::vector<float>{1, 2, 1, 2, 1, 2, 1, 2}); // view 0 from (0,0); (1,0) by light; (1,1) by all
   const std::vector<uint8_t> none = {0, 0, 0, 0};
   CHECK(imputeMissing(g, values, none) == std::vector<float>(8, 0.0f));
+}
+
+TEST_CASE("the first fill is each missing texture's mean of its view's, else its light's, else all captured textures") {
+  // A 6 x 3 lattice with view 2 and light 1 wholly missing, and a scattered quarter of the rest.
+  const Grid g{5, 6, 1, 3, 1};
+  const size_t textures = 18, texels = 5;
+  std::vector<float> values(textures * texels);
+  std::vector<uint8_t> present(textures);
+  uint32_t s = 77;
+  for (float& v : values) v = float((s = s * 1664525u + 1013904223u) >> 8) * 0x1.0p-24f * 100.0f;
+  for (size_t t = 0; t < textures; ++t) present[t] = (t / 3 != 2 && t % 3 != 1 && (t * 7) % 4 != 0) ? 1 : 0;
+  const std::vector<float> f = imputeMissing(g, values, present);
+  const auto meanOf = [&](auto select, size_t i) {
+    double sum = 0;
+    size_t n = 0;
+    for (size_t t = 0; t < textures; ++t)
+      if (present[t] && select(t)) sum += values[t * texels + i], ++n;
+    return n ? std::optional<double>(sum / double(n)) : std::nullopt;
+  };
+  size_t missing = 0;
+  for (size_t t = 0; t < textures; ++t)
+    for (size_t i = 0; i < texels; ++i) {
+      CAPTURE(t);
+      if (present[t]) {
+        CHECK(f[t * texels + i] == values[t * texels + i]);
+        continue;
+      }
+      missing += i == 0;
+      std::optional<double> m = meanOf([&](size_t u) { return u / 3 == t / 3; }, i);
+      if (!m) m = meanOf([&](size_t u) { return u % 3 == t % 3; }, i);
+      if (!m) m = meanOf([](size_t) { return true; }, i);
+      CHECK(f[t * texels + i] == float(*m));
+    }
+  CHECK(missing > 6);
 }
 
 TEST_CASE("weighted missing entries meet the rule on the captured textures with fewer terms than zeros") {
