@@ -45,6 +45,9 @@ struct MethodSpec {
   bool factorDc = false, fewerBits = false;
   bool best = false; // per tensor, the fewest bytes of svd, tpe3 and tpe4 (`.method` only names the row's base)
   bool zstd = false; // factor blocks entropy-coded (Model::entropyCoded); bytes count the coded blocks
+  // In the default method list. The rows after tpe3+compact are asked for by name (--methods): with them
+  // the full report would outrun its 30 minutes.
+  bool byDefault = true;
 };
 
 const MethodSpec kMethods[] = {
@@ -59,8 +62,11 @@ const MethodSpec kMethods[] = {
     {.name = "tpe3+bits", .method = format::Method::Tpe3, .fewerBits = true},
     // Every compactness option at once: lum/chroma, a factored DC, the fewest bits.
     {.name = "tpe3+compact", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true},
+    // The same with ALS refinement (the fewest refined terms that meet the rule).
+    {.name = "tpe3+compact+refine", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .refine = true, .factorDc = true, .fewerBits = true, .byDefault = false},
     // The smallest model btfx makes: every compactness option, the best method per tensor, zstd-coded.
-    {.name = "best+compact+zstd", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true, .best = true, .zstd = true},
+    {.name = "best+compact+zstd", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true, .best = true, .zstd = true, .byDefault = false},
+    {.name = "best+compact+refine+zstd", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .refine = true, .factorDc = true, .fewerBits = true, .best = true, .zstd = true, .byDefault = false},
     {.name = "tpe3+colour", .method = format::Method::Tpe3, .model = false},
 };
 
@@ -309,7 +315,8 @@ std::vector<RenderBenchOptions> benchOptions(const ReportOptions& o, int w, int 
 const std::vector<std::string>& reportMethodNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const MethodSpec& m : kMethods) n.push_back(m.name);
+    for (const MethodSpec& m : kMethods)
+      if (m.byDefault) n.push_back(m.name);
     return n;
   }();
   return names;

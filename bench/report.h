@@ -37,7 +37,7 @@ struct ReportOptions {
   // tight thresholds cost seconds a polygon (0: 60, quick 20). The models the rendering tables draw are
   // compressed whole, at the paper's threshold.
   int sweepPolygons = 0;
-  // Methods (reportMethodNames); empty: all.
+  // Methods (reportMethodNames and the opt-in rows); empty: the defaults.
   std::vector<std::string> methods;
   // Multiples of the paper's squared-error target ((15 per texture)^2 x textures): empty gives
   // 4, 2, 1, 1/2, 1/4, i.e. an RSS per texture of 30, 21.2, 15, 10.6 and 7.5.
@@ -53,11 +53,12 @@ struct ReportOptions {
 // What the defaults above resolve to.
 ReportOptions resolvedReportOptions(const ReportOptions& options);
 
-// The method rows the report can run: svd, tpe3, tpe4, tucker, tpe3+lumchroma, tpe3+refine,
-// tpe3+weighted, tpe3+dcfactored, tpe3+bits, tpe3+compact (lum/chroma, factored DC and fewest bits),
-// best+compact+zstd (the same with the best method per tensor and zstd-coded factors; models the engine
-// draws) and tpe3+colour (colour as a fourth mode: a benchmark row of
-// table2_bench.h, rate and tensor error only).
+// The report's default method rows: svd, tpe3, tpe4, tucker, tpe3+lumchroma, tpe3+refine,
+// tpe3+weighted, tpe3+dcfactored, tpe3+bits, tpe3+compact (lum/chroma, factored DC and fewest bits; models
+// the engine draws) and tpe3+colour (colour as a fourth mode: a benchmark row of
+// table2_bench.h, rate and tensor error only). Asked for by name (--methods), not by default: tpe3+compact+refine (compact with ALS refinement),
+// best+compact+zstd (compact, the best method per tensor, zstd-coded factor blocks) and
+// best+compact+refine+zstd.
 const std::vector<std::string>& reportMethodNames();
 
 struct ReportAcquisition {

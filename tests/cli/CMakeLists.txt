@@ -577,10 +577,10 @@ set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_
 
 # btfx bench report (issue 16): the quick run as a smoke check, not a timing. The command checks the report
 # it wrote (every file there, every CSV row filled with finite numbers, every plot a PNG, report.md's plots
-# present) and exits 1 otherwise. Its rows: 12 methods x 5 thresholds on the sweep's polygons and the 11 model
-# methods on all of them; 11 models x 2 paths x 2 cameras x 2 sizes timed; 4 plots.
+# present) and exits 1 otherwise. Its rows: the 11 default methods x 5 thresholds on the sweep's polygons and
+# the 10 model methods on all of them; 10 models x 2 paths x 2 cameras x 2 sizes timed; 4 plots.
 btfx_cli_test(bench_report_quick RC 0 LABELS gpu
-              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 71 compression rows, 88 timing rows, [0-9]+ error rows, 4 plots"
+              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 65 compression rows, 80 timing rows, [0-9]+ error rows, 4 plots"
               ARGS bench report --quick -o ${scratch}/report --validate)
 # About 3 min under the CI build's sanitizers: started early, beside the demos, not last.
 set_tests_properties(cli.bench_report_quick PROPERTIES COST 5000)
