@@ -18,7 +18,7 @@ using Matrix = Eigen::MatrixXd;
 // Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T, formed in float
 // (twice the SIMD width of double) from the float copy `single` of the data (made here, for
 // projectMode too). It only picks the bases: their eigenvectors are orthonormalised in double, and the
-// truncation is measured exactly, in double, as ||A||^2 - ||core||^2 (projectLeadingSubspaces).
+// truncation is measured as ||A||^2 - ||core||^2, summed in double (projectLeadingSubspaces).
 Eigen::MatrixXf modeGram(const Tensor& t, size_t m, std::vector<float>& single) {
   const size_t n = t.dims[m];
   size_t before = 1, after = 1;

@@ -34,11 +34,11 @@ SymmetricEigen symmetricEigenSingle(const Eigen::MatrixXf& a,
   if (vectors == 0) return out;
   Eigen::MatrixXd v(n, vectors);
   for (Eigen::Index j = 0; j < vectors; ++j) v.col(j) = eig.eigenvectors().col(n - 1 - j).cast<double>();
-  // Q spans the same columns in order; each column keeps its eigenvector's sign (Householder may flip it).
+  // Q's leading columns span the same nested subspaces, up to sign, which is then fixed as
+  // symmetricEigen fixes it.
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(v);
   out.vectors = qr.householderQ() * Eigen::MatrixXd::Identity(n, vectors);
   for (Eigen::Index j = 0; j < vectors; ++j) {
-    if (out.vectors.col(j).dot(v.col(j)) < 0) out.vectors.col(j) = -out.vectors.col(j);
     Eigen::Index big = 0;
     out.vectors.col(j).cwiseAbs().maxCoeff(&big);
     if (out.vectors(big, j) < 0) out.vectors.col(j) = -out.vectors.col(j);
