@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -45,8 +46,8 @@ struct MethodSpec {
   bool factorDc = false, fewerBits = false;
   bool best = false; // per tensor, the fewest bytes of svd, tpe3 and tpe4 (`.method` only names the row's base)
   bool zstd = false; // factor blocks entropy-coded (Model::entropyCoded); bytes count the coded blocks
-  // In the default method list. The rows after tpe3+compact are asked for by name (--methods): with them
-  // the full report would outrun its 30 minutes.
+  // In the default method list. False for the rows that are asked for by name only (--methods): with
+  // them the full report would outrun its 30 minutes.
   bool byDefault = true;
 };
 
