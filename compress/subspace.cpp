@@ -19,12 +19,15 @@ using Matrix = Eigen::MatrixXd;
 // (twice the SIMD width of double) from the float copy `single` of the data (made here, for
 // projectMode too). It only picks the bases: their eigenvectors are orthonormalised in double, and the
 // truncation is measured as ||A||^2 - ||core||^2, summed in double (projectLeadingSubspaces).
-Eigen::MatrixXf modeGram(const Tensor& t, size_t m, std::vector<float>& single) {
+// The copy is of the data times `scale`, a power of two that keeps squares within float's range (HDR
+// samples of 1e-30 or 1e30); a power of two changes no rounding, so 8-bit data gives the same bits.
+Eigen::MatrixXf modeGram(const Tensor& t, size_t m, double scale, std::vector<float>& single) {
   const size_t n = t.dims[m];
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
   for (size_t k = m + 1; k < t.order(); ++k) after *= t.dims[k];
-  single.assign(t.data.begin(), t.data.end());
+  single.resize(t.data.size());
+  for (size_t i = 0; i < single.size(); ++i) single[i] = float(t.data[i] * scale);
   Eigen::MatrixXf g = Eigen::MatrixXf::Zero(Eigen::Index(n), Eigen::Index(n));
   if (after == 1) { // the last mode: the unfolding is one (before x n) row-major matrix X, G = X^T X
     Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
@@ -42,7 +45,7 @@ Eigen::MatrixXf modeGram(const Tensor& t, size_t m, std::vector<float>& single) 
 // t's float copy `single` (modeGram's), into double. The core's entries then carry float round-off,
 // about 1e-7 of the data's scale: the truncation, measured from the core, is off by about 1e-7 of
 // ||A||^2, far below any rule's target; the rule is checked on the exact residual (channel_compressor).
-Tensor projectMode(const Tensor& t, const std::vector<float>& single, size_t m, const Matrix& basis) {
+Tensor projectMode(const Tensor& t, const std::vector<float>& single, double scale, size_t m, const Matrix& basis) {
   const size_t n = t.dims[m], r = size_t(basis.cols());
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
@@ -55,13 +58,13 @@ Tensor projectMode(const Tensor& t, const std::vector<float>& single, size_t m, 
   if (after == 1) { // the last mode: one (before x n) by (n x r) product instead of `before` tiny ones
     Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
     product.noalias() = x * b;
-    Eigen::Map<RowMatrix>(out.data.data(), Eigen::Index(before), Eigen::Index(r)) = product.cast<double>();
+    Eigen::Map<RowMatrix>(out.data.data(), Eigen::Index(before), Eigen::Index(r)) = product.cast<double>() / scale;
     return out;
   }
   for (size_t p = 0; p < before; ++p) {
     Eigen::Map<const RowMatrixF> slice(single.data() + p * n * after, Eigen::Index(n), Eigen::Index(after));
     product.noalias() = b.transpose() * slice;
-    Eigen::Map<RowMatrix>(out.data.data() + p * r * after, Eigen::Index(r), Eigen::Index(after)) = product.cast<double>();
+    Eigen::Map<RowMatrix>(out.data.data() + p * r * after, Eigen::Index(r), Eigen::Index(after)) = product.cast<double>() / scale;
   }
   return out;
 }
@@ -79,6 +82,11 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   const double perMode = budgetSquared / double(a.order());
   const double aSquared = squaredNorm(a.data);
   std::vector<float> single;
+  // A power of two near 1 / (the data's RMS): the float copies' squares then stay near 1 whatever the
+  // data's scale. Projection keeps ||core|| <= ||A||, so one scale serves every mode.
+  int exponent = 0;
+  if (aSquared > 0) std::frexp(std::sqrt(aSquared / double(a.size())), &exponent);
+  const double scale = std::ldexp(1.0, -exponent), scaleSquared = scale * scale;
   for (size_t m : order) {
     const size_t n = a.dims[m];
     if (n < 8) continue; // too small for a projection to pay
@@ -87,16 +95,16 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
     const auto chooseRank = [&](const Eigen::VectorXd& values) -> Eigen::Index {
       size_t discard = 0;
       tail = 0;
-      while (discard < n && tail + std::max(values(Eigen::Index(n - 1 - discard)), 0.0) <= perMode)
-        tail += std::max(values(Eigen::Index(n - 1 - discard++)), 0.0);
+      const auto value = [&](size_t k) { return std::max(values(Eigen::Index(k)), 0.0) / scaleSquared; };
+      while (discard < n && tail + value(n - 1 - discard) <= perMode) tail += value(n - 1 - discard++);
       const size_t rank = std::max<size_t>(n - discard, 1);
       return double(rank) > keepFraction * double(n) ? 0 : Eigen::Index(rank);
     };
-    const SymmetricEigen eig = symmetricEigenSingle(modeGram(*current, m, single), chooseRank);
+    const SymmetricEigen eig = symmetricEigenSingle(modeGram(*current, m, scale, single), chooseRank);
     const size_t rank = size_t(eig.vectors.cols());
     if (rank == 0) continue;
     p.truncationSquared += tail;
-    p.core = projectMode(*current, single, m, eig.vectors);
+    p.core = projectMode(*current, single, scale, m, eig.vectors);
     current = &p.core;
     p.bases[m].resize(n * rank);
     Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = eig.vectors;

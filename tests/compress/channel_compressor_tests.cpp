@@ -178,3 +178,25 @@ TEST_CASE("fewer bits meet the rule on the residual and never take more bytes th
     }
   }
 }
+
+TEST_CASE("HDR samples of 1e-30 and 1e30 compress like their 8-bit shape, with the same terms") {
+  // Float Grams would square these out of float's range (1e-60 underflows, 1e60 overflows): the
+  // projection must scale them, and the result must be the 8-bit set's scaled.
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 8);
+  const std::span<const float> channel = p.channel(1);
+  const std::vector<float> base(channel.begin(), channel.end());
+  ChannelOptions o = paperChannelOptions(Method::Tpe3);
+  o.rule = StoppingRule{};
+  o.rule.eps = 1e-3;
+  const ChannelResult reference = compressChannel(p.grid, base, o);
+  REQUIRE(reference.stats.metTarget);
+  for (float scale : {1e-30f, 1e30f}) {
+    CAPTURE(scale);
+    std::vector<float> scaled = base;
+    for (float& v : scaled) v *= scale;
+    const ChannelResult r = compressChannel(p.grid, scaled, o);
+    CHECK(r.stats.metTarget);
+    CHECK(r.terms.terms() == reference.terms.terms());
+    CHECK(std::isfinite(r.stats.residualSquared));
+  }
+}
