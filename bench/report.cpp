@@ -42,9 +42,8 @@ struct MethodSpec {
   format::Method method;
   compress::ColourSpace colour = compress::ColourSpace::Rgb;
   bool refine = false, weighted = false;
-  bool model = true; // false: a table2_bench row only
   bool factorDc = false, fewerBits = false;
-  bool best = false; // per tensor, the fewest bytes of svd, tpe3 and tpe4 (`.method` only names the row's base)
+  bool best = false; // per polygon, the fewest bytes of colour and of svd, tpe3 and tpe4 per tensor (`.method` only names the row's base)
   bool zstd = false; // factor blocks entropy-coded (Model::entropyCoded); bytes count the coded blocks
   // In the default method list. False for the rows that are asked for by name only (--methods): with
   // them the full report would outrun its 30 minutes.
@@ -68,7 +67,10 @@ const MethodSpec kMethods[] = {
     // The smallest model btfx makes: every compactness option, the best method per tensor, zstd-coded.
     {.name = "best+compact+zstd", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .factorDc = true, .fewerBits = true, .best = true, .zstd = true, .byDefault = false},
     {.name = "best+compact+refine+zstd", .method = format::Method::Tpe3, .colour = compress::ColourSpace::LumChroma, .refine = true, .factorDc = true, .fewerBits = true, .best = true, .zstd = true, .byDefault = false},
-    {.name = "tpe3+colour", .method = format::Method::Tpe3, .model = false},
+    // Colour as a fourth mode (compress/colour_mode.h): one texel x view x light x colour tensor per polygon.
+    {.name = "tpe3+colour", .method = format::Method::Colour},
+    // The same with a factored DC, the fewest bits and zstd.
+    {.name = "colour+compact+zstd", .method = format::Method::Colour, .factorDc = true, .fewerBits = true, .zstd = true, .byDefault = false},
 };
 
 const MethodSpec& methodSpec(const std::string& name) {
@@ -240,40 +242,6 @@ ReportCompression compressionRow(const MethodSpec& m, double threshold, const fo
   r.termsPerSecondPerCore = cpu > 0 ? terms / cpu : 0;
   r.approximationRate = dataSquared > 0 ? std::sqrt(residual / dataSquared) : 0;
   r.residualToTarget = target > 0 ? residual / target : 0;
-  return r;
-}
-
-// Colour as a fourth mode: table2_bench.h's row on the database's first polygons (it is not a model method).
-ReportCompression colourRow(const fs::path& database, size_t polygons, double threshold, size_t databaseBytes) {
-  BenchOptions b;
-  b.database = database.string();
-  b.polygons = polygons;
-  b.plainPolygons = 0;
-  b.methods = {"tpe3+colour"};
-  b.rule.rssPerTexture = kPaperRss * std::sqrt(threshold);
-  const std::vector<BenchRow> rows = runTable2(b);
-  if (rows.empty()) throw Failure(runtimeError("the tpe3+colour benchmark row gave no result"));
-  const BenchRow& row = rows[0];
-  ReportCompression r;
-  r.method = "tpe3+colour";
-  r.threshold = threshold;
-  r.rssPerTexture = *b.rule.rssPerTexture;
-  r.polygons = polygons;
-  r.tensors = row.tensors;
-  r.terms = row.averageTerms;
-  const double channels = 3;
-  r.bytesPerPolygon = row.averageFileBytes * channels;
-  r.modelBytes = r.bytesPerPolygon * double(polygons); // the factors alone: it writes no model
-  r.ratioToDatabase = r.modelBytes > 0 ? double(databaseBytes) / r.modelBytes : 0;
-  r.cpuMsPerPolygon = row.msPerTensor * channels;
-  r.wallSeconds = row.wallSeconds;
-  r.termsPerSecondPerCore = row.termsPerSecondPerCore;
-  r.nonConverged = row.nonConverged;
-  r.unmet = row.unmet;
-  r.approximationRate = row.approximationRate;
-  r.residualToTarget = row.residualToTarget;
-  r.rendered = false;
-  r.note = "a benchmark row: mean per-polygon |R|/|A|; no model to draw";
   return r;
 }
 
@@ -511,11 +479,6 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
   for (const std::string& name : o.methods) {
     const MethodSpec& m = methodSpec(name);
     for (double threshold : o.thresholds) {
-      if (!m.model) {
-        report.compression.push_back(colourRow(sweepDatabase, sample.size(), threshold, sweepBytes));
-        sayRow(report.compression.back());
-        continue;
-      }
       compress::CompressTimings timings;
       const format::Model model = compressRowModel(sweepDb, m, threshold, {}, &timings);
       ReportCompression row = compressionRow(m, threshold, model, timings, sweepSquared, sweepBytes);
@@ -529,7 +492,6 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
   std::map<std::string, format::Model> paperModels;
   for (const std::string& name : o.methods) {
     const MethodSpec& m = methodSpec(name);
-    if (!m.model) continue;
     compress::CompressTimings timings;
     format::Model model;
     {

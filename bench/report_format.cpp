@@ -201,7 +201,7 @@ std::string formatReportMarkdown(const Report& r) {
        "conditions over the true object's pixels those polygons cover, so it measures compression alone; `psnr_vs_truth` "
        "is the same renders against the truth. Bytes are "
        "the stored factors, scales and DC of every channel and alpha; `database_to_model` is the file sizes' ratio. "
-       "`approximation_rate` is sqrt(sum |R|^2 / sum |A|^2) over the colour tensors (tpe3+colour: the mean per polygon).\n\n";
+       "`approximation_rate` is sqrt(sum |R|^2 / sum |A|^2) over the colour tensors.\n\n";
   s << md(compressionTable(r));
   s << "![Rate against distortion](plots/rate_distortion.png)\n\n![Tensor error against size](plots/rate_tensor.png)\n\n"
        "![Compression time against error](plots/compress_time.png)\n\n";

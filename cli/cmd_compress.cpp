@@ -28,8 +28,10 @@ Command addCompressCommand(CLI::App& root) {
   CLI::App* app = root.add_subcommand("compress", "Compress a raw BTF database into a model (paper section 4)");
   app->add_option("database", o->database, "raw BTF database (format/FORMATS.md)")->required();
   app->add_option("-o,--output", o->output, "compressed model to write")->required();
-  app->add_option("--method", o->method, "svd | tpe3 | tpe4 | tucker | best (per channel tensor, fewest bytes of svd, tpe3, tpe4)")
-      ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "tucker", "best"}));
+  app->add_option("--method", o->method,
+                  "svd | tpe3 | tpe4 | tucker | colour (a polygon's 3 colour channels as one texel x view x light x colour tensor; alpha "
+                  "by tpe3) | best (per polygon, the fewest bytes of colour and of svd, tpe3, tpe4 per channel tensor)")
+      ->check(CLI::IsMember({"svd", "tpe3", "tpe4", "tucker", "colour", "best"}));
   auto* rss = app->add_option("--rss-per-texture", o->rssPerTexture,
                               "stop at ||R|| <= RSS * sqrt(textures) per polygon (default 15, the paper's)");
   auto* eps = app->add_option("--eps", o->eps, "stop at (||R|| / ||A||)^2 < EPS");

@@ -15,6 +15,7 @@ add_library(btfx_compress STATIC
   channel_compressor.cpp
   missing.cpp
   tucker.cpp
+  colour_mode.cpp
   polygon_compressor.cpp
   refine.cpp
 )

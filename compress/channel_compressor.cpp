@@ -19,13 +19,6 @@ constexpr double kRoundoffEnergy = 1e-24;
 // Quantise-and-check rounds before giving up on meeting the rule (each adds terms).
 constexpr size_t kMaxVerifyRounds = 6;
 
-void checkFinite(std::span<const float> values, const char* where) {
-  for (size_t i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i]))
-      throw Failure(inputError(where, "sample " + std::to_string(i),
-                               std::isnan(values[i]) ? "is NaN" : "is infinite"));
-}
-
 // The power method on the full tensor or on its projected core, continuing `core` (expansion in the
 // space it was found in) down to `target`; returns the expansion in the full space.
 // Adds the CPU time since the last mark to a phase.
@@ -60,9 +53,18 @@ Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target
 
 } // namespace
 
+void checkFiniteSamples(std::span<const float> values, const char* where) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw Failure(inputError(where, "sample " + std::to_string(i),
+                               std::isnan(values[i]) ? "is NaN" : "is infinite"));
+}
+
 ChannelResult compressChannel(const Grid& grid, std::span<const float> values, const ChannelOptions& options,
                               const char* where, std::span<const uint8_t> present) {
-  checkFinite(values, where);
+  checkFiniteSamples(values, where);
+  if (options.method == Method::Colour)
+    throw Failure(runtimeError("compressChannel: colour as a mode packs three channels (compressColourPolygon)"));
   if (options.missing == MissingMode::Weighted && !present.empty() &&
       std::find(present.begin(), present.end(), uint8_t(0)) != present.end())
     return compressWeighted(grid, values, present, options);

@@ -84,6 +84,9 @@ struct ChannelResult {
   ChannelStats stats;
 };
 
+// Failure(Input) naming `where` and the sample if a value is NaN or infinite.
+void checkFiniteSamples(std::span<const float> values, const char* where);
+
 // Compresses texture-major samples (values[texture * texels + texel]) of one channel.
 // Throws Failure(Input) naming `where` if a value is NaN or infinite.
 // `present` (one flag per texture, may be empty = all present) matters only with MissingMode::Weighted;

@@ -1,12 +1,15 @@
 #include "compress/polygon_compressor.h"
+#include "compress/colour_mode.h"
 #include "compress/colour_space.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iterator>
 #include <mutex>
 
 #include "base/cpu_time.h"
 #include "base/parallel.h"
+#include "format/colour_terms.h"
 
 namespace btfx::compress {
 
@@ -70,10 +73,38 @@ ModelChannel compressMeetingRule(const Grid& grid, std::span<const float> values
   return chosen;
 }
 
+bool anyMissing(const PolygonTextures& p) { return std::find(p.present.begin(), p.present.end(), uint8_t(0)) != p.present.end(); }
+
+// Whether colour as a mode applies: three channels, and missing textures treated as the paper treats them.
+bool colourModeApplies(const PolygonTextures& p, const ChannelOptions& options) {
+  return p.channels == format::kColourModeChannels && (options.missing == MissingMode::Dc || !anyMissing(p));
+}
+
+size_t polygonBytes(std::span<const ModelChannel> channels) {
+  size_t n = 0;
+  for (const ModelChannel& c : channels) n += storedBytes(c);
+  return n;
+}
+bool allMeetRule(std::span<const ModelChannel> channels) {
+  return std::all_of(channels.begin(), channels.end(), [](const ModelChannel& c) { return meetsRule(c); });
+}
+
+// The polygon's colour-mode entries, or per-channel tpe3 where colour as a mode does not apply (missing
+// textures with MissingMode::Weighted) or where the term cap stops it short of the rule and tpe3 meets it.
+std::vector<ModelChannel> compressColourMeetingRule(const PolygonTextures& p, const ChannelOptions& options,
+                                                    const std::string& where) {
+  if (!colourModeApplies(p, options)) return compressPolygon(p, withMethod(options, Method::Tpe3), where);
+  std::vector<ModelChannel> colour = compressColourPolygon(p, options, where);
+  if (meetsRule(colour[0]) || !options.switchAtTermCap) return colour;
+  std::vector<ModelChannel> channels = compressPolygon(p, withMethod(options, Method::Tpe3), where);
+  return allMeetRule(channels) ? channels : colour;
+}
+
 } // namespace
 
 std::vector<ModelChannel> compressPolygon(const PolygonTextures& p, const ChannelOptions& options,
                                           const std::string& where) {
+  if (options.method == Method::Colour) return compressColourMeetingRule(p, options, where);
   std::vector<ModelChannel> out;
   for (size_t c = 0; c < p.channels; ++c)
     out.push_back(compressMeetingRule(p.grid, p.channel(c), options, where + " channel " + std::to_string(c), p.present));
@@ -101,6 +132,7 @@ std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const Channe
   ChannelOptions o = options;
   // Alpha is in [0, 1]: the per-texture RSS target is read in 8-bit units, as for u8 colour samples.
   if (o.rule.rssPerTexture) *o.rule.rssPerTexture /= 255.0;
+  if (o.method == Method::Colour) o = withMethod(o, Method::Tpe3); // one channel: the colour mode's tpe3
   const std::string label = where + " alpha";
   if (!best) return compressMeetingRule(p.grid, a, o, label, p.present);
   ModelChannel chosen = compressOne(p.grid, a, withMethod(o, kAllMethods[0]), label, p.present);
@@ -121,6 +153,9 @@ std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const Ch
     std::vector<ModelChannel> got = compressPolygon(p, withMethod(options, kAllMethods[k]), where);
     for (size_t c = 0; c < got.size(); ++c) keepBetter(best[c], std::move(got[c]));
   }
+  if (!colourModeApplies(p, options)) return best;
+  std::vector<ModelChannel> colour = compressColourPolygon(p, withMethod(options, Method::Colour), where);
+  if (meetsRule(colour[0]) && (!allMeetRule(best) || polygonBytes(colour) < polygonBytes(best))) return colour;
   return best;
 }
 
@@ -142,6 +177,9 @@ Model compressPolygons(DatabaseReader& db, const CompressOptions& options, std::
     throw Failure(inputError(db.path().string(), "channels", "lum/chroma colour needs 3 colour channels, the database has " +
                                                     std::to_string(info.channels)));
   model.colourSpace = options.colourSpace;
+  if (!options.best && options.channel.method == Method::Colour && info.channels != format::kColourModeChannels)
+    throw Failure(inputError(db.path().string(), "channels", "colour as a mode needs 3 colour channels, the database has " +
+                                                    std::to_string(info.channels)));
   std::copy(std::begin(info.stepDegrees), std::end(info.stepDegrees), model.stepDegrees);
   model.viewElevationStartDeg = info.viewElevationStartDeg;
   model.lightElevationStartDeg = info.lightElevationStartDeg;
@@ -184,8 +222,11 @@ Model compressPolygons(DatabaseReader& db, const CompressOptions& options, std::
 
 std::vector<std::vector<double>> decodeModelColour(const Model& model, size_t polygon) {
   std::vector<std::vector<double>> out;
-  for (size_t c = 0; c < model.channels; ++c)
-    out.push_back(decodeModelChannel(model.grid, model.tensors[polygon * model.channels + c]));
+  if (format::colourMode(model, polygon))
+    out = decodeColourPolygon(model.grid, std::span(model.tensors).subspan(polygon * model.channels, model.channels));
+  else
+    for (size_t c = 0; c < model.channels; ++c)
+      out.push_back(decodeModelChannel(model.grid, model.tensors[polygon * model.channels + c]));
   if (model.colourSpace == ColourSpace::LumChroma) {
     const size_t n = model.grid.textures() * model.grid.texels;
     std::vector<double> all(3 * n);
@@ -197,6 +238,8 @@ std::vector<std::vector<double>> decodeModelColour(const Model& model, size_t po
 }
 
 std::vector<double> decodeModelChannel(const Grid& grid, const ModelChannel& channel) {
+  if (channel.method == Method::Colour)
+    throw Failure(runtimeError("decodeModelChannel: a colour-mode channel decodes with its polygon (decodeModelColour)"));
   ChannelResult r;
   r.method = channel.method;
   r.dims = packedDims(channel.method, grid);

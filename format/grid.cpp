@@ -10,12 +10,13 @@ std::string_view methodName(Method m) {
   case Method::Tpe3: return "tpe3";
   case Method::Tpe4: return "tpe4";
   case Method::Tucker: return "tucker";
+  case Method::Colour: return "colour";
   }
   return "?";
 }
 
 bool parseMethod(std::string_view name, Method& out) {
-  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4, Method::Tucker})
+  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4, Method::Tucker, Method::Colour})
     if (name == methodName(m)) {
       out = m;
       return true;
@@ -29,6 +30,7 @@ std::vector<size_t> packedDims(Method m, const Grid& g) {
   case Method::Tpe3: return {g.texels, g.views(), g.lights()};
   case Method::Tpe4: return {g.texels, g.views(), g.lightTheta, g.lightPhi};
   case Method::Tucker: return {g.texels, g.views(), g.lights()};
+  case Method::Colour: return {g.texels, g.views(), g.lights(), kColourModeChannels};
   }
   return {};
 }

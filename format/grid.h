@@ -14,10 +14,14 @@ enum class Method : uint32_t {
   Tpe3 = 1, // texel x view x light tensor A, Nt x (Nvt Nvp) x (Nlt Nlp) (paper eq. 3)
   Tpe4 = 2, // texel x view x light-theta x light-phi tensor A2, Nt x (Nvt Nvp) x Nlt x Nlp
   Tucker = 3, // the 3D tensor by N-mode SVD (compress/tucker.h): core and three bases, not rank-1 terms
+  // Beyond the paper: a polygon's three colour channels as one texel x view x light x colour tensor,
+  // Nt x (Nvt Nvp) x (Nlt Nlp) x 3 (compress/colour_mode.h, format/colour_terms.h).
+  Colour = 4,
 };
-constexpr Method kLastMethod = Method::Tucker;
+constexpr Method kLastMethod = Method::Colour;
+constexpr size_t kColourModeChannels = 3; // a colour-mode tensor's last mode: the model's three colour channels
 std::string_view methodName(Method m);
-// Parses "svd", "tpe3", "tpe4", "tucker"; false for anything else.
+// Parses "svd", "tpe3", "tpe4", "tucker", "colour"; false for anything else.
 bool parseMethod(std::string_view name, Method& out);
 
 // The sampling grid of a texture set: texture index = ((vt * Nvp + vp) * Nlt + lt) * Nlp + lp.

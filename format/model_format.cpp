@@ -169,6 +169,31 @@ Error bad(const std::string& file, const std::string& field, const std::string& 
   return inputError(file, field, message);
 }
 
+struct Problem {
+  std::string field, message; // empty message: none
+};
+
+// What is wrong with the model's colour-mode polygons (colour_terms.h): all three colour entries of such a
+// polygon are colour-mode, channel 0's holds the terms, the others none; alpha is never colour-mode.
+Problem colourModeProblem(const Model& m) {
+  const auto tensor = [](size_t i) { return "tensor " + std::to_string(i); };
+  for (size_t p = 0; p < m.polygonCount(); ++p) {
+    size_t colour = 0;
+    for (size_t c = 0; c < m.channels; ++c) colour += m.tensors[p * m.channels + c].method == Method::Colour;
+    if (colour == 0) continue;
+    if (m.channels != kColourModeChannels || colour != m.channels)
+      return {tensor(p * m.channels), "a colour-mode polygon needs all of its " + std::to_string(kColourModeChannels) +
+                                          " colour entries colour-mode (" + std::to_string(colour) + " of " +
+                                          std::to_string(m.channels) + " are)"};
+    for (size_t c = 1; c < m.channels; ++c)
+      if (m.tensors[p * m.channels + c].terms.terms() != 0)
+        return {tensor(p * m.channels + c), "a colour-mode polygon's terms are all in its channel 0 entry"};
+  }
+  for (size_t p = 0; p < m.alpha.size(); ++p)
+    if (m.alpha[p] && m.alpha[p]->method == Method::Colour) return {"alpha entry " + std::to_string(p), "alpha cannot be colour-mode"};
+  return {};
+}
+
 } // namespace
 
 std::vector<uint32_t> presenceBits(std::span<const uint8_t> present) {
@@ -192,6 +217,8 @@ std::vector<std::byte> encodeModel(const Model& model) {
     throw Failure(inputError({}, "presence", "size does not match polygons x presence words"));
   if (!elevationStartValid(model.viewElevationStartDeg) || !elevationStartValid(model.lightElevationStartDeg))
     throw Failure(inputError({}, "elevation start", "not in [-90, 90] degrees"));
+  if (const Problem colour = colourModeProblem(model); !colour.message.empty())
+    throw Failure(inputError({}, colour.field, colour.message));
 
   // Every entry of the table: colour tensors, then one alpha entry per polygon (null = opaque).
   std::vector<const ModelChannel*> entries;
@@ -577,6 +604,7 @@ Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& f
       return bad(file, e == kPresenceEntry ? "presence" : (e >= tensors ? "alpha entry " + std::to_string(e - tensors) : "tensor " + std::to_string(e)),
                  "its arrays overlap another array in the payload");
     }
+  if (const Problem colour = colourModeProblem(model); !colour.message.empty()) return bad(file, colour.field, colour.message);
   return model;
 }
 

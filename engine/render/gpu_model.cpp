@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "format/colour_terms.h"
 #include "format/tucker_terms.h"
 #include "engine/vk/device.h"
 #include "shaders/layout.h"
@@ -72,21 +73,34 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
     const format::ModelChannel& t = *sources[i];
     const float constant = channel == channels_ && model.alphaChannel(polygon) == nullptr ? 1.0f : 0.0f;
     const auto method = uint32_t(t.method);
-    if (method > BTFX_METHOD_TPE4)
+    const bool colour = t.method == format::Method::Colour;
+    if (method > BTFX_METHOD_TPE4 && !colour)
       throw Failure(runtimeError("GpuModel: unknown compression method " + std::to_string(method)));
-    const uint32_t terms = uint32_t(t.terms.terms());
+    // A colour-mode polygon's channels are tpe3 tensors on the factors of its channel 0 entry
+    // (format/colour_terms.h), each with its own coefficients and DC.
+    const format::ModelChannel& owner = colour ? *sources[i - channel] : t;
     gpu::ModelTensor e{};
-    e.method = method;
-    e.terms = terms;
-    q = alignedRow(q); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
-    e.factorOffset = uint32_t(q);
+    e.method = colour ? BTFX_METHOD_TPE3 : method;
+    e.terms = uint32_t(owner.terms.terms());
+    if (colour && channel > 0) {
+      e.factorOffset = table[i - channel].factorOffset;
+    } else {
+      q = alignedRow(q); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
+      e.factorOffset = uint32_t(q);
+      q += factorValues(t, grid_.texels);
+    }
     e.scaleOffset = uint32_t(f.size());
-    f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
-    for (const auto& scale : t.terms.scales) f.insert(f.end(), scale.begin(), scale.end());
+    if (colour) {
+      const std::vector<float> alphas = format::colourChannelAlphas(owner, channel);
+      f.insert(f.end(), alphas.begin(), alphas.end());
+      for (size_t mode = 0; mode < 3; ++mode) f.insert(f.end(), owner.terms.scales[mode].begin(), owner.terms.scales[mode].end());
+    } else {
+      f.insert(f.end(), t.terms.alpha.begin(), t.terms.alpha.end());
+      for (const auto& scale : t.terms.scales) f.insert(f.end(), scale.begin(), scale.end());
+    }
     e.coefficientOffset = uint32_t(coefficientCount_);
-    coefficientCount_ += 3 * (size_t(terms) + 1);
+    coefficientCount_ += 3 * (size_t(e.terms) + 1);
     e.constantValue = constant;
-    q += factorValues(t, grid_.texels);
     e.dcOffset = t.dc.q.empty() ? BTFX_NO_DC : uint32_t(q);
     e.dcScale = t.dc.q.empty() ? 0.0f : t.dc.scale;
     q += t.dc.q.size();
@@ -113,21 +127,23 @@ GpuModel::GpuModel(const Device& device, const format::Model& model)
   size_t written = 0; // values before this one are written (the gaps that align a tensor are zeroed)
   for (size_t i = 0; i < tensors; ++i) {
     const format::ModelChannel& t = *sources[i];
-    std::fill(out.begin() + ptrdiff_t(written), out.begin() + ptrdiff_t(table[i].factorOffset), int16_t(0));
-    int16_t* at = out.data() + table[i].factorOffset;
-    for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
-      const std::vector<int16_t>& values = t.terms.q[mode];
-      if (mode > 0) {
-        at = std::copy(values.begin(), values.end(), at);
-        continue;
+    if (t.method != format::Method::Colour || i % stride_ == 0) { // not a colour-mode channel sharing channel 0's factors
+      std::fill(out.begin() + ptrdiff_t(written), out.begin() + ptrdiff_t(table[i].factorOffset), int16_t(0));
+      int16_t* at = out.data() + table[i].factorOffset;
+      for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
+        const std::vector<int16_t>& values = t.terms.q[mode];
+        if (mode > 0) {
+          at = std::copy(values.begin(), values.end(), at);
+          continue;
+        }
+        for (size_t k = 0; k < t.terms.terms(); ++k) { // each term's texel row, then its padding
+          at = std::copy_n(values.begin() + ptrdiff_t(k * grid_.texels), grid_.texels, at);
+          at = std::fill_n(at, pad, int16_t(0));
+        }
       }
-      for (size_t k = 0; k < t.terms.terms(); ++k) { // each term's texel row, then its padding
-        at = std::copy_n(values.begin() + ptrdiff_t(k * grid_.texels), grid_.texels, at);
-        at = std::fill_n(at, pad, int16_t(0));
-      }
+      written = size_t(at - out.data());
     }
-    at = std::copy(t.dc.q.begin(), t.dc.q.end(), at);
-    written = size_t(at - out.data());
+    if (!t.dc.q.empty()) written = size_t(std::copy(t.dc.q.begin(), t.dc.q.end(), out.begin() + ptrdiff_t(table[i].dcOffset)) - out.begin());
   }
   std::fill(out.begin() + ptrdiff_t(written), out.end(), int16_t(0)); // an empty model's one value
   factorsAddress_ = quantized_.address();

@@ -209,6 +209,12 @@ btfx_cli_test(compress_lumchroma RC 0 STDOUT "3 polygons x 3 channels, tpe3"
 btfx_cli_test(inspect_lumchroma RC 0 STDOUT "colour: lum/chroma" ARGS inspect ${scratch}/cz-ycc.btfm)
 btfx_cli_test(inspect_rgb RC 0 STDOUT "colour: RGB" ARGS inspect ${scratch}/cz.btfm)
 btfx_cli_test(compress_bad_colour RC 2 ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-bad.btfm --colour hsv)
+# Colour as a mode (issue 20): one tensor per polygon for its three channels; its alpha is tpe3.
+btfx_cli_test(compress_colour RC 0 STDOUT "3 polygons x 3 channels, colour"
+              ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz-colour.btfm --method colour --dc factored --bits auto --zstd)
+btfx_cli_test(inspect_colour RC 0 STDOUT "alpha:tpe3 .*colour +[0-9]" ARGS inspect ${scratch}/cz-colour.btfm)
+set_tests_properties(cli.compress_colour PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_colour)
+set_tests_properties(cli.inspect_colour PROPERTIES FIXTURES_REQUIRED cz_colour)
 set_tests_properties(cli.compress_lumchroma PROPERTIES FIXTURES_REQUIRED cz_db FIXTURES_SETUP cz_ycc)
 set_tests_properties(cli.inspect_lumchroma PROPERTIES FIXTURES_REQUIRED cz_ycc)
 set_tests_properties(cli.inspect_rgb PROPERTIES FIXTURES_REQUIRED cz_model)
@@ -578,9 +584,9 @@ set_tests_properties(cli.scene_unknown_camera PROPERTIES FIXTURES_REQUIRED demo_
 # btfx bench report (issue 16): the quick run as a smoke check, not a timing. The command checks the report
 # it wrote (every file there, every CSV row filled with finite numbers, every plot a PNG, report.md's plots
 # present) and exits 1 otherwise. Its rows: the 11 default methods x 5 thresholds on the sweep's polygons and
-# the 10 model methods on all of them; 10 models x 2 paths x 2 cameras x 2 sizes timed; 4 plots.
+# the 11 on all of them; 11 models x 2 paths x 2 cameras x 2 sizes timed; 4 plots.
 btfx_cli_test(bench_report_quick RC 0 LABELS gpu
-              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 65 compression rows, 80 timing rows, [0-9]+ error rows, 4 plots"
+              STDOUT "tpe3 +x1 .*dB vs database.*report\\.md: 66 compression rows, 88 timing rows, [0-9]+ error rows, 4 plots"
               ARGS bench report --quick -o ${scratch}/report --validate)
 # About 3 min under the CI build's sanitizers: started early, beside the demos, not last.
 set_tests_properties(cli.bench_report_quick PROPERTIES COST 5000)

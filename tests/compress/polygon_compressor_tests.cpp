@@ -1,8 +1,10 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "format/btf_database.h"
+#include "format/colour_terms.h"
 #include "format/model_format.h"
 #include "compress/polygon_compressor.h"
 #include "support/test_data.h"
@@ -120,4 +122,88 @@ TEST_CASE("a TPE tensor the term cap stops short of the rule switches to the met
   double rss = 0;
   for (size_t k = 0; k < got.size(); ++k) rss += (got[k] - p.values[k]) * (got[k] - p.values[k]);
   CHECK(rss <= switched.targetSquared * 1.0001);
+}
+
+TEST_CASE("colour as a mode meets the summed rule in fewer bytes where the colours vary together, and best takes it") {
+  // The synthetic BTF's colours are one albedo pattern scaled per channel under a white highlight: the
+  // three channels share their terms.
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 1);
+  const std::vector<ModelChannel> colour = compressPolygon(p, paperChannelOptions(Method::Colour), "p");
+  const std::vector<ModelChannel> tpe3 = compressPolygon(p, paperChannelOptions(Method::Tpe3), "p");
+  REQUIRE(colour.size() == 3);
+  size_t colourBytes = 0, tpe3Bytes = 0;
+  double tpe3Target = 0;
+  for (size_t c = 0; c < 3; ++c) {
+    CHECK(colour[c].method == Method::Colour);
+    colourBytes += storedBytes(colour[c]);
+    tpe3Bytes += storedBytes(tpe3[c]);
+    tpe3Target += tpe3[c].targetSquared;
+  }
+  MESSAGE("colour mode " << colourBytes << " B in " << colour[0].terms.terms() << " terms; tpe3 " << tpe3Bytes << " B in "
+                         << tpe3[0].terms.terms() + tpe3[1].terms.terms() + tpe3[2].terms.terms() << " terms");
+  CHECK(colour[0].targetSquared == doctest::Approx(tpe3Target));
+  CHECK(colour[0].residualSquared <= colour[0].targetSquared);
+  CHECK(colourBytes < 0.8 * double(tpe3Bytes));
+  // Best compares the colour tensor with the per-channel choice by bytes at the rule.
+  Model m;
+  m.grid = p.grid;
+  m.channels = 3;
+  m.mesh = test::fanMesh(1);
+  m.tensors = compressPolygonBest(p, paperChannelOptions(Method::Tpe3), "p");
+  CHECK(m.tensors[0].method == Method::Colour);
+  CHECK(decodeModelColour(m, 0).size() == 3);
+}
+
+TEST_CASE("colour as a mode: a grey database is refused, weighted missing textures fall back to tpe3, alpha is tpe3") {
+  const auto dir = test::freshDir("polygon_compressor_colour");
+  SyntheticBtfOptions data = test::smallBtf();
+  data.alphaFraction = 0.5;
+  DatabaseInfo info;
+  info.grid = data.grid;
+  info.mesh = test::fanMesh(4);
+  info.hasAlpha = true;
+  {
+    DatabaseWriter w(dir / "db.btfdb", info);
+    for (size_t i = 0; i < 4; ++i) w.write(syntheticPolygon(data, i));
+    w.commit();
+  }
+  CompressOptions o;
+  o.channel = paperChannelOptions(Method::Colour);
+  {
+    DatabaseReader db = DatabaseReader::open(dir / "db.btfdb").take();
+    const Model m = compressDatabase(db, o);
+    size_t colourPolygons = 0, alphas = 0;
+    for (size_t i = 0; i < m.polygonCount(); ++i) {
+      colourPolygons += colourMode(m, i);
+      if (const ModelChannel* a = m.alphaChannel(i)) alphas += a->method == Method::Tpe3;
+    }
+    CHECK(colourPolygons == 4);
+    CHECK(alphas > 0);
+    CHECK(decodeModel(encodeModel(m)).take().tensors[0].method == Method::Colour);
+  }
+  {
+    o.channel.missing = MissingMode::Weighted;
+    DatabaseReader db = DatabaseReader::open(dir / "db.btfdb").take();
+    const Model m = compressDatabase(db, o);
+    for (size_t i = 0; i < m.polygonCount(); ++i) {
+      const PolygonTextures p = db.read(i).take();
+      const bool missing = std::find(p.present.begin(), p.present.end(), uint8_t(0)) != p.present.end();
+      CHECK(colourMode(m, i) == !missing);
+    }
+  }
+  info.hasAlpha = false;
+  data.alphaFraction = 0;
+  data.channels = 1;
+  {
+    DatabaseWriter w(dir / "grey.btfdb", [&] {
+      DatabaseInfo g = info;
+      g.channels = 1;
+      return g;
+    }());
+    for (size_t i = 0; i < 4; ++i) w.write(syntheticPolygon(data, i));
+    w.commit();
+  }
+  DatabaseReader grey = DatabaseReader::open(dir / "grey.btfdb").take();
+  o.channel.missing = MissingMode::Dc;
+  CHECK_THROWS_WITH_AS(compressDatabase(grey, o), doctest::Contains("colour as a mode needs 3 colour channels"), Failure);
 }

@@ -5,6 +5,7 @@
 
 #include "compress/colour_space.h"
 #include "compress/polygon_compressor.h"
+#include "format/colour_terms.h"
 #include "format/btf_database.h"
 #include "engine/render/btf_view.h"
 #include "engine/render/database_source.h"
@@ -196,7 +197,7 @@ TEST_CASE("the factored path draws the decode path's picture, for every method")
   // agree to float round-off: within 1 code (8-bit sRGB) everywhere.
   test::GpuFixture gpu;
   for (const format::Method method :
-       {format::Method::Svd, format::Method::Tpe3, format::Method::Tpe4, format::Method::Tucker}) {
+       {format::Method::Svd, format::Method::Tpe3, format::Method::Tpe4, format::Method::Tucker, format::Method::Colour}) {
     const std::string name(format::methodName(method));
     CAPTURE(name);
     const format::Model model = knownModel(method);
@@ -340,6 +341,29 @@ TEST_CASE("a lum/chroma model draws the RGB model's picture, on the decode and t
     for (const glm::dvec3& at : {blend(1.0 / 3, 1.0 / 3, 1.0 / 3), blend(0.1, 0.8, 0.1), blend(0.8, 0.1, 0.1)})
       for (int ch = 0; ch < 3; ++ch) CHECK(std::abs(codeAt(b, v, at, ch) - codeAt(a, v, at, ch)) < 0.6);
     CHECK(codeAt(b, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02));
+  }
+}
+
+TEST_CASE("a colour-mode model draws the per-channel model's picture, on the decode and the factored path") {
+  test::GpuFixture gpu;
+  const format::Model channels = knownModel();
+  const format::Model colour = knownModel(format::Method::Colour);
+  REQUIRE(format::colourMode(colour, 0));
+  REQUIRE(colour.tensors[0].terms.terms() > 0);
+  for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
+    CAPTURE(engine::renderPathName(path));
+    for (engine::BtfView v : {viewFrom(45, 0, 90), viewFrom(-30, 10, 300)}) {
+      v.path = path;
+      const image::ImageData a = engine::renderBtfModel(gpu.device(), channels, v);
+      const image::ImageData b = engine::renderBtfModel(gpu.device(), colour, v);
+      for (const glm::dvec3& at : {blend(1.0 / 3, 1.0 / 3, 1.0 / 3), blend(0.1, 0.8, 0.1), blend(0.8, 0.1, 0.1)})
+        for (int ch = 0; ch < 3; ++ch) CHECK(std::abs(codeAt(b, v, at, ch) - codeAt(a, v, at, ch)) < 0.6);
+    }
+    engine::BtfView v = viewFrom(45, 0, 90);
+    v.path = path;
+    const image::ImageData b = engine::renderBtfModel(gpu.device(), colour, v);
+    CHECK(codeAt(b, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(68).epsilon(0.02)); // red, as the lum/chroma test reads it
+    CHECK(codeAt(b, v, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) > 100);                                  // blue 128: sRGB of it
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "compress/channel_compressor.h"
+#include "compress/polygon_compressor.h"
+#include "format/colour_terms.h"
 #include "bench/synthetic_btf.h"
 #include "engine/render/gpu_model.h"
 #include "engine/render/model_decode_pass.h"
@@ -30,7 +32,14 @@ SmallModel makeModel(format::Method method, bool separateDc) {
   const uint32_t polygons = 3;
   for (uint32_t p = 0; p < polygons; ++p) {
     const format::PolygonTextures textures = bench::syntheticPolygon(o, p);
-    for (uint32_t c = 0; c < 3; ++c) {
+    if (method == format::Method::Colour) { // one tensor for the three channels: the engine shares its factors
+      compress::ChannelOptions options = compress::paperChannelOptions(method);
+      options.rule.rssPerTexture = 2.0;
+      for (format::ModelChannel& c : compress::compressPolygon(textures, options, "test")) s.model.tensors.push_back(std::move(c));
+      REQUIRE(format::colourMode(s.model, p));
+      for (std::vector<double>& c : compress::decodeModelColour(s.model, p)) s.cpu.push_back(std::move(c));
+    }
+    for (uint32_t c = 0; c < 3 && method != format::Method::Colour; ++c) {
       compress::ChannelOptions options;
       options.method = method;
       options.separateDc = separateDc;
@@ -60,7 +69,7 @@ TEST_CASE("the compute pass decodes a model's textures from its 16-bit numbers a
     bool dc;
   };
   for (Case c : {Case{format::Method::Tpe3, true}, Case{format::Method::Tpe4, true}, Case{format::Method::Svd, false},
-                 Case{format::Method::Svd, true}, Case{format::Method::Tucker, true}}) {
+                 Case{format::Method::Svd, true}, Case{format::Method::Tucker, true}, Case{format::Method::Colour, true}}) {
     CAPTURE(format::methodName(c.method));
     CAPTURE(c.dc);
     const SmallModel s = makeModel(c.method, c.dc);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "format/colour_terms.h"
 #include "format/crc32.h"
 #include "format/model_format.h"
 #include "compress/colour_space.h"
@@ -368,4 +369,58 @@ TEST_CASE("zstd-coded factor blocks round-trip losslessly and smaller, and hosti
   const Result<Model> bad = decodeModel(withValidCrc(changed, good.size() - 8, at<uint32_t>(changed, good.size() - 8)), "m");
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().field == "tensor 0");
+}
+
+TEST_CASE("a colour-mode model round-trips, decodes within the summed rule, and hostile colour entries are refused") {
+  const PolygonTextures p = syntheticPolygon(test::smallBtf(), 0);
+  ChannelOptions options = paperChannelOptions(Method::Colour);
+  options.factorDc = true;
+  options.fewerBits = true;
+  Model m;
+  m.grid = p.grid;
+  m.channels = 3;
+  m.mesh = test::fanMesh(1);
+  m.tensors = compressPolygon(p, options, "p");
+  m.entropyCoded = true;
+  REQUIRE(colourMode(m, 0));
+  CHECK(m.tensors[0].terms.terms() > 0);
+  CHECK(m.tensors[0].terms.dims == std::vector<size_t>{m.grid.texels, m.grid.views(), m.grid.lights(), 3});
+  CHECK(m.tensors[1].terms.terms() == 0);
+  CHECK(m.tensors[2].terms.terms() == 0);
+  const Model back = decodeModel(encodeModel(m)).take();
+  REQUIRE(colourMode(back, 0));
+  CHECK(back.entropyCoded);
+  CHECK(back.tensors[0].terms.q == m.tensors[0].terms.q);
+  CHECK(back.tensors[0].terms.bits == m.tensors[0].terms.bits);
+  const std::vector<std::vector<double>> decoded = decodeModelColour(back, 0);
+  CHECK(decoded == decodeModelColour(m, 0));
+  const size_t n = m.grid.textures() * m.grid.texels;
+  double residual = 0;
+  for (size_t c = 0; c < 3; ++c)
+    for (size_t k = 0; k < n; ++k) residual += (decoded[c][k] - double(p.values[c * n + k])) * (decoded[c][k] - double(p.values[c * n + k]));
+  // The rule summed over the three channels: 15^2 per texture each.
+  CHECK(m.tensors[0].targetSquared == doctest::Approx(3 * 15.0 * 15.0 * double(m.grid.textures())));
+  CHECK(residual == doctest::Approx(m.tensors[0].residualSquared).epsilon(1e-6));
+  CHECK(residual <= m.tensors[0].targetSquared);
+  CHECK(residual > 0.1 * m.tensors[0].targetSquared); // a real expansion
+  CHECK_THROWS_AS(decodeModelChannel(m.grid, m.tensors[0]), Failure); // a colour channel decodes with its polygon
+
+  // Polygon 0's channel 0 entry turned tpe3 (in an uncoded model, whose factor block a tpe3 entry reads
+  // in part): two of its three entries are colour-mode.
+  Model plain = m;
+  plain.entropyCoded = false;
+  const std::vector<std::byte> good = encodeModel(plain);
+  const size_t entry = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
+  CHECK(at<uint32_t>(good, entry) == 4u);
+  CHECK(decodeModel(withValidCrc(good, entry, 1), "m").error().describe() ==
+        "m: tensor 0: a colour-mode polygon needs all of its 3 colour entries colour-mode (2 of 3 are)");
+  CHECK(decodeModel(withValidCrc(good, entry + 64, 5), "m").error().message == "unknown method 5");
+  // In memory: terms in another channel's entry, or a colour-mode entry in a grey model, are refused.
+  Model shared = m;
+  shared.tensors[1].terms = m.tensors[0].terms;
+  CHECK_THROWS_AS(encodeModel(shared), Failure);
+  Model grey = m;
+  grey.channels = 1;
+  grey.tensors.resize(1);
+  CHECK_THROWS_AS(encodeModel(grey), Failure);
 }
