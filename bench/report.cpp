@@ -190,6 +190,7 @@ compress::CompressOptions compressOptions(const MethodSpec& m, double threshold)
   o.channel.refine = m.refine;
   o.channel.factorDc = m.factorDc;
   o.channel.fewerBits = m.fewerBits;
+  o.channel.entropyCoded = m.zstd;
   o.channel.missing = m.weighted ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
   o.colourSpace = m.colour;
   o.best = m.best;

@@ -30,7 +30,7 @@ Command addBenchReportCommand(CLI::App& root) {
       ->check(CLI::Range(1, 200000));
   app->add_option("--methods", o->methods, "Methods, comma-separated (default all: svd, tpe3, tpe4, tucker, tpe3+lumchroma, "
                                            "tpe3+refine, tpe3+weighted, tpe3+dcfactored, tpe3+bits, tpe3+compact, tpe3+colour; by name only: "
-                                           "tpe3+compact+refine, best+compact+zstd, best+compact+refine+zstd)")
+                                           "tpe3+compact+refine, best+compact+zstd, best+compact+refine+zstd, colour+compact+zstd)")
       ->delimiter(',');
   app->add_option("--thresholds", o->thresholds,
                   "Stopping-rule thresholds as multiples of the paper's squared-error target, comma-separated (default "

@@ -72,6 +72,7 @@ Command addCompressCommand(CLI::App& root) {
             options.channel.doubleSearch = o->doubleSearch;
             options.channel.factorDc = o->dc == "factored";
             options.channel.fewerBits = o->bits == "auto";
+            options.channel.entropyCoded = o->zstd;
             options.colourSpace = o->colour == "lumchroma" ? format::ColourSpace::LumChroma : format::ColourSpace::Rgb;
             options.channel.missing = o->missing == "weighted" ? compress::MissingMode::Weighted : compress::MissingMode::Dc;
             options.channel.rule.maxTerms = o->maxTerms;

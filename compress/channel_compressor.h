@@ -57,6 +57,9 @@ struct ChannelOptions {
   // (svd, tpe3, tpe4) and keep whichever meets it in the fewest bytes (polygon_compressor.h). The
   // model records each tensor's method, so the engine decodes it either way.
   bool switchAtTermCap = true;
+  // The model's factor blocks will be zstd-coded (`btfx compress --zstd`): the choices between methods
+  // (`--method best`, the term-cap switch) compare the coded bytes.
+  bool entropyCoded = false;
 };
 
 // Phases of compressPacked, timed on the thread's CPU clock (the speed profile of `btfx bench compress`).

@@ -39,10 +39,10 @@ ModelChannel compressOne(const Grid& grid, std::span<const float> values, const 
 
 // Keeps whichever of the two meets the rule in fewer stored bytes; where neither does, whichever comes
 // closer to it (the term cap stopped both: bytes are then the cap's, and the error is what differs).
-void keepBetter(ModelChannel& best, ModelChannel&& got) {
+void keepBetter(ModelChannel& best, ModelChannel&& got, bool coded) {
   const bool met = got.residualSquared <= got.targetSquared;
   const bool bestMet = best.residualSquared <= best.targetSquared;
-  const bool better = met ? !bestMet || storedBytes(got) < storedBytes(best)
+  const bool better = met ? !bestMet || storedBytes(got, coded) < storedBytes(best, coded)
                           : !bestMet && got.residualSquared / got.targetSquared < best.residualSquared / best.targetSquared;
   if (better) best = std::move(got);
 }
@@ -69,7 +69,8 @@ ModelChannel compressMeetingRule(const Grid& grid, std::span<const float> values
       !options.switchAtTermCap)
     return chosen;
   for (Method m : kAllMethods)
-    if (m != options.method) keepBetter(chosen, compressOne(grid, values, withMethod(options, m), label, present));
+    if (m != options.method)
+      keepBetter(chosen, compressOne(grid, values, withMethod(options, m), label, present), options.entropyCoded);
   return chosen;
 }
 
@@ -80,9 +81,9 @@ bool colourModeApplies(const PolygonTextures& p, const ChannelOptions& options) 
   return p.channels == format::kColourModeChannels && (options.missing == MissingMode::Dc || !anyMissing(p));
 }
 
-size_t polygonBytes(std::span<const ModelChannel> channels) {
+size_t polygonBytes(std::span<const ModelChannel> channels, bool coded) {
   size_t n = 0;
-  for (const ModelChannel& c : channels) n += storedBytes(c);
+  for (const ModelChannel& c : channels) n += storedBytes(c, coded);
   return n;
 }
 bool allMeetRule(std::span<const ModelChannel> channels) {
@@ -137,13 +138,14 @@ std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const Channe
   if (!best) return compressMeetingRule(p.grid, a, o, label, p.present);
   ModelChannel chosen = compressOne(p.grid, a, withMethod(o, kAllMethods[0]), label, p.present);
   for (size_t k = 1; k < std::size(kAllMethods); ++k)
-    keepBetter(chosen, compressOne(p.grid, a, withMethod(o, kAllMethods[k]), label, p.present));
+    keepBetter(chosen, compressOne(p.grid, a, withMethod(o, kAllMethods[k]), label, p.present), o.entropyCoded);
   return chosen;
 }
 
-size_t storedBytes(const ModelChannel& c) {
-  if (c.method == Method::Tucker) return tuckerBytes(c.tucker) + 16 + format::dcBytes(c.dc);
-  return format::expansionBytes(c.terms) + format::dcBytes(c.dc);
+size_t storedBytes(const ModelChannel& c, bool coded) {
+  const size_t bytes = c.method == Method::Tucker ? tuckerBytes(c.tucker) + 16 + format::dcBytes(c.dc)
+                                                  : format::expansionBytes(c.terms) + format::dcBytes(c.dc);
+  return coded ? bytes - format::factorBlockBytes(c, false) + format::factorBlockBytes(c, true) : bytes;
 }
 
 std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,
@@ -151,11 +153,11 @@ std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const Ch
   std::vector<ModelChannel> best = compressPolygon(p, withMethod(options, kAllMethods[0]), where);
   for (size_t k = 1; k < std::size(kAllMethods); ++k) {
     std::vector<ModelChannel> got = compressPolygon(p, withMethod(options, kAllMethods[k]), where);
-    for (size_t c = 0; c < got.size(); ++c) keepBetter(best[c], std::move(got[c]));
+    for (size_t c = 0; c < got.size(); ++c) keepBetter(best[c], std::move(got[c]), options.entropyCoded);
   }
   if (!colourModeApplies(p, options)) return best;
   std::vector<ModelChannel> colour = compressColourPolygon(p, withMethod(options, Method::Colour), where);
-  if (meetsRule(colour[0]) && (!allMeetRule(best) || polygonBytes(colour) < polygonBytes(best))) return colour;
+  if (meetsRule(colour[0]) && (!allMeetRule(best) || polygonBytes(colour, options.entropyCoded) < polygonBytes(best, options.entropyCoded))) return colour;
   return best;
 }
 

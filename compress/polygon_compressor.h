@@ -47,13 +47,16 @@ std::vector<float> alphaSamples(const PolygonTextures& p);
 std::optional<ModelChannel> compressAlpha(const PolygonTextures& p, const ChannelOptions& options, bool best,
                                           const std::string& where);
 
-// Beyond the paper: each channel tensor compressed by svd, tpe3 and tpe4, keeping
-// whichever meets the rule in the fewest stored bytes. The model records the method per tensor.
+// Beyond the paper: each channel tensor compressed by svd, tpe3 and tpe4, keeping whichever meets the rule in
+// the fewest stored bytes, and for three channels the polygon as one colour-mode tensor (colour_mode.h)
+// where that meets the rule in fewer bytes than the three; bytes as coded where options.entropyCoded. The
+// model records the method per tensor.
 std::vector<ModelChannel> compressPolygonBest(const PolygonTextures& p, const ChannelOptions& options,
                                               const std::string& where);
 
-// Stored bytes of a channel tensor: factors, coefficients and scales, DC.
-size_t storedBytes(const ModelChannel& channel);
+// Stored bytes of a channel tensor: factors, coefficients and scales, DC; `coded`: with the factor block
+// zstd-coded as a coded model (Model::entropyCoded) stores it.
+size_t storedBytes(const ModelChannel& channel, bool coded = false);
 
 // ChannelOptions for a method with the paper's conventions (DC separation for TPE, none for SVD).
 ChannelOptions paperChannelOptions(Method method);

@@ -157,6 +157,29 @@ uint32_t entryTerms(const ModelChannel& t) {
   return uint32_t(t.method == Method::Tucker ? t.tucker.ranks[0] : t.terms.terms());
 }
 
+// A zstd context as coded models use it: level kZstdLevel, each frame with its content size and checksum (a
+// block that decodes is the block written).
+using ZstdContext = std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)>;
+ZstdContext zstdContext() {
+  ZstdContext c(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  ZSTD_CCtx_setParameter(c.get(), ZSTD_c_compressionLevel, kZstdLevel);
+  ZSTD_CCtx_setParameter(c.get(), ZSTD_c_checksumFlag, 1);
+  return c;
+}
+
+// An entry's factor block (`bytes` of it uncoded) as a coded model stores it: u32 size n, then n bytes of one frame.
+std::vector<std::byte> codedFactors(ZSTD_CCtx* cctx, const ModelChannel& t, uint64_t bytes) {
+  std::vector<std::byte> raw(bytes);
+  writeFactors(raw.data(), t);
+  std::vector<std::byte> coded(4 + ZSTD_compressBound(raw.size()));
+  const size_t n = ZSTD_compress2(cctx, coded.data() + 4, coded.size() - 4, raw.data(), raw.size());
+  if (ZSTD_isError(n)) throw Failure(runtimeError(std::string("zstd: ") + ZSTD_getErrorName(n)));
+  const uint32_t size = uint32_t(n);
+  std::memcpy(coded.data(), &size, 4);
+  coded.resize(4 + n);
+  return coded;
+}
+
 // Whether a Tucker channel's arrays agree with its ranks and the grid's packed dims.
 bool tuckerConsistent(const QuantizedTucker& t, const std::vector<size_t>& dims) {
   if (t.dims != dims || t.ranks.size() != 3 || t.q.size() != 3 || t.scales.size() != 3) return false;
@@ -203,6 +226,14 @@ std::vector<uint32_t> presenceBits(std::span<const uint8_t> present) {
   return words;
 }
 
+size_t factorBlockBytes(const ModelChannel& t, bool coded) {
+  const std::vector<size_t>& dims = t.method == Method::Tucker ? t.tucker.dims : t.terms.dims;
+  const uint64_t bytes = entryFactorBytes(t, dims);
+  if (!coded || bytes == 0) return bytes;
+  const ZstdContext cctx = zstdContext();
+  return codedFactors(cctx.get(), t, bytes).size();
+}
+
 std::vector<std::byte> encodeModel(const Model& model) {
   const Grid& g = model.grid;
   if (!meshProblem(model.mesh).empty()) throw Failure(inputError({}, "mesh", meshProblem(model.mesh)));
@@ -233,13 +264,7 @@ std::vector<std::byte> encodeModel(const Model& model) {
   const uint64_t presenceOffset = placeBlock(0, presenceBytes);
   std::vector<Layout> layouts(entries.size());
   uint64_t cursor = presenceOffset + presenceBytes;
-  // One zstd context for every entry of a coded model. The frame carries its content size and checksum:
-  // a block that decodes is the block written.
-  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> cctx(model.entropyCoded ? ZSTD_createCCtx() : nullptr, ZSTD_freeCCtx);
-  if (cctx) {
-    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, kZstdLevel);
-    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
-  }
+  const ZstdContext cctx = model.entropyCoded ? zstdContext() : ZstdContext(nullptr, ZSTD_freeCCtx); // one for every entry
   for (size_t i = 0; i < entries.size(); ++i) {
     if (!entries[i]) continue;
     const ModelChannel& t = *entries[i];
@@ -249,16 +274,8 @@ std::vector<std::byte> encodeModel(const Model& model) {
       throw Failure(inputError({}, "tensor " + std::to_string(i), "terms do not match the grid"));
     uint64_t stored = entryFactorBytes(t, dims);
     if (model.entropyCoded && stored > 0) {
-      std::vector<std::byte> raw(stored);
-      writeFactors(raw.data(), t);
-      std::vector<std::byte>& coded = layouts[i].coded;
-      coded.resize(4 + ZSTD_compressBound(raw.size()));
-      const size_t n = ZSTD_compress2(cctx.get(), coded.data() + 4, coded.size() - 4, raw.data(), raw.size());
-      if (ZSTD_isError(n)) throw Failure(runtimeError(std::string("zstd: ") + ZSTD_getErrorName(n)));
-      const uint32_t size = uint32_t(n);
-      std::memcpy(coded.data(), &size, 4);
-      coded.resize(4 + n);
-      stored = coded.size();
+      layouts[i].coded = codedFactors(cctx.get(), t, stored);
+      stored = layouts[i].coded.size();
     }
     layouts[i].factors = placeBlock(cursor, stored);
     cursor = layouts[i].factors + stored;

@@ -77,6 +77,10 @@ struct Model {
 // Presence words of one polygon from per-texture flags (1 = captured), as Model::presence holds them.
 std::vector<uint32_t> presenceBits(std::span<const uint8_t> present);
 
+// Bytes of an entry's factor block in a file: uncoded, or zstd-coded as a coded model (Model::entropyCoded)
+// stores it, the u32 size and the frame; 0 for an entry without factors.
+size_t factorBlockBytes(const ModelChannel& channel, bool coded);
+
 // Serialises a model (checked: sizes consistent, mesh valid) to bytes.
 std::vector<std::byte> encodeModel(const Model& model);
 // Writes atomically; Failure(Runtime) on I/O errors.

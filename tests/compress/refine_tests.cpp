@@ -39,23 +39,28 @@ TEST_CASE("refinement never raises the error and needs no more terms than greedy
   MESSAGE("tpe3 terms: greedy " << greedy.terms.terms() << ", refined " << refined.terms.terms());
 }
 
-TEST_CASE("the per-polygon method choice keeps the fewest bytes that meet the rule") {
+TEST_CASE("the per-polygon method choice keeps the fewest bytes that meet the rule, coded bytes for a coded model") {
   const PolygonTextures p = syntheticPolygon(btfx::test::smallBtf(), 6);
-  const std::vector<ModelChannel> best = compressPolygonBest(p, paperChannelOptions(Method::Tpe3), "p");
-  const auto bytes = [](const std::vector<ModelChannel>& channels) {
-    size_t n = 0;
-    for (const ModelChannel& c : channels) n += storedBytes(c);
-    return n;
-  };
-  for (const ModelChannel& c : best) CHECK(c.residualSquared <= c.targetSquared);
-  for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4, Method::Colour}) {
-    CAPTURE(methodName(m));
-    CHECK(bytes(best) <= bytes(compressPolygon(p, paperChannelOptions(m), "p")));
-  }
-  // Where the polygon keeps per-channel tensors, each is the smallest of the three methods.
-  if (best[0].method != Method::Colour)
-    for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
-      const std::vector<ModelChannel> one = compressPolygon(p, paperChannelOptions(m), "p");
-      for (size_t c = 0; c < best.size(); ++c) CHECK(storedBytes(best[c]) <= storedBytes(one[c]));
+  for (const bool coded : {false, true}) {
+    CAPTURE(coded);
+    ChannelOptions options = paperChannelOptions(Method::Tpe3);
+    options.entropyCoded = coded;
+    const std::vector<ModelChannel> best = compressPolygonBest(p, options, "p");
+    const auto bytes = [&](const std::vector<ModelChannel>& channels) {
+      size_t n = 0;
+      for (const ModelChannel& c : channels) n += storedBytes(c, coded);
+      return n;
+    };
+    for (const ModelChannel& c : best) CHECK(c.residualSquared <= c.targetSquared);
+    for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4, Method::Colour}) {
+      CAPTURE(methodName(m));
+      CHECK(bytes(best) <= bytes(compressPolygon(p, paperChannelOptions(m), "p")));
     }
+    // Where the polygon keeps per-channel tensors, each is the smallest of the three methods.
+    if (best[0].method != Method::Colour)
+      for (Method m : {Method::Svd, Method::Tpe3, Method::Tpe4}) {
+        const std::vector<ModelChannel> one = compressPolygon(p, paperChannelOptions(m), "p");
+        for (size_t c = 0; c < best.size(); ++c) CHECK(storedBytes(best[c], coded) <= storedBytes(one[c], coded));
+      }
+  }
 }
