@@ -5,7 +5,7 @@
 #   fidelity.h       renders against a synthetic capture's ground truth, captured and off the lattice
 #   held_back.h      a capture with some slots held back from acquisition (interpolation, not memorisation)
 #   report.h         `btfx bench report`: speed against error end to end (report_format.cpp: its tables;
-#                    report_plots.h: its gnuplot plots)
+#                    report_plots.h: its gnuplot plots; equal_psnr.h: sizes at equal image error)
 #   demo.h           the whole pipeline on the built-in post box, each stage timed against its error
 # The btfx command's `bench` and `demo` subcommands only parse options and call these.
 add_library(btfx_bench STATIC
@@ -20,6 +20,7 @@ add_library(btfx_bench STATIC
   report.cpp
   report_format.cpp
   report_plots.cpp
+  equal_psnr.cpp
 )
 target_include_directories(btfx_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btfx_bench PUBLIC btfx_scene btfx_engine btfx_compress btfx_format btfx_base

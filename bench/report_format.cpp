@@ -1,10 +1,12 @@
 // The report's tables as Markdown and CSV, and the check that a written report is complete.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "bench/equal_psnr.h"
 #include "bench/report.h"
 #include "engine/render/btf_model_pass.h"
 
@@ -131,6 +133,36 @@ Table stagesTable(const Report& r) {
 }
 
 std::string md(const Table& t) { return markdownTable(t.header, t.rows); }
+
+// Each method's size against svd's at svd's own PSNR (equal_psnr.h), one column per svd sweep point; empty
+// without svd's sweep rows.
+std::string equalPsnrSection(const Report& r) {
+  std::vector<const ReportCompression*> reference;
+  std::vector<std::string> methods;
+  for (const ReportCompression& c : r.compression) {
+    if (!c.sweep || !c.rendered) continue;
+    if (c.method == "svd") reference.push_back(&c);
+    else if (std::find(methods.begin(), methods.end(), c.method) == methods.end()) methods.push_back(c.method);
+  }
+  if (reference.empty() || methods.empty()) return {};
+  Row header{"method"};
+  for (const ReportCompression* ref : reference)
+    header.push_back("at svd's x" + num(ref->threshold, 3) + " (" + num(ref->psnrVsDatabase) + " dB)");
+  std::vector<Row> rows;
+  for (const std::string& m : methods) {
+    Row row{m};
+    for (const ReportCompression* ref : reference) {
+      const std::optional<EqualPsnrRatio> e = smallerAtEqualPsnr(r.compression, m, "svd", ref->threshold);
+      row.push_back(!e ? "-" : (e->atLeast ? ">= " : "") + num(e->ratio) + "x");
+    }
+    rows.push_back(row);
+  }
+  return "### At equal image error\n\nHow many times smaller than svd each method's sweep is at svd's own PSNR against the "
+         "raw database: its bytes per polygon interpolated log-linearly between the two sweep points that bracket that PSNR "
+         "(`bench/equal_psnr.h`); \">=\" where even its loosest point renders above it (a lower bound), \"-\" where its "
+         "tightest point renders below it.\n\n" +
+         markdownTable(header, rows);
+}
 std::string csv(const Table& t) { return csvTable(t.header, t.rows); }
 
 std::vector<std::string> splitCsvLine(const std::string& line) {
@@ -203,6 +235,7 @@ std::string formatReportMarkdown(const Report& r) {
        "the stored factors, scales and DC of every channel and alpha; `database_to_model` is the file sizes' ratio. "
        "`approximation_rate` is sqrt(sum |R|^2 / sum |A|^2) over the colour tensors.\n\n";
   s << md(compressionTable(r));
+  s << equalPsnrSection(r);
   s << "![Rate against distortion](plots/rate_distortion.png)\n\n![Tensor error against size](plots/rate_tensor.png)\n\n"
        "![Compression time against error](plots/compress_time.png)\n\n";
 

@@ -1,8 +1,10 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "base/error.h"
+#include "bench/equal_psnr.h"
 #include "bench/held_back.h"
 #include "bench/report.h"
 #include "capture/format/capture_set.h"
@@ -130,4 +132,33 @@ TEST_CASE("held-back slots: the copy reads as a capture set with them missing; a
     CHECK(std::string(f.what()).find("rig.json") != std::string::npos);
     CHECK(std::string(f.what()).find("missing already") != std::string::npos);
   }
+}
+
+TEST_CASE("sizes at equal image error interpolate the sweep log-linearly, bound from below, and say where they cannot") {
+  const auto row = [](const std::string& method, double threshold, double psnr, double bytes) {
+    bench::ReportCompression c;
+    c.method = method, c.threshold = threshold, c.psnrVsDatabase = psnr, c.bytesPerPolygon = bytes;
+    return c;
+  };
+  bench::Report r;
+  r.compression = {row("svd", 4, 42, 500),  row("svd", 1, 46, 1000), row("m", 4, 41, 100), row("m", 1, 45, 200),
+                   row("m", 0.5, 47, 400), row("loose", 4, 43, 250)};
+  bench::ReportCompression whole = row("m", 1, 46, 10); // a whole-model row is not a sweep point
+  whole.sweep = false;
+  r.compression.push_back(whole);
+  const std::optional<bench::EqualPsnrRatio> x1 = bench::smallerAtEqualPsnr(r.compression, "m", "svd", 1);
+  REQUIRE(x1);
+  CHECK(x1->ratio == doctest::Approx(1000 / std::sqrt(200.0 * 400.0))); // halfway between 45 and 47 dB
+  CHECK_FALSE(x1->atLeast);
+  CHECK(bench::smallerAtEqualPsnr(r.compression, "m", "svd", 4)->ratio == doctest::Approx(500 / (100 * std::pow(2.0, 0.25))));
+  const std::optional<bench::EqualPsnrRatio> bound = bench::smallerAtEqualPsnr(r.compression, "loose", "svd", 4);
+  REQUIRE(bound);
+  CHECK(bound->atLeast); // its only point renders at 43 dB, above svd's 42
+  CHECK(bound->ratio == doctest::Approx(2.0));
+  CHECK_FALSE(bench::smallerAtEqualPsnr(r.compression, "loose", "svd", 1)); // 43 dB never reaches svd's 46
+  CHECK_FALSE(bench::smallerAtEqualPsnr(r.compression, "m", "svd", 2));     // no svd row at x2
+  const std::string md = bench::formatReportMarkdown(r);
+  CHECK(md.find("At equal image error") != std::string::npos);
+  CHECK(md.find("| m | 4.20x | 3.54x |") != std::string::npos);
+  CHECK(md.find("| loose | >= 2.00x | - |") != std::string::npos);
 }
