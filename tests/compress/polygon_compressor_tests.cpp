@@ -14,6 +14,23 @@ using namespace btfx::compress;
 using namespace btfx::format;
 using namespace btfx::bench;
 
+namespace {
+
+// A raw database at `path` of `count` synthetic polygons of `data` on a fan mesh; the polygons it holds.
+std::vector<PolygonTextures> writeDatabase(const std::filesystem::path& path, const SyntheticBtfOptions& data, size_t count,
+                                           DatabaseInfo info) {
+  info.grid = data.grid;
+  info.channels = uint32_t(data.channels);
+  info.mesh = test::fanMesh(count);
+  std::vector<PolygonTextures> polygons;
+  DatabaseWriter w(path, info);
+  for (size_t i = 0; i < count; ++i) w.write(polygons.emplace_back(syntheticPolygon(data, i)));
+  w.commit();
+  return polygons;
+}
+
+} // namespace
+
 TEST_CASE("compressing a database gives byte-identical models for any thread count") {
   const auto dir = test::freshDir("polygon_compressor");
   DatabaseInfo info;
@@ -44,16 +61,9 @@ TEST_CASE("a database with alpha and missing textures gives a model with presenc
   SyntheticBtfOptions data = test::smallBtf();
   data.alphaFraction = 0.5;
   DatabaseInfo info;
-  info.grid = data.grid;
-  info.mesh = test::fanMesh(6);
   info.hasAlpha = true;
   info.lightElevationStartDeg = -30;
-  std::vector<PolygonTextures> polygons;
-  {
-    DatabaseWriter w(dir / "db.btfdb", info);
-    for (size_t i = 0; i < 6; ++i) w.write(polygons.emplace_back(syntheticPolygon(data, i)));
-    w.commit();
-  }
+  const std::vector<PolygonTextures> polygons = writeDatabase(dir / "db.btfdb", data, 6, info);
   DatabaseReader db = DatabaseReader::open(dir / "db.btfdb").take();
   const Model m = compressDatabase(db, CompressOptions{});
   CHECK(m.lightElevationStartDeg == -30.0f);
@@ -159,14 +169,8 @@ TEST_CASE("colour as a mode: a grey database is refused, weighted missing textur
   SyntheticBtfOptions data = test::smallBtf();
   data.alphaFraction = 0.5;
   DatabaseInfo info;
-  info.grid = data.grid;
-  info.mesh = test::fanMesh(4);
   info.hasAlpha = true;
-  {
-    DatabaseWriter w(dir / "db.btfdb", info);
-    for (size_t i = 0; i < 4; ++i) w.write(syntheticPolygon(data, i));
-    w.commit();
-  }
+  writeDatabase(dir / "db.btfdb", data, 4, info);
   CompressOptions o;
   o.channel = paperChannelOptions(Method::Colour);
   {
@@ -194,15 +198,7 @@ TEST_CASE("colour as a mode: a grey database is refused, weighted missing textur
   info.hasAlpha = false;
   data.alphaFraction = 0;
   data.channels = 1;
-  {
-    DatabaseWriter w(dir / "grey.btfdb", [&] {
-      DatabaseInfo g = info;
-      g.channels = 1;
-      return g;
-    }());
-    for (size_t i = 0; i < 4; ++i) w.write(syntheticPolygon(data, i));
-    w.commit();
-  }
+  writeDatabase(dir / "grey.btfdb", data, 4, info);
   DatabaseReader grey = DatabaseReader::open(dir / "grey.btfdb").take();
   o.channel.missing = MissingMode::Dc;
   CHECK_THROWS_WITH_AS(compressDatabase(grey, o), doctest::Contains("colour as a mode needs 3 colour channels"), Failure);
