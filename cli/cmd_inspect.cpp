@@ -1,4 +1,5 @@
 // btfx inspect MODEL: per-method terms, bytes, error and timing of a compressed model.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -48,9 +49,10 @@ Command addInspectCommand(CLI::App& root) {
               double bytes = 0, worstRatio = 0;
             };
             std::map<std::string, Sum> byMethod;
-            auto add = [&](const format::ModelChannel& t, const std::string& prefix) {
+            // A colour-mode polygon is one tensor: its channel 1 and 2 entries add their DC bytes only.
+            auto add = [&](const format::ModelChannel& t, const std::string& prefix, bool holdsTerms = true) {
               Sum& s = byMethod[prefix + std::string(format::methodName(t.method))];
-              ++s.tensors;
+              s.tensors += holdsTerms ? 1 : 0;
               const bool tucker = t.method == format::Method::Tucker;
               const size_t terms = tucker ? t.tucker.ranks[0] : t.terms.terms(); // tucker: texel basis size
               s.terms += terms;
@@ -64,7 +66,12 @@ Command addInspectCommand(CLI::App& root) {
               s.worstRatio = std::max(s.worstRatio, ratio);
               s.unmet += ratio > 1 ? 1 : 0;
             };
-            for (const format::ModelChannel& t : model.tensors) add(t, "");
+            if (std::any_of(model.tensors.begin(), model.tensors.end(), [](const format::ModelChannel& t) { return t.method == format::Method::Colour; }))
+              std::printf("colour-mode rows: one tensor per polygon for its three colour channels\n");
+            for (size_t i = 0; i < model.tensors.size(); ++i) {
+              const format::ModelChannel& t = model.tensors[i];
+              add(t, "", t.method != format::Method::Colour || i % model.channels == 0);
+            }
             for (size_t p = 0; p < model.polygonCount(); ++p)
               if (const format::ModelChannel* a = model.alphaChannel(p)) add(*a, "alpha:");
             std::printf("%-10s %8s %10s %9s %12s %10s %12s %6s\n", "method", "tensors", "avg terms", "max",
