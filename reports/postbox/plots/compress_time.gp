@@ -18,4 +18,5 @@ plot 'compress_time.dat' index 0 using 1:2 with linespoints title "svd", \
      'compress_time.dat' index 6 using 1:2 with linespoints title "tpe3+weighted", \
      'compress_time.dat' index 7 using 1:2 with linespoints title "tpe3+dcfactored", \
      'compress_time.dat' index 8 using 1:2 with linespoints title "tpe3+bits", \
-     'compress_time.dat' index 9 using 1:2 with linespoints title "tpe3+compact"
+     'compress_time.dat' index 9 using 1:2 with linespoints title "tpe3+compact", \
+     'compress_time.dat' index 10 using 1:2 with linespoints title "tpe3+colour"

@@ -18,4 +18,5 @@ plot 'rate_distortion.dat' index 0 using 1:2 with linespoints title "svd", \
      'rate_distortion.dat' index 6 using 1:2 with linespoints title "tpe3+weighted", \
      'rate_distortion.dat' index 7 using 1:2 with linespoints title "tpe3+dcfactored", \
      'rate_distortion.dat' index 8 using 1:2 with linespoints title "tpe3+bits", \
-     'rate_distortion.dat' index 9 using 1:2 with linespoints title "tpe3+compact"
+     'rate_distortion.dat' index 9 using 1:2 with linespoints title "tpe3+compact", \
+     'rate_distortion.dat' index 10 using 1:2 with linespoints title "tpe3+colour"
