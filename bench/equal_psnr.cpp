@@ -10,7 +10,7 @@ std::optional<EqualPsnrRatio> smallerAtEqualPsnr(const std::vector<ReportCompres
   const ReportCompression* ref = nullptr;
   std::vector<const ReportCompression*> points;
   for (const ReportCompression& r : rows) {
-    if (!r.sweep || !r.rendered || !std::isfinite(r.psnrVsDatabase) || r.bytesPerPolygon <= 0) continue;
+    if (!r.sweep || !std::isfinite(r.psnrVsDatabase) || r.bytesPerPolygon <= 0) continue;
     if (r.method == reference && r.threshold == threshold) ref = &r;
     if (r.method == method) points.push_back(&r);
   }

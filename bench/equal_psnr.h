@@ -16,7 +16,7 @@ struct EqualPsnrRatio {
   bool atLeast = false; // the method's loosest sweep point already renders above that PSNR: a lower bound
 };
 
-// The method's sweep rows (rendered, `sweep`) give bytes per polygon against PSNR vs the raw database; its
+// The method's sweep rows (`sweep`) give bytes per polygon against PSNR vs the raw database; its
 // bytes at the reference's PSNR at `threshold` are interpolated log-linearly between the two points that
 // bracket it. nullopt where a row is missing or the method's tightest point renders below that PSNR.
 std::optional<EqualPsnrRatio> smallerAtEqualPsnr(const std::vector<ReportCompression>& rows, const std::string& method,

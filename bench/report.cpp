@@ -19,7 +19,6 @@
 #include "bench/percentile.h"
 #include "bench/render_bench.h"
 #include "bench/report_plots.h"
-#include "bench/table2_bench.h"
 #include "capture/synth/synth.h"
 #include "compress/polygon_compressor.h"
 #include "engine/render/database_source.h"
@@ -475,7 +474,7 @@ Report runReport(const ReportOptions& requested, const std::function<void(const 
                   row.method.c_str(), row.threshold, row.polygons, row.terms, row.bytesPerPolygon, row.cpuMsPerPolygon);
     char error[64];
     std::snprintf(error, sizeof error, "%6.2f dB vs database", row.psnrVsDatabase);
-    say(line + std::string(row.rendered ? error : "(a benchmark row: not drawn)"));
+    say(line + std::string(error));
   };
   for (const std::string& name : o.methods) {
     const MethodSpec& m = methodSpec(name);

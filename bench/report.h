@@ -84,10 +84,8 @@ struct ReportCompression {
   size_t nonConverged = 0, unmet = 0; // power searches at the iteration cap; tensors short of the rule
   double approximationRate = 0;  // sqrt(sum ||R||^2 / sum ||A||^2) over the colour tensors
   double residualToTarget = 0;   // sum ||R||^2 / sum of the rule's targets
-  bool rendered = true;          // false: a benchmark row, no model to draw
   // Captured conditions, decode path, over the true object's pixels the row's polygons cover.
   double psnrVsDatabase = 0, ssimVsDatabase = 0, psnrVsTruth = 0;
-  std::string note;
 };
 
 struct ReportRenderTiming {

@@ -75,8 +75,8 @@ Table compressionTable(const Report& r) {
     t.rows.push_back({c.method, c.sweep ? "sweep" : "all", num(c.threshold, 3), num(c.rssPerTexture, 2), str(c.polygons), num(c.terms, 2),
                       num(c.bytesPerPolygon, 0), num(c.modelBytes, 0), num(c.ratioToDatabase, 1), num(c.cpuMsPerPolygon, 2),
                       num(c.wallSeconds, 1), num(c.termsPerSecondPerCore, 0), str(c.nonConverged), str(c.unmet),
-                      num(c.approximationRate, 4), num(c.residualToTarget, 3), c.rendered ? num(c.psnrVsDatabase) : "-",
-                      c.rendered ? num(c.ssimVsDatabase, 4) : "-", c.rendered ? num(c.psnrVsTruth) : "-"});
+                      num(c.approximationRate, 4), num(c.residualToTarget, 3), num(c.psnrVsDatabase),
+                      num(c.ssimVsDatabase, 4), num(c.psnrVsTruth)});
   return t;
 }
 
@@ -140,7 +140,7 @@ std::string equalPsnrSection(const Report& r) {
   std::vector<const ReportCompression*> reference;
   std::vector<std::string> methods;
   for (const ReportCompression& c : r.compression) {
-    if (!c.sweep || !c.rendered) continue;
+    if (!c.sweep) continue;
     if (c.method == "svd") reference.push_back(&c);
     else if (std::find(methods.begin(), methods.end(), c.method) == methods.end()) methods.push_back(c.method);
   }

@@ -122,7 +122,6 @@ std::vector<std::string> drawReportPlots(const Report& r, const fs::path& out) {
     Curve& t = tensor[c.method];
     t.title = c.method;
     t.points.push_back({c.bytesPerPolygon / 3.0, c.approximationRate});
-    if (!c.rendered) continue;
     Curve& d = rendered[c.method];
     d.title = c.method;
     d.points.push_back({c.bytesPerPolygon, c.psnrVsDatabase});

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "format/btf_database.h"
+#include "compress/colour_mode.h"
 #include "compress/colour_space.h"
 #include "base/cpu_time.h"
 #include "compress/missing.h"
@@ -113,11 +114,7 @@ TensorResult measureColourTensor(const PolygonTextures& p, double bytesPerTerm, 
   const Grid& g = p.grid;
   const size_t channels = p.channels;
   const double t0 = threadCpuSeconds();
-  Tensor a({g.texels, g.views(), g.lights(), channels});
-  for (size_t c = 0; c < channels; ++c)
-    for (size_t t = 0; t < g.textures(); ++t)
-      for (size_t x = 0; x < g.texels; ++x)
-        a.data[(x * g.textures() + t) * channels + c] = double(p.values[(c * g.textures() + t) * g.texels + x]);
+  Tensor a = packColour(g, p.values, channels);
   ChannelOptions co = paperChannelOptions(Method::Tpe3);
   co.rule = rule;
   const ChannelResult r = compressPacked(std::move(a), g.textures() * channels, co);

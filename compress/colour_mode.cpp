@@ -6,20 +6,19 @@ namespace btfx::compress {
 
 using format::kColourModeChannels;
 
-Tensor packColour(const format::Grid& g, std::span<const float> values) {
+Tensor packColour(const format::Grid& g, std::span<const float> values, size_t channels) {
   const size_t textures = g.textures(), n = textures * g.texels;
-  Tensor a(packedDims(Method::Colour, g));
-  for (size_t c = 0; c < kColourModeChannels; ++c)
+  Tensor a({g.texels, g.views(), g.lights(), channels});
+  for (size_t c = 0; c < channels; ++c)
     for (size_t i = 0; i < g.texels; ++i)
-      for (size_t t = 0; t < textures; ++t)
-        a.data[(i * textures + t) * kColourModeChannels + c] = double(values[c * n + t * g.texels + i]);
+      for (size_t t = 0; t < textures; ++t) a.data[(i * textures + t) * channels + c] = double(values[c * n + t * g.texels + i]);
   return a;
 }
 
 std::vector<format::ModelChannel> compressColourPolygon(const format::PolygonTextures& p, const ChannelOptions& options,
                                                         const std::string& where) {
   const format::Grid& g = p.grid;
-  if (p.channels < kColourModeChannels)
+  if (p.channels != kColourModeChannels)
     throw Failure(inputError(where, "channels", "colour as a mode needs 3 colour channels, the polygon has " +
                                                     std::to_string(p.channels)));
   const size_t textures = g.textures();

@@ -15,9 +15,9 @@
 
 namespace btfx::compress {
 
-// (texel, view, light, colour) packing of a polygon's first three channels (values[(c * T + t) * Nt + x]):
-// element (x * T + t) * 3 + c.
-Tensor packColour(const format::Grid& g, std::span<const float> values);
+// (texel, view, light, colour) packing of a polygon's first `channels` channels (values[(c * T + t) * Nt + x]):
+// element (x * T + t) * channels + c. Method::Colour's packing with the model's 3.
+Tensor packColour(const format::Grid& g, std::span<const float> values, size_t channels = format::kColourModeChannels);
 
 // The polygon's three colour entries (channel 0 holds the terms). The options' DC, factored-DC, bits,
 // projection, search and refinement settings apply as to one channel; their method is ignored. Needs

@@ -175,13 +175,14 @@ Model compressPolygons(DatabaseReader& db, const CompressOptions& options, std::
   Model model;
   model.grid = info.grid;
   model.channels = info.channels;
-  if (options.colourSpace == ColourSpace::LumChroma && info.channels != 3)
-    throw Failure(inputError(db.path().string(), "channels", "lum/chroma colour needs 3 colour channels, the database has " +
-                                                    std::to_string(info.channels)));
+  const auto needThreeChannels = [&](bool needed, const char* what) {
+    if (needed && info.channels != 3)
+      throw Failure(inputError(db.path().string(), "channels", std::string(what) + " needs 3 colour channels, the database has " +
+                                                      std::to_string(info.channels)));
+  };
+  needThreeChannels(options.colourSpace == ColourSpace::LumChroma, "lum/chroma colour");
+  needThreeChannels(!options.best && options.channel.method == Method::Colour, "colour as a mode");
   model.colourSpace = options.colourSpace;
-  if (!options.best && options.channel.method == Method::Colour && info.channels != format::kColourModeChannels)
-    throw Failure(inputError(db.path().string(), "channels", "colour as a mode needs 3 colour channels, the database has " +
-                                                    std::to_string(info.channels)));
   std::copy(std::begin(info.stepDegrees), std::end(info.stepDegrees), model.stepDegrees);
   model.viewElevationStartDeg = info.viewElevationStartDeg;
   model.lightElevationStartDeg = info.lightElevationStartDeg;
