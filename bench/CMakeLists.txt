@@ -1,6 +1,8 @@
 # btfx_bench: benchmarks and the demo, apart from the libraries they measure:
 #   table2_bench.h   the paper's Table 2 (compression) on the synthetic BTF (synthetic_btf.h) or a raw database
 #   render_bench.h   milliseconds per frame of a compressed model on the engine's two render paths
+#   load_bench.h     what a user waits for before the first frame of a model or raw database, and its memory
+#   orbit.h          the benchmarks' camera around a model
 #   scene_bench.h    milliseconds per frame of a composed scene, per pass
 #   fidelity.h       renders against a synthetic capture's ground truth, captured and off the lattice
 #   held_back.h      a capture with some slots held back from acquisition (interpolation, not memorisation)
@@ -12,7 +14,9 @@ add_library(btfx_bench STATIC
   synthetic_btf.cpp
   percentile.cpp
   table2_bench.cpp
+  orbit.cpp
   render_bench.cpp
+  load_bench.cpp
   scene_bench.cpp
   demo.cpp
   fidelity.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "bench/orbit.h"
 #include "bench/percentile.h"
 #include "engine/render/btf_view.h"
 #include "engine/vk/device.h"
@@ -15,42 +16,11 @@
 namespace btfx::bench {
 namespace {
 
-glm::dvec3 direction(double azimuthDeg, double elevationDeg) {
-  const double a = azimuthDeg * std::numbers::pi / 180, e = elevationDeg * std::numbers::pi / 180;
-  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
-}
-
 double meanTerms(const format::Model& model) {
   double sum = 0;
   for (const format::ModelChannel& t : model.tensors) sum += double(t.terms.terms());
   return model.tensors.empty() ? 0 : sum / double(model.tensors.size());
 }
-
-// A camera orbiting the model's bounding sphere, filling the frame.
-struct Orbit {
-  glm::dvec3 centre;
-  double radius = 0, fov = 35, distance = 0;
-
-  explicit Orbit(const format::Mesh& mesh) {
-    glm::dvec3 lo(1e30), hi(-1e30);
-    for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
-      const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
-      lo = glm::min(lo, p), hi = glm::max(hi, p);
-    }
-    centre = 0.5 * (lo + hi);
-    radius = std::max(1e-6, 0.5 * glm::length(hi - lo));
-    distance = 1.05 * radius / std::sin(0.5 * fov * std::numbers::pi / 180);
-  }
-
-  engine::BtfView view(double azimuth, double elevation, int width, int height) const {
-    engine::BtfView v;
-    v.camera = engine::lookAtCamera(centre + distance * direction(azimuth, elevation), centre, {0, 1, 0}, fov, width, height);
-    v.camera.nearPlane = std::max(1e-3 * distance, distance - 1.5 * radius);
-    v.camera.farPlane = distance + 1.5 * radius;
-    v.lightDirection = direction(60, 40);
-    return v;
-  }
-};
 
 // One row: warm-up frames, then timed frames of `path`, the camera still or orbiting.
 RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& source, const format::Model& model,

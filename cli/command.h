@@ -29,6 +29,8 @@ Command addBenchCommand(CLI::App& root);
 Command addAcquireCommand(CLI::App& root);
 // Adds `bench render` under the `bench` subcommand that addBenchCommand made.
 Command addBenchRenderCommand(CLI::App& root);
+// Adds `bench load` under `bench`, the same way.
+Command addBenchLoadCommand(CLI::App& root);
 // Adds `bench fidelity` under `bench`.
 Command addBenchFidelityCommand(CLI::App& root);
 // Adds `bench report` under `bench`.

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
       cli::addBenchCommand(root),
       cli::addAcquireCommand(root),
       cli::addBenchRenderCommand(root),   // after addBenchCommand: it adds to `bench`
+      cli::addBenchLoadCommand(root),     // the same
       cli::addBenchFidelityCommand(root), // the same
       cli::addBenchReportCommand(root),   // the same
   };

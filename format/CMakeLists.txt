@@ -11,6 +11,7 @@ add_library(btfx_format STATIC
   texel_lattice.cpp
   btf_database.cpp
   model_format.cpp
+  model_file.cpp
   tucker_terms.cpp
   colour_terms.cpp
 )

@@ -16,7 +16,7 @@
 
 namespace btfx::format {
 
-constexpr uint32_t kModelVersion = 4; // 4: factored DC; 3: no timing in the file (reproducible bytes); 2: elevation starts, presence, alpha, tucker
+constexpr uint32_t kModelVersion = 5; // 5: per-polygon checksums (read what a frame needs); 4: factored DC; 3: no timing in the file (reproducible bytes); 2: elevation starts, presence, alpha, tucker
 constexpr uint32_t kOldestModelVersion = 2; // still read
 constexpr uint32_t kMaxModelTerms = 4096;             // per channel tensor; far above any rule in use
 constexpr uint64_t kStorageWindow = 128ull << 20;     // lavapipe's maxStorageBufferRange
@@ -83,12 +83,14 @@ size_t factorBlockBytes(const ModelChannel& channel, bool coded);
 
 // Serialises a model (checked: sizes consistent, mesh valid) to bytes.
 std::vector<std::byte> encodeModel(const Model& model);
+// The same, with the factor blocks zstd-coded or not whatever model.entropyCoded says.
+std::vector<std::byte> encodeModel(const Model& model, bool entropyCoded);
 // Writes atomically; Failure(Runtime) on I/O errors.
 void writeModel(const std::filesystem::path& path, const Model& model);
 
 // Parses bytes from an untrusted source: every count, offset and size is checked against the buffer
 // before use; a truncated, corrupt, wrong-version or hostile input gives an Input error naming `file`
-// and the field.
+// and the field. Both decode every polygon (format::ModelFile, model_file.h, reads them one at a time).
 Result<Model> decodeModel(std::span<const std::byte> bytes, const std::string& file = "model");
 Result<Model> readModel(const std::filesystem::path& path);
 

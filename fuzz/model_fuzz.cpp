@@ -1,10 +1,11 @@
-// The compressed model reader (format/model_format.h) on arbitrary bytes, from memory: once as given,
-// then with the trailing CRC-32 recomputed, so that mutations reach the sections behind the checksum.
+// The compressed model reader (format/model_file.h, through decodeModel) on arbitrary bytes, from memory:
+// once as given, then with its checksums recomputed (format::resealModel: the whole file's, or a version 5
+// file's index and polygon checksums), so that mutations reach the sections behind them.
 #include <cstring>
 #include <span>
 #include <vector>
 
-#include "format/crc32.h"
+#include "format/model_file.h"
 #include "format/model_format.h"
 #include "fuzz/fuzz_target.h"
 
@@ -23,9 +24,8 @@ BTFX_FUZZ_TARGET(model)(const uint8_t* data, size_t size) {
   decode(std::span(data, size));
   if (size < 4) return 0;
   std::vector<uint8_t> fixed(data, data + size);
-  const uint32_t crc = btfx::format::crc32(std::as_bytes(std::span(fixed).first(size - 4)));
-  if (std::memcmp(&crc, data + size - 4, 4) == 0) return 0;
-  std::memcpy(fixed.data() + size - 4, &crc, 4);
+  btfx::format::resealModel(std::as_writable_bytes(std::span(fixed)));
+  if (std::memcmp(fixed.data(), data, size) == 0) return 0;
   decode(fixed);
   return 0;
 }

@@ -138,8 +138,9 @@ SceneRenderer::SceneRenderer(const engine::Device& device, const Scene& scene, c
       if (database) {
         s.textures = std::make_unique<engine::DatabaseTextureSource>(path);
       } else {
-        s.model = std::make_unique<format::Model>(format::readModel(path).take());
-        s.textures = std::make_unique<engine::ModelTextureSource>(device, *s.model);
+        auto textures = std::make_unique<engine::ModelTextureSource>(device, format::ModelFile::open(path).take());
+        s.model = textures->file();
+        s.textures = std::move(textures);
       }
       sourcePaths_.push_back(path);
     }
@@ -217,9 +218,10 @@ SceneRenderer::SourceSummary SceneRenderer::sourceSummary() const {
     const Source& s = sourcesByPath_.at(path);
     if (!s.model) continue;
     ++summary.models;
-    for (const format::ModelChannel& t : s.model->tensors) {
+    for (size_t i = 0; i < s.model->polygonCount() * s.model->info().channels; ++i) { // the colour tensors
+      const format::EntryShape& t = s.model->shape(i);
       ++tensors;
-      terms += t.method == format::Method::Tucker ? (t.tucker.ranks.empty() ? 0 : t.tucker.ranks[0]) : t.terms.terms();
+      terms += t.terms; // Tucker: its texel basis size
       methods.insert(t.method);
     }
   }

@@ -24,6 +24,7 @@
 #include "engine/vk/frame_context.h"
 #include "engine/vk/gpu_timer.h"
 #include "engine/vk/render_target.h"
+#include "format/model_file.h"
 #include "format/model_format.h"
 #include "image/image_data.h"
 #include "scene/scene.h"
@@ -116,7 +117,7 @@ public:
 
 private:
   struct Source {
-    std::unique_ptr<format::Model> model;
+    const format::ModelFile* model = nullptr; // a compressed model's file (the texture source owns it)
     std::unique_ptr<engine::TextureSource> textures;
   };
   // A sphere that holds an object or a mesh, in its own frame: the centre and half the diagonal of its

@@ -159,6 +159,10 @@ FrameStats BtfModelPass::prepareFactored(Frame& frame, const FrameConditions& co
       }
   std::sort(used.begin(), used.end());
   const size_t distinct = size_t(std::unique(used.begin(), used.end()) - used.begin());
+  std::vector<uint32_t> drawn; // triangles with samples: their factors must be on the GPU
+  for (size_t k = 0; k < distinct; ++k)
+    if (drawn.empty() || drawn.back() != uint32_t(used[k] >> 32)) drawn.push_back(uint32_t(used[k] >> 32));
+  source_->gpuModel()->ensure(drawn);
   upload(triangles.data(), triangles.size() * sizeof(gpu::TriangleConditions));
 
   const format::Grid& g = gpuModel_->grid();

@@ -18,6 +18,7 @@ std::array<double, 4> DatabaseTextureSource::stepDegrees() const {
 format::PolygonTextures DatabaseTextureSource::readRecord(uint32_t polygon) {
   format::PolygonTextures p = reader_->read(polygon).take();
   ++recordsRead_;
+  bytesRead_ += format::recordSize(reader_->info());
   presence_.try_emplace(polygon, p.present);
   return p;
 }

@@ -30,6 +30,8 @@ public:
   void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   // Polygon records read so far (a measure of what the frames needed).
   size_t recordsRead() const { return recordsRead_; }
+  // Bytes of the file read so far.
+  uint64_t bytesRead() const { return bytesRead_; }
 
 private:
   format::PolygonTextures readRecord(uint32_t polygon);
@@ -37,6 +39,7 @@ private:
   std::unique_ptr<format::DatabaseReader> reader_;
   std::unordered_map<uint32_t, std::vector<uint8_t>> presence_; // polygon -> present[texture]
   size_t recordsRead_ = 0;
+  uint64_t bytesRead_ = 0;
 };
 
 } // namespace btfx::engine

@@ -4,9 +4,11 @@
 // slots (RGBA texels in camera codes, shaders/layout.h) with exactly the textures a frame requests, so
 // one fragment pass draws them all and their pictures can be compared image to image.
 #include <cstdint>
+#include <memory>
 #include <span>
 
 #include "format/mesh.h"
+#include "format/model_file.h"
 #include "format/model_format.h"
 #include "format/grid.h"
 #include "engine/vk/buffer.h"
@@ -41,27 +43,37 @@ public:
   virtual void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) = 0;
   // The factors on the GPU, for the factored path; null for a source that has none.
   virtual const GpuModel* gpuModel() const { return nullptr; }
+  virtual GpuModel* gpuModel() { return nullptr; }
 };
 
-// A compressed model: its numbers on the GPU, decoded per request by the compute pass.
+// A compressed model: its numbers on the GPU, decoded per request by the compute pass. A model file is read
+// polygon by polygon as frames first request them (GpuModel::ensure), so a frame loads only what it draws.
 class ModelTextureSource final : public TextureSource {
 public:
+  // A model file (format::ModelFile::open), read as frames need it.
+  ModelTextureSource(const Device& device, std::unique_ptr<format::ModelFile> file);
+  // A model in memory, uploaded whole.
   ModelTextureSource(const Device& device, const format::Model& model);
-  const format::Mesh& mesh() const override { return model_->mesh; }
-  const format::Grid& grid() const override { return model_->grid; }
-  uint32_t channels() const override { return model_->channels; }
-  bool hasAlpha() const override { return model_->hasAlpha(); }
+  const format::Mesh& mesh() const override { return info_->mesh; }
+  const format::Grid& grid() const override { return info_->grid; }
+  uint32_t channels() const override { return info_->channels; }
+  bool hasAlpha() const override { return gpuModel_.hasAlpha(); }
   std::array<double, 4> stepDegrees() const override;
   std::array<double, 2> elevationStarts() const override {
-    return {model_->viewElevationStartDeg, model_->lightElevationStartDeg};
+    return {info_->viewElevationStartDeg, info_->lightElevationStartDeg};
   }
-  bool hasMissing() const override { return !model_->presence.empty(); }
-  bool present(uint32_t polygon, uint32_t texture) override { return model_->present(polygon, texture); }
+  bool hasMissing() const override { return !info_->presence.empty(); }
+  bool present(uint32_t polygon, uint32_t texture) override { return info_->present(polygon, texture); }
   void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   const GpuModel* gpuModel() const override { return &gpuModel_; }
+  GpuModel* gpuModel() override { return &gpuModel_; }
+  // The file read from, null for a model in memory.
+  const format::ModelFile* file() const { return file_.get(); }
 
 private:
-  const format::Model* model_;
+  std::unique_ptr<format::ModelFile> file_;
+  std::unique_ptr<format::Model> info_owned_; // a model in memory: its header, mesh and presence
+  const format::Model* info_;
   GpuModel gpuModel_;
   ModelDecodePass decode_;
 };

@@ -53,6 +53,46 @@ void Buffer::create(const Device& device, VkBufferUsageFlags usage, MemoryUse us
   if (use != MemoryUse::DeviceLocal) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 
+Buffer Buffer::importHost(const Device& device, void* host, VkDeviceSize size, VkBufferUsageFlags usage) {
+  assert(device.hostImportAlignment() && size % device.hostImportAlignment() == 0 &&
+         reinterpret_cast<uintptr_t>(host) % device.hostImportAlignment() == 0);
+  Buffer b;
+  b.device_ = device.handle();
+  b.size_ = size;
+  try {
+    VkExternalMemoryBufferCreateInfo external{VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_BUFFER_CREATE_INFO};
+    external.handleTypes = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.pNext = &external;
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VK_CHECK(vkCreateBuffer(b.device_, &info, nullptr, &b.buffer_));
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(b.device_, b.buffer_, &req);
+    VkMemoryHostPointerPropertiesEXT pointer{VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT};
+    VK_CHECK(device.getMemoryHostPointerProperties(b.device_, VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT, host, &pointer));
+    VkImportMemoryHostPointerInfoEXT import{VK_STRUCTURE_TYPE_IMPORT_MEMORY_HOST_POINTER_INFO_EXT};
+    import.handleType = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
+    import.pHostPointer = host;
+    VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+    flags.pNext = &import;
+    flags.flags = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) ? VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT : 0;
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.pNext = &flags;
+    alloc.allocationSize = size;
+    alloc.memoryTypeIndex = device.memoryType(req.memoryTypeBits & pointer.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    const std::string what = "imported host memory";
+    b.memory_ = allocateMemory(b.device_, alloc, what);
+    checkMemory(vkBindBufferMemory(b.device_, b.buffer_, b.memory_, 0), req.size, what);
+    b.mapped_ = host;
+  } catch (...) {
+    b.release();
+    throw;
+  }
+  return b;
+}
+
 Buffer& Buffer::operator=(Buffer&& o) noexcept {
   if (this != &o) {
     release();

@@ -18,6 +18,9 @@ public:
   Buffer() = default;
   // Throws Failure(Runtime) if the device cannot make it. size 0 is rounded up to 4 bytes.
   Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+  // A buffer over host memory the caller keeps mapped for the buffer's lifetime (VK_EXT_external_memory_host:
+  // `host` and `size` multiples of Device::hostImportAlignment(), which must not be 0). mapped() is `host`.
+  static Buffer importHost(const Device& device, void* host, VkDeviceSize size, VkBufferUsageFlags usage);
   ~Buffer();
   Buffer(Buffer&& o) noexcept { *this = std::move(o); }
   Buffer& operator=(Buffer&& o) noexcept;

@@ -187,6 +187,21 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
     deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     d->presentable_ = true;
   }
+  // Host memory imported as device memory, where the device has it: a mapped model file is read in place
+  // (engine/render/gpu_model.h).
+  uint32_t available = 0;
+  vkEnumerateDeviceExtensionProperties(d->physical_, nullptr, &available, nullptr);
+  std::vector<VkExtensionProperties> extensionList(available);
+  vkEnumerateDeviceExtensionProperties(d->physical_, nullptr, &available, extensionList.data());
+  for (const VkExtensionProperties& e : extensionList)
+    if (std::string(e.extensionName) == VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME) {
+      deviceExtensions.push_back(VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME);
+      VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT};
+      VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+      properties.pNext = &host;
+      vkGetPhysicalDeviceProperties2(d->physical_, &properties);
+      d->hostImportAlignment_ = host.minImportedHostPointerAlignment;
+    }
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -204,6 +219,10 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& options) {
   d->cmdPushDescriptorSet =
       reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d->device_, "vkCmdPushDescriptorSetKHR"));
   if (!d->cmdPushDescriptorSet) return runtimeError(d->name() + " lacks VK_KHR_push_descriptor");
+  if (d->hostImportAlignment_)
+    d->getMemoryHostPointerProperties = reinterpret_cast<PFN_vkGetMemoryHostPointerPropertiesEXT>(
+        vkGetDeviceProcAddr(d->device_, "vkGetMemoryHostPointerPropertiesEXT"));
+  if (!d->getMemoryHostPointerProperties) d->hostImportAlignment_ = 0;
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

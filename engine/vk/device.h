@@ -65,6 +65,10 @@ public:
   bool presentable() const { return presentable_; }
   // VK_KHR_push_descriptor's entry point, loaded at creation.
   PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
+  // VK_EXT_external_memory_host (lavapipe has it): host memory imported as device memory, at pointers and
+  // sizes that are multiples of hostImportAlignment(); 0 where the device cannot.
+  VkDeviceSize hostImportAlignment() const { return hostImportAlignment_; }
+  PFN_vkGetMemoryHostPointerPropertiesEXT getMemoryHostPointerProperties = nullptr;
 
   // Memory type index with all `required` flags (and `preferred` ones if any type has them).
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0) const;
@@ -98,6 +102,7 @@ private:
   uint32_t queueFamily_ = 0;
   VkCommandPool commandPool_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
+  VkDeviceSize hostImportAlignment_ = 0;
   VkPhysicalDeviceMemoryProperties memory_{};
   bool presentable_ = false;
 

@@ -157,7 +157,7 @@ btfx_cli_test(compress_make_db RC 0 STDOUT "3 synthetic polygons"
 btfx_cli_test(compress_tpe3 RC 0 STDOUT "cz\\.btfm: 3 polygons x 3 channels, tpe3, [0-9.]+ terms per tensor, alpha on [1-3] polygons"
               ARGS compress ${scratch}/cz.btfdb -o ${scratch}/cz.btfm --method tpe3 --threads 2)
 btfx_cli_test(inspect_tpe3 RC 0
-              STDOUT "version 4, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*alpha:tpe3 .*tpe3 +9 "
+              STDOUT "version 5, 3 polygons.*view elevations from 15 deg, light elevations from 10 deg.*textures present.*alpha: [1-3] of 3 polygons translucent.*alpha:tpe3 .*tpe3 +9 "
               ARGS inspect ${scratch}/cz.btfm)
 # Reproducible bytes: the same database and options give the same model with 1 or 2 threads (timing is
 # printed, not stored).

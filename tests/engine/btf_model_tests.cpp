@@ -1,18 +1,21 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "compress/colour_space.h"
 #include "compress/polygon_compressor.h"
 #include "format/colour_terms.h"
 #include "format/btf_database.h"
+#include "format/model_file.h"
 #include "engine/render/btf_view.h"
 #include "engine/render/database_source.h"
 #include "engine/render/deformation.h"
 #include "image/image_diff.h"
 #include "engine/vk/render_target.h"
 #include "support/gpu_fixture.h"
+#include "support/test_data.h"
 
 using namespace btfx;
 
@@ -27,12 +30,13 @@ const glm::dvec3 kCorners[3] = {{-0.5, -0.4, 0}, {0.5, -0.4, 0}, {0, 0.5, 0}}; /
 
 // One triangle whose textures are known in closed form: red = 40 + 20 v + 2 l (the condition only),
 // green = 100 + 50 s0 (a texel gradient along corner 0 to corner 1), blue = 128. Lattice: views 4 x 2
-// (90 degrees apart, elevations 0 and 30), lights 4 x 3 (elevations -30, 0, 30), 6 texels (side 3).
-format::PolygonTextures knownTextures() {
+// (90 degrees apart, elevations 0 and 30), lights 4 x 3 (elevations -30, 0, 30), 6 texels (side 3; or
+// another side n, n (n + 1) / 2 texels).
+format::PolygonTextures knownTextures(size_t n = 3) {
   format::PolygonTextures p;
-  p.grid = {6, 4, 2, 4, 3};
+  p.grid = {n * (n + 1) / 2, 4, 2, 4, 3};
   p.channels = 3;
-  const size_t T = p.grid.textures(), n = 3;
+  const size_t T = p.grid.textures(), texels = p.grid.texels;
   p.values.resize(3 * T * p.grid.texels);
   p.present.assign(T, 1);
   for (size_t v = 0; v < p.grid.views(); ++v)
@@ -40,9 +44,9 @@ format::PolygonTextures knownTextures() {
       for (size_t r = 0, i = 0; r < n; ++r)
         for (size_t c = 0; c + r < n; ++c, ++i) {
           const size_t tex = v * p.grid.lights() + l;
-          p.values[(0 * T + tex) * 6 + i] = float(40 + 20 * v + 2 * l);
-          p.values[(1 * T + tex) * 6 + i] = float(100.0 + 50.0 * double(c) / double(n - 1));
-          p.values[(2 * T + tex) * 6 + i] = 128.0f;
+          p.values[(0 * T + tex) * texels + i] = float(40 + 20 * v + 2 * l);
+          p.values[(1 * T + tex) * texels + i] = float(100.0 + 50.0 * double(c) / double(n - 1));
+          p.values[(2 * T + tex) * texels + i] = 128.0f;
         }
   return p;
 }
@@ -54,8 +58,8 @@ format::Mesh knownMesh() {
   return mesh;
 }
 
-format::Model knownModel(format::Method method = format::Method::Tpe3) {
-  const format::PolygonTextures p = knownTextures();
+format::Model knownModel(format::Method method = format::Method::Tpe3, size_t side = 3) {
+  const format::PolygonTextures p = knownTextures(side);
   compress::ChannelOptions options = compress::paperChannelOptions(method);
   options.rule.rssPerTexture = 0.01; // near exact: this test checks rendering, not compression
   format::Model m;
@@ -430,4 +434,65 @@ TEST_CASE("a frame keeps what it uses and its upload ring until the GPU has fini
   CHECK(again.offset == a.offset);
   frames.submit();
   frames.wait();
+}
+
+TEST_CASE("a model file is read polygon by polygon as frames draw them, in place, and draws the model's picture") {
+  // Two polygons back to back: A (3D TPE, 16-bit: read where it lies in the file) faces +z, B (Tucker: decoded)
+  // faces -z, half a unit behind. 28 texels a texture (side 7): rows as the shaders step them.
+  test::GpuFixture gpu;
+  format::Model model = knownModel(format::Method::Tpe3, 7);
+  const format::Model tucker = knownModel(format::Method::Tucker, 7);
+  model.tensors.insert(model.tensors.end(), tucker.tensors.begin(), tucker.tensors.end());
+  for (size_t c = 0; c < 3; ++c) {
+    const float* corner = model.mesh.positions.data() + 3 * c;
+    model.mesh.positions.insert(model.mesh.positions.end(), {corner[0], corner[1], corner[2] - 0.5f});
+  }
+  model.mesh.indices.insert(model.mesh.indices.end(), {3, 5, 4}); // wound the other way
+  const std::filesystem::path file_path = test::freshDir("model_loading") / "two.btfm";
+  format::writeModel(file_path, model);
+
+  engine::ModelTextureSource file(gpu.device(), format::ModelFile::open(file_path).take());
+  const engine::GpuModel& gpuModel = *file.gpuModel();
+  CHECK(gpuModel.inPlace()); // lavapipe imports host memory
+  CHECK(gpuModel.residentPolygons() == 0);
+  CHECK(file.file()->bytesRead() < std::filesystem::file_size(file_path) / 2); // the index only
+  for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored}) {
+    CAPTURE(engine::renderPathName(path));
+    engine::BtfView front = viewFrom(20, 0, 60), back = viewFrom(200, 0, 240);
+    front.path = back.path = path;
+    // The front view draws A only, and reads A only; A's picture is the whole model's.
+    const image::ImageData a = engine::renderView(gpu.device(), file, front);
+    if (path == engine::RenderPath::Decode) {
+      CHECK(gpuModel.residentPolygons() == 1);
+      CHECK(gpuModel.resident(0));
+      CHECK(file.file()->bytesRead() < std::filesystem::file_size(file_path)); // B's arrays are not read
+    }
+    const image::DiffReport ra = image::compareImages(a, engine::renderBtfModel(gpu.device(), model, front), {0, 0.0});
+    CHECK(ra.maxDifference == 0);
+    CHECK(codeAt(a, front, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) > 100); // not an empty frame
+    // Turned round, B is drawn, read and decoded (Tucker), and its picture is the whole model's too.
+    const image::ImageData b = engine::renderView(gpu.device(), file, back);
+    CHECK(gpuModel.residentPolygons() == 2);
+    const image::DiffReport rb = image::compareImages(b, engine::renderBtfModel(gpu.device(), model, back), {0, 0.0});
+    CHECK(rb.maxDifference == 0);
+  }
+}
+
+TEST_CASE("a polygon whose arrays are corrupt is refused when a frame first reads it, naming the file and polygon") {
+  test::GpuFixture gpu;
+  format::Model model = knownModel(format::Method::Tpe3, 7);
+  const std::filesystem::path path = test::freshDir("model_loading_corrupt") / "one.btfm";
+  format::writeModel(path, model);
+  std::vector<char> bytes(std::filesystem::file_size(path));
+  std::ifstream(path, std::ios::binary).read(bytes.data(), std::streamsize(bytes.size()));
+  bytes[bytes.size() - 40] ^= 0x20; // in the last array: polygon 0's DC
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
+  engine::ModelTextureSource file(gpu.device(), format::ModelFile::open(path).take()); // the index is whole
+  try {
+    (void)engine::renderView(gpu.device(), file, viewFrom(20, 0, 60));
+    FAIL("a corrupt polygon was drawn");
+  } catch (const Failure& f) {
+    CHECK(f.error().kind == ErrorKind::Input);
+    CHECK(f.error().describe() == path.string() + ": polygon 0: checksum mismatch (corrupt file)");
+  }
 }

@@ -5,6 +5,7 @@
 
 #include "format/colour_terms.h"
 #include "format/crc32.h"
+#include "format/model_file.h"
 #include "format/model_format.h"
 #include "compress/colour_space.h"
 #include "compress/polygon_compressor.h"
@@ -41,12 +42,17 @@ Model smallModel() {
   return m;
 }
 
-// Rewrites a u32 at `offset` and fixes the checksum, as a hostile writer would.
+// Rewrites a u32 at `offset` and fixes the checksums, as a hostile writer would.
 std::vector<std::byte> withValidCrc(std::vector<std::byte> b, size_t offset, uint32_t value) {
   std::memcpy(b.data() + offset, &value, 4);
-  const uint32_t crc = crc32(std::span<const std::byte>(b).first(b.size() - 4));
-  std::memcpy(b.data() + b.size() - 4, &crc, 4);
+  resealModel(b);
   return b;
+}
+
+// The same bytes read as an older version: the version word, and the checksum-array offset (version 5) zeroed.
+std::vector<std::byte> asVersion(std::vector<std::byte> b, uint32_t version) {
+  std::memset(b.data() + 100, 0, 12);
+  return withValidCrc(std::move(b), 8, version);
 }
 
 template <typename T>
@@ -94,23 +100,23 @@ TEST_CASE("corrupt, wrong-version and hostile models give clear errors") {
     return decodeModel(b, "m.btfm");
   };
   CHECK(with(8, 1).error().describe() ==
-        "m.btfm: version: version 1 (this btfx reads 2 to 4; re-run `btfx compress`)");
-  CHECK(with(8, 5).error().field == "version");
+        "m.btfm: version: version 1 (this btfx reads 2 to 5; re-run `btfx compress`)");
+  CHECK(with(8, 6).error().field == "version");
   CHECK(with(16, 0xFFFFFFFFu).error().field == "polygon count");
   CHECK(with(28, 0x7FFFFFFFu).error().field == "texel count");
   CHECK_FALSE(with(20, 1000000).ok()); // vertex count that the file cannot hold
   std::vector<std::byte> flipped = good;
   flipped[good.size() / 2] ^= std::byte{0x10};
-  CHECK(decodeModel(flipped, "m.btfm").error().describe() == "m.btfm: checksum: mismatch (corrupt file)");
+  CHECK(decodeModel(flipped, "m.btfm").error().message.find("checksum") != std::string::npos);
   std::vector<std::byte> longer = good;
   longer.push_back(std::byte{0});
   CHECK_FALSE(decodeModel(longer).ok());
 }
 
-TEST_CASE("a model's bytes hold no timing: the same model encodes to the same bytes, version 4") {
+TEST_CASE("a model's bytes hold no timing: the same model encodes to the same bytes, version 5") {
   const std::vector<std::byte> a = encodeModel(smallModel()), b = encodeModel(smallModel());
   CHECK(a == b);
-  CHECK(at<uint32_t>(a, 8) == 4);
+  CHECK(at<uint32_t>(a, 8) == 5);
 }
 
 TEST_CASE("the checked-in version-2 model (made by btfx at 0c02048..b51d769) still reads") {
@@ -124,9 +130,9 @@ TEST_CASE("the checked-in version-2 model (made by btfx at 0c02048..b51d769) sti
     CHECK(t.method == Method::Tpe3);
     CHECK(t.terms.terms() == 4);
   }
-  // Written again it is version 4 and decodes to the same samples.
+  // Written again it is version 5 and decodes to the same samples.
   const std::vector<std::byte> v4 = encodeModel(m);
-  CHECK(at<uint32_t>(v4, 8) == 4);
+  CHECK(at<uint32_t>(v4, 8) == 5);
   const Model again = decodeModel(v4).take();
   for (size_t c = 0; c < 3; ++c) CHECK(decodeModelChannel(m.grid, m.tensors[c]) == decodeModelChannel(again.grid, again.tensors[c]));
 }
@@ -312,7 +318,7 @@ TEST_CASE("a factored DC round-trips to the same samples, and hostile DC fields 
   CHECK(decodeModel(withValidCrc(good, entry + 8, 4), "m").error().message == "factored DC terms out of range");
   CHECK(decodeModel(withValidCrc(good, entry + 40, 0x3F800000u), "m").error().message == "a factored DC's scale is not zero");
   // Read as version 3, the DC terms are a reserved word that must be zero.
-  CHECK(decodeModel(withValidCrc(good, 8, 3), "m").error().message == "reserved word is not zero");
+  CHECK(decodeModel(asVersion(good, 3), "m").error().message == "reserved word is not zero");
 }
 
 TEST_CASE("factor codes of 12, 10 and 8 bits round-trip packed, and a tucker entry's depth is refused") {
@@ -340,7 +346,7 @@ TEST_CASE("factor codes of 12, 10 and 8 bits round-trip packed, and a tucker ent
   REQUIRE(at<uint32_t>(good, tucker) == uint32_t(Method::Tucker));
   CHECK(decodeModel(withValidCrc(good, tucker + 8, at<uint32_t>(good, tucker + 8) | (3u << 3)), "m").error().message ==
         "a tucker entry's factors are 16-bit");
-  CHECK(decodeModel(withValidCrc(good, 8, 3), "m").error().message == "unknown flags");
+  CHECK(decodeModel(asVersion(good, 3), "m").error().message == "unknown flags");
 }
 
 TEST_CASE("zstd-coded factor blocks round-trip losslessly and smaller, and hostile coded blocks are refused") {
@@ -425,4 +431,35 @@ TEST_CASE("a colour-mode model round-trips, decodes within the summed rule, and 
   grey.channels = 1;
   grey.tensors.resize(1);
   CHECK_THROWS_AS(encodeModel(grey), Failure);
+}
+
+TEST_CASE("a version 5 model opens by its index and checks each polygon when it is first read") {
+  const Model m = smallModel();
+  const std::vector<std::byte> good = encodeModel(m);
+  const fs::path path = test::freshDir("model_file") / "m.btfm";
+  writeModel(path, m);
+  const std::unique_ptr<ModelFile> file = ModelFile::open(path).take();
+  CHECK(file->version() == 5);
+  CHECK(file->bytesRead() < good.size()); // the index only
+  for (size_t p = 0; p < 3; ++p) {
+    const PolygonTensors t = file->polygon(p).take();
+    REQUIRE(t.colour.size() == 3);
+    for (size_t c = 0; c < 3; ++c) CHECK(decodeModelChannel(m.grid, t.colour[c]) == decodeModelChannel(m.grid, m.tensors[p * 3 + c]));
+    CHECK(t.alpha.has_value() == (m.alpha[p].has_value()));
+  }
+  CHECK(file->bytesRead() <= good.size());
+  // One byte of polygon 1's first factor block changed: the index still opens, polygons 0 and 2 still read,
+  // polygon 1 is refused by name, and so is the whole model.
+  const size_t table = 128 + 12 * size_t(at<uint32_t>(good, 20)) + 12 * size_t(at<uint32_t>(good, 16));
+  std::vector<std::byte> bad = good;
+  bad[at<uint64_t>(good, 64) + at<uint64_t>(good, table + 3 * 64 + 16) + 2] ^= std::byte{0x01};
+  const std::unique_ptr<ModelFile> opened = ModelFile::view(bad, "m").take();
+  CHECK(opened->polygon(0).ok());
+  CHECK(opened->polygon(2).ok());
+  CHECK(opened->polygon(1).error().describe() == "m: polygon 1: checksum mismatch (corrupt file)");
+  CHECK(decodeModel(bad, "m").error().describe() == "m: polygon 1: checksum mismatch (corrupt file)");
+  // A byte of the mesh changed: the index's checksum refuses it on open.
+  std::vector<std::byte> mesh = good;
+  mesh[130] ^= std::byte{0x01};
+  CHECK(ModelFile::view(mesh, "m").error().field == "checksum");
 }
