@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "format/byte_io.h"
 #include "format/crc32.h"
 #include "format/texel_lattice.h"
@@ -35,6 +38,39 @@ std::string infoProblem(const DatabaseInfo& i) {
 
 size_t presentBytes(const Grid& g) { return (g.textures() + 3) / 4 * 4; }
 
+// Where the parts of a record lie (FORMATS.md), from the record's start.
+struct RecordLayout {
+  uint64_t samples = 0, sampleBytes = 1, alpha = 0, checksums = 0, presenceChecksum = 0, end = 0;
+  explicit RecordLayout(const DatabaseInfo& i, uint32_t version = kDatabaseVersion) {
+    const Grid& g = i.grid;
+    samples = presentBytes(g);
+    sampleBytes = i.format == SampleFormat::U8 ? 1 : 4;
+    alpha = samples + uint64_t(i.channels) * g.textures() * g.texels * sampleBytes;
+    checksums = (alpha + (i.hasAlpha ? uint64_t(g.textures()) * g.texels : 0) + 3) / 4 * 4;
+    presenceChecksum = checksums + (version >= 3 ? 4 * uint64_t(g.textures()) : 0);
+    end = presenceChecksum + (version >= 3 ? 4 : 0) + 4; // the record's checksum last
+  }
+};
+
+// Texture t's checksum (version 3): its samples in every channel, then its alpha.
+uint32_t textureChecksum(std::span<const std::byte> record, const DatabaseInfo& info, const RecordLayout& l, size_t t) {
+  const Grid& g = info.grid;
+  const uint64_t n = g.texels * l.sampleBytes;
+  uint32_t crc = 0;
+  for (size_t c = 0; c < info.channels; ++c) crc = crc32(record.subspan(l.samples + (c * g.textures() + t) * n, n), crc);
+  if (info.hasAlpha) crc = crc32(record.subspan(l.alpha + t * g.texels, g.texels), crc);
+  return crc;
+}
+
+// Fills a written record's checksums: every texture's, the presence flags', then the record's.
+void sealRecord(std::span<std::byte> record, const DatabaseInfo& info) {
+  const RecordLayout l(info);
+  const auto put = [&](uint64_t at, uint32_t v) { std::memcpy(record.data() + at, &v, 4); };
+  for (size_t t = 0; t < info.grid.textures(); ++t) put(l.checksums + 4 * t, textureChecksum(record, info, l, t));
+  put(l.presenceChecksum, crc32(record.first(l.samples)));
+  put(l.end - 4, crc32(record.first(l.end - 4)));
+}
+
 std::vector<std::byte> headerBytes(const DatabaseInfo& i) {
   ByteWriter w;
   w.putArray(std::span<const char>(kMagic, 8));
@@ -62,11 +98,10 @@ uint32_t headerCrc(std::span<const std::byte> headerAndMesh) {
 
 } // namespace
 
-uint64_t recordSize(const DatabaseInfo& i) {
-  const uint64_t samples = uint64_t(i.channels) * i.grid.textures() * i.grid.texels;
-  const uint64_t sampleBytes = i.format == SampleFormat::U8 ? samples : samples * 4;
-  const uint64_t alphaBytes = i.hasAlpha ? uint64_t(i.grid.textures()) * i.grid.texels : 0;
-  return (presentBytes(i.grid) + sampleBytes + alphaBytes + 3) / 4 * 4 + 4;
+uint64_t recordSize(const DatabaseInfo& i, uint32_t version) { return RecordLayout(i, version).end; }
+
+DatabaseReader::File::~File() {
+  if (fd >= 0) ::close(fd);
 }
 
 DatabaseWriter::DatabaseWriter(const std::filesystem::path& path, DatabaseInfo info)
@@ -101,9 +136,10 @@ void DatabaseWriter::write(const PolygonTextures& p) {
       }
   if (info_.hasAlpha)
     for (float a : p.alpha) w.put(uint8_t(std::clamp(std::round(a * 255.0f), 0.0f, 255.0f)));
-  w.padTo(4);
-  w.put(crc32(w.bytes()));
-  file_.write(w.bytes());
+  std::vector<std::byte>& record = w.bytes();
+  record.resize(recordSize(info_), std::byte{0}); // padding, then the checksums
+  sealRecord(record, info_);
+  file_.write(record);
   ++written_;
 }
 
@@ -116,12 +152,11 @@ void DatabaseWriter::writeCodes(std::span<const uint8_t> present, std::span<cons
   if (info_.format != SampleFormat::U8 || present.size() != T || codes.size() != C * T * n ||
       alpha.size() != (info_.hasAlpha ? T * n : 0))
     throw Failure(inputError({}, where, "codes do not match the database's grid, sample format or alpha"));
-  const auto padded = [](size_t bytes) { return (bytes + 3) / 4 * 4; };
-  const size_t presentBytes = padded(T), sampleBytes = padded(C * T * n + alpha.size());
-  std::vector<std::byte> record(presentBytes + sampleBytes + 4, std::byte{0});
+  const RecordLayout l(info_);
+  std::vector<std::byte> record(l.end, std::byte{0});
   auto* out = reinterpret_cast<uint8_t*>(record.data());
   for (size_t t = 0; t < T; ++t) out[t] = present[t] ? 1 : 0;
-  uint8_t* samples = out + presentBytes;
+  uint8_t* samples = out + l.samples;
   for (size_t c = 0; c < C; ++c)
     for (size_t t = 0; t < T; ++t)
       if (present[t]) std::memcpy(samples + (c * T + t) * n, codes.data() + (c * T + t) * n, n);
@@ -129,8 +164,7 @@ void DatabaseWriter::writeCodes(std::span<const uint8_t> present, std::span<cons
   if (!alpha.empty())
     for (size_t t = 0; t < T; ++t)
       if (present[t]) std::memcpy(a + t * n, alpha.data() + t * n, n);
-  const uint32_t crc = crc32(std::span(record.data(), record.size() - 4));
-  std::memcpy(record.data() + record.size() - 4, &crc, 4);
+  sealRecord(record, info_);
   file_.write(record);
   ++written_;
 }
@@ -157,10 +191,10 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   r.skip(8);
   uint32_t version = 0, flags = 0, format = 0, channels = 0, dims[5] = {}, polygons = 0, vertices = 0;
   r.get(version);
-  if (version != kDatabaseVersion)
+  if (version < kOldestDatabaseVersion || version > kDatabaseVersion)
     return inputError(file, "version",
-                      "version " + std::to_string(version) + " (this btfx reads " +
-                          std::to_string(kDatabaseVersion) + ")");
+                      "version " + std::to_string(version) + " (this btfx reads " + std::to_string(kOldestDatabaseVersion) +
+                          " to " + std::to_string(kDatabaseVersion) + "; re-run `btfx acquire`)");
   r.get(flags);
   r.get(format);
   r.get(channels);
@@ -193,7 +227,7 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   info.mesh.indices.resize(0);
   DatabaseInfo sizing = info;
   sizing.mesh.indices.assign(3, 0); // recordSize needs no mesh
-  const uint64_t record = recordSize(sizing);
+  const uint64_t record = recordSize(sizing, version);
   if (record > kMaxRecordBytes) return inputError(file, "header", "polygon record too large");
   const uint64_t expected = kHeaderBytes + meshBytes + record * polygons;
   if (fileSize < expected) return inputError(file, "size", "truncated: " + std::to_string(fileSize) + " bytes, header implies " + std::to_string(expected));
@@ -222,8 +256,92 @@ Result<DatabaseReader> DatabaseReader::open(const std::filesystem::path& path) {
   reader.info_ = std::move(info);
   reader.recordsOffset_ = kHeaderBytes + meshBytes;
   reader.recordBytes_ = record;
+  reader.version_ = version;
   reader.in_ = std::move(in);
+  if (version >= 3) { // parts of records are read by pread
+    reader.part_ = std::make_unique<File>();
+    reader.part_->fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (reader.part_->fd < 0) return inputError(file, {}, "cannot open");
+  }
   return reader;
+}
+
+bool DatabaseReader::readPart(size_t polygon, uint64_t offset, std::span<std::byte> out) const {
+  const uint64_t at = recordsOffset_ + polygon * recordBytes_ + offset;
+  size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t n = ::pread(part_->fd, out.data() + done, out.size() - done, off_t(at + done));
+    if (n <= 0) return false;
+    done += size_t(n);
+  }
+  return true;
+}
+
+Result<std::vector<uint8_t>> DatabaseReader::presence(size_t polygon) {
+  const std::string file = path_.string(), where = "polygon " + std::to_string(polygon);
+  if (polygon >= info_.polygonCount()) return inputError(file, where, "no such polygon");
+  if (!readsParts()) {
+    Result<PolygonTextures> p = read(polygon);
+    if (!p) return p.error();
+    return std::move(p.value().present);
+  }
+  const RecordLayout l(info_, version_);
+  std::vector<std::byte> flags(l.samples);
+  uint32_t stored = 0;
+  if (!readPart(polygon, 0, flags) || !readPart(polygon, l.presenceChecksum, std::as_writable_bytes(std::span(&stored, 1))))
+    return inputError(file, where, "truncated record");
+  bytesRead_ += l.samples + 4;
+  if (crc32(flags) != stored) return inputError(file, where, "presence checksum mismatch (corrupt record)");
+  std::vector<uint8_t> present(info_.grid.textures());
+  std::memcpy(present.data(), flags.data(), present.size());
+  for (uint8_t v : present)
+    if (v > 1) return inputError(file, where, "present flag neither 0 nor 1");
+  return present;
+}
+
+Result<TextureSamples> DatabaseReader::texture(size_t polygon, size_t t) {
+  const std::string file = path_.string(), where = "polygon " + std::to_string(polygon);
+  const Grid& g = info_.grid;
+  if (polygon >= info_.polygonCount() || t >= g.textures()) return inputError(file, where, "no such polygon or texture");
+  TextureSamples out;
+  if (!readsParts()) {
+    Result<PolygonTextures> p = read(polygon);
+    if (!p) return p.error();
+    for (size_t c = 0; c < info_.channels; ++c) {
+      const auto from = p.value().values.begin() + ptrdiff_t((c * g.textures() + t) * g.texels);
+      out.values.insert(out.values.end(), from, from + ptrdiff_t(g.texels));
+    }
+    if (info_.hasAlpha) out.alpha.assign(p.value().alpha.begin() + ptrdiff_t(t * g.texels), p.value().alpha.begin() + ptrdiff_t((t + 1) * g.texels));
+    return out;
+  }
+  const RecordLayout l(info_, version_);
+  // The texture's spans, one per channel and its alpha, gathered as textureChecksum reads them.
+  const uint64_t n = g.texels * l.sampleBytes;
+  std::vector<std::byte> parts(info_.channels * n + (info_.hasAlpha ? g.texels : 0));
+  uint32_t stored = 0;
+  bool read = readPart(polygon, l.checksums + 4 * t, std::as_writable_bytes(std::span(&stored, 1)));
+  for (size_t c = 0; c < info_.channels && read; ++c)
+    read = readPart(polygon, l.samples + (c * g.textures() + t) * n, std::span(parts).subspan(c * n, n));
+  if (read && info_.hasAlpha) read = readPart(polygon, l.alpha + t * g.texels, std::span(parts).subspan(info_.channels * n, g.texels));
+  if (!read) return inputError(file, where, "truncated record");
+  bytesRead_ += parts.size() + 4;
+  if (crc32(parts) != stored) return inputError(file, where, "texture " + std::to_string(t) + ": checksum mismatch (corrupt record)");
+  out.values.resize(info_.channels * g.texels);
+  for (size_t c = 0; c < info_.channels; ++c) {
+    const std::byte* at = parts.data() + c * n;
+    for (size_t i = 0; i < g.texels; ++i) {
+      float v = 0;
+      if (info_.format == SampleFormat::U8) v = float(std::to_integer<uint8_t>(at[i]));
+      else std::memcpy(&v, at + 4 * i, 4);
+      if (!std::isfinite(v)) return inputError(file, where, "sample is not finite");
+      out.values[c * g.texels + i] = v;
+    }
+  }
+  if (info_.hasAlpha) {
+    out.alpha.resize(g.texels);
+    for (size_t i = 0; i < g.texels; ++i) out.alpha[i] = float(std::to_integer<uint8_t>(parts[info_.channels * n + i])) / 255.0f;
+  }
+  return out;
 }
 
 Result<PolygonTextures> DatabaseReader::read(size_t polygon) {
@@ -234,6 +352,7 @@ Result<PolygonTextures> DatabaseReader::read(size_t polygon) {
   in_->seekg(std::streamoff(recordsOffset_ + polygon * recordBytes_));
   if (!in_->read(reinterpret_cast<char*>(bytes.data()), std::streamsize(recordBytes_)))
     return inputError(file, where, "truncated record");
+  bytesRead_ += recordBytes_;
   uint32_t stored = 0;
   std::memcpy(&stored, bytes.data() + recordBytes_ - 4, 4);
   if (crc32(std::span<const std::byte>(bytes).first(recordBytes_ - 4)) != stored)

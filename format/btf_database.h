@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "base/atomic_file.h"
 #include "base/error.h"
@@ -14,7 +16,8 @@
 
 namespace btfx::format {
 
-constexpr uint32_t kDatabaseVersion = 2; // 2: lattice elevation starts
+constexpr uint32_t kDatabaseVersion = 3; // 3: per-texture and presence checksums; 2: lattice elevation starts
+constexpr uint32_t kOldestDatabaseVersion = 2; // still read
 
 enum class SampleFormat : uint32_t {
   U8 = 0,  // 0..255, rounded and clamped on write (an 8-bit camera)
@@ -67,8 +70,16 @@ private:
   size_t written_ = 0;
 };
 
+// One texture of a polygon, as readTexture gives it: samples [channel][texel] and alpha [texel] (empty
+// without alpha), in the units PolygonTextures holds.
+struct TextureSamples {
+  std::vector<float> values, alpha;
+};
+
 // Reads a database safely: header, mesh and sizes are checked on open (the file's size must be exactly
-// what the header implies); each polygon's checksum is checked when it is read.
+// what the header implies); each polygon's checksum is checked when it is read. A version 3 database can
+// also be read in parts, each checked by its own checksum: a polygon's presence flags, or one texture
+// (what a renderer needs: a few textures of each polygon it draws).
 class DatabaseReader {
 public:
   // Failure(Input) naming the file and the field for anything malformed; nothing is allocated beyond
@@ -78,15 +89,35 @@ public:
   const std::filesystem::path& path() const { return path_; }
   // Polygon i (< polygonCount); Failure(Input) if its record is corrupt.
   Result<PolygonTextures> read(size_t polygon);
+  uint32_t version() const { return version_; }
+  // Whether presence() and texture() read parts (version 3); otherwise they read whole records.
+  bool readsParts() const { return version_ >= 3; }
+  // The polygon's present flags (1 = captured), checked by the presence checksum (version 3).
+  Result<std::vector<uint8_t>> presence(size_t polygon);
+  // Texture t of the polygon, checked by its checksum (version 3).
+  Result<TextureSamples> texture(size_t polygon, size_t texture);
+  // Bytes of the file these reads took (the record part read and its checksum).
+  uint64_t bytesRead() const { return bytesRead_; }
 
 private:
+  // Reads `bytes` at `offset` of the polygon's record into `out` (pread: a renderer's few hundred bytes here
+  // and there, neither mapped nor read ahead); false if the file is shorter.
+  bool readPart(size_t polygon, uint64_t offset, std::span<std::byte> out) const;
+  struct File {
+    int fd = -1;
+    ~File();
+  };
+
   std::filesystem::path path_;
   DatabaseInfo info_;
-  uint64_t recordsOffset_ = 0, recordBytes_ = 0;
+  uint32_t version_ = kDatabaseVersion;
+  uint64_t recordsOffset_ = 0, recordBytes_ = 0, bytesRead_ = 0;
   std::unique_ptr<std::ifstream> in_;
+  std::unique_ptr<File> part_; // version 3: the file, for parts of records
 };
 
-// Bytes of one polygon record for the given info (no overflow for info within the limits).
-uint64_t recordSize(const DatabaseInfo& info);
+// Bytes of one polygon record for the given info (no overflow for info within the limits), in a database of
+// the given version.
+uint64_t recordSize(const DatabaseInfo& info, uint32_t version = kDatabaseVersion);
 
 } // namespace btfx::format

@@ -1,5 +1,5 @@
 // The raw BTF database reader (format/btf_database.h): the input as a file, opened, then every polygon
-// read. Run once as given, then with its checksums recomputed (the header's over header and mesh, and
+// read (version 3: its presence and each texture as the renderer reads them, then the whole record). Run once as given, then with its checksums recomputed (the header's over header and mesh, and
 // each record's, where the sizes the header claims divide the file), so that mutations reach the mesh and
 // the records behind them. Header layout: format/FORMATS.md.
 #include <cstring>
@@ -44,8 +44,13 @@ void readAll(const std::vector<uint8_t>& bytes) {
     const std::filesystem::path path = btfx::fuzz::writeScratch("fuzz.btfdb", bytes);
     btfx::Result<btfx::format::DatabaseReader> reader = btfx::format::DatabaseReader::open(path);
     if (!reader) return;
-    for (size_t p = 0; p < reader.value().info().polygonCount(); ++p)
-      if (!reader.value().read(p)) break;
+    btfx::format::DatabaseReader& r = reader.value();
+    for (size_t p = 0; p < r.info().polygonCount(); ++p) {
+      // The renderer's readers (version 3: parts of records, each by its own checksum), then the whole record.
+      if (r.readsParts() && r.presence(p))
+        for (size_t t = 0; t < r.info().grid.textures(); ++t) (void)r.texture(p, t);
+      if (!r.read(p)) break;
+    }
   } catch (const btfx::Failure&) {
   }
 }

@@ -17,8 +17,6 @@ std::array<double, 4> DatabaseTextureSource::stepDegrees() const {
 
 format::PolygonTextures DatabaseTextureSource::readRecord(uint32_t polygon) {
   format::PolygonTextures p = reader_->read(polygon).take();
-  ++recordsRead_;
-  bytesRead_ += format::recordSize(reader_->info());
   presence_.try_emplace(polygon, p.present);
   return p;
 }
@@ -26,8 +24,10 @@ format::PolygonTextures DatabaseTextureSource::readRecord(uint32_t polygon) {
 bool DatabaseTextureSource::present(uint32_t polygon, uint32_t texture) {
   auto it = presence_.find(polygon);
   if (it == presence_.end()) {
-    readRecord(polygon);
+    if (reader_->readsParts()) presence_.try_emplace(polygon, reader_->presence(polygon).take());
+    else readRecord(polygon);
     it = presence_.find(polygon);
+    ++recordsRead_;
   }
   return it->second[texture] != 0;
 }
@@ -49,16 +49,23 @@ void DatabaseTextureSource::record(Frame& frame, std::span<const gpu::DecodeRequ
   copies.reserve(requests.size());
   format::PolygonTextures record;
   uint32_t loaded = ~0u;
+  const bool parts = reader_->readsParts(); // one texture at a time; else each polygon's whole record once
   for (size_t i : order) {
     const gpu::DecodeRequest& r = requests[i];
-    if (r.polygon != loaded) record = readRecord(r.polygon), loaded = r.polygon;
     const size_t texture = size_t(r.view) * g.lights() + r.light;
+    format::TextureSamples one;
+    if (parts) one = reader_->texture(r.polygon, texture).take();
+    else if (r.polygon != loaded) record = readRecord(r.polygon), loaded = r.polygon;
+    const float* values = parts ? one.values.data() : record.values.data() + texture * texels; // channel c at c * stride
+    const size_t stride = parts ? texels : textures * texels;
+    const float* alpha = parts ? (one.alpha.empty() ? nullptr : one.alpha.data())
+                               : (record.alpha.empty() ? nullptr : record.alpha.data() + texture * texels);
     // The cache's RGBA texels (shaders/layout.h): colour in xyz, alpha in w (1: a record without alpha is opaque).
     float* texture4 = out + i * floats * texels;
     for (size_t t = 0; t < texels; ++t) {
       float* texel = texture4 + t * floats;
-      for (size_t c = 0; c < 3; ++c) texel[c] = c < colours ? record.values[(c * textures + texture) * texels + t] : 0.0f;
-      texel[3] = record.alpha.empty() ? 1.0f : record.alpha[texture * texels + t];
+      for (size_t c = 0; c < 3; ++c) texel[c] = c < colours ? values[c * stride + t] : 0.0f;
+      texel[3] = alpha ? alpha[t] : 1.0f;
     }
     copies.push_back({staging.offset + VkDeviceSize(i * bytesPerTexture), VkDeviceSize(r.slot) * bytesPerTexture, bytesPerTexture});
   }

@@ -1,9 +1,10 @@
 #pragma once
-// A raw BTF database (compress/btf_database.h) as a texture source: the uncompressed reference the
+// A raw BTF database (format/btf_database.h) as a texture source: the uncompressed reference the
 // compressed models are compared against, drawn by the same decode-path fragment pass. Only what a frame
-// references is read: a polygon's record is read when the frame first needs its presence flags (kept,
-// 1 byte per texture) and when one of its textures must fill a cache slot; the requested textures go to
-// the cache through a staging buffer and a copy.
+// references is read: a polygon's presence flags when the frame first needs them (kept, 1 byte per
+// texture), and each texture that must fill a cache slot, each part checked by its own checksum (a
+// version 2 database: the whole record, for either); the requested textures go to the cache through a
+// staging buffer and a copy.
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -28,10 +29,10 @@ public:
   bool hasMissing() const override { return true; }
   bool present(uint32_t polygon, uint32_t texture) override;
   void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
-  // Polygon records read so far (a measure of what the frames needed).
+  // Polygons whose presence was read so far (a measure of what the frames needed).
   size_t recordsRead() const { return recordsRead_; }
   // Bytes of the file read so far.
-  uint64_t bytesRead() const { return bytesRead_; }
+  uint64_t bytesRead() const { return reader_->bytesRead(); }
 
 private:
   format::PolygonTextures readRecord(uint32_t polygon);
@@ -39,7 +40,6 @@ private:
   std::unique_ptr<format::DatabaseReader> reader_;
   std::unordered_map<uint32_t, std::vector<uint8_t>> presence_; // polygon -> present[texture]
   size_t recordsRead_ = 0;
-  uint64_t bytesRead_ = 0;
 };
 
 } // namespace btfx::engine

@@ -138,7 +138,7 @@ TEST_CASE("corrupt, wrong-version and hostile raw databases give clear errors") 
   SUBCASE("wrong magic") { CHECK(openWith(0, 'X').error().field == "magic"); }
   SUBCASE("wrong version") {
     const auto r = openWith(8, 9);
-    CHECK(r.error().describe() == bad.string() + ": version: version 9 (this btfx reads 2)");
+    CHECK(r.error().describe() == bad.string() + ": version: version 9 (this btfx reads 2 to 3; re-run `btfx acquire`)");
   }
   SUBCASE("hostile texel count: no huge allocation, a size error") { CHECK(openWith(27, char(0x7f)).error().field == "texel count"); }
   SUBCASE("hostile polygon count") { CHECK_FALSE(openWith(47, char(0x01)).ok()); }
@@ -222,4 +222,51 @@ TEST_CASE("the lattice's first elevations round-trip, and bad ones are refused b
   std::memcpy(b.data() + 124, &crc, 4);
   spit(dir / "hostile.btfdb", b);
   CHECK(DatabaseReader::open(dir / "hostile.btfdb").error().field == "light elevation start");
+}
+
+TEST_CASE("a version 3 database reads a polygon's presence and single textures, each checked by its own checksum") {
+  const fs::path dir = test::freshDir("btf_database_parts");
+  for (SampleFormat format : {SampleFormat::U8, SampleFormat::F32})
+    for (bool alpha : {false, true}) {
+      const fs::path path = writeDb(dir / "db.btfdb", 3, format, alpha);
+      DatabaseReader r = DatabaseReader::open(path).take();
+      REQUIRE(r.readsParts());
+      const PolygonTextures whole = r.read(1).take();
+      const uint64_t afterWhole = r.bytesRead();
+      CHECK(r.presence(1).take() == whole.present);
+      const Grid& g = whole.grid;
+      for (size_t t = 0; t < g.textures(); t += 7) {
+        const TextureSamples one = r.texture(1, t).take();
+        for (size_t c = 0; c < whole.channels; ++c)
+          for (size_t i = 0; i < g.texels; ++i) CHECK(one.values[c * g.texels + i] == whole.values[(c * g.textures() + t) * g.texels + i]);
+        CHECK(one.alpha.size() == (alpha ? g.texels : 0));
+        for (size_t i = 0; i < one.alpha.size(); ++i) CHECK(one.alpha[i] == whole.alpha[t * g.texels + i]);
+      }
+      // A part reads a small share of the record.
+      CHECK(r.bytesRead() - afterWhole < recordSize(r.info()) / 4);
+    }
+  // One sample of texture 5 of polygon 2 changed (the record's checksum fixed, as a hostile writer would): that
+  // texture is refused by name; the others and the presence still read.
+  const fs::path path = writeDb(dir / "db.btfdb", 3, SampleFormat::U8, false);
+  const DatabaseInfo info = smallInfo(3, SampleFormat::U8, false);
+  std::string b = slurp(path);
+  const size_t records = 128 + 12 * info.mesh.vertexCount() + 12 * info.mesh.triangleCount(), record = recordSize(info);
+  const size_t start = records + 2 * record, t = 5;
+  const Grid& g = info.grid;
+  b[start + (g.textures() + 3) / 4 * 4 + t * g.texels + 1] ^= 0x01; // channel 0 of texture t
+  const uint32_t crc = crc32(std::as_bytes(std::span(b.data() + start, record - 4)));
+  std::memcpy(b.data() + start + record - 4, &crc, 4);
+  const fs::path bad = dir / "bad.btfdb";
+  spit(bad, b);
+  DatabaseReader r = DatabaseReader::open(bad).take();
+  CHECK(r.texture(2, t).error().describe() == bad.string() + ": polygon 2: texture 5: checksum mismatch (corrupt record)");
+  CHECK(r.texture(2, t + 1).ok());
+  CHECK(r.presence(2).ok());
+  CHECK(r.read(2).ok()); // the record's own checksum was fixed: a whole read does not see it
+  // A present flag changed: the presence checksum refuses it.
+  std::string p = slurp(path);
+  p[start] ^= 0x01;
+  spit(bad, p);
+  DatabaseReader q = DatabaseReader::open(bad).take();
+  CHECK(q.presence(2).error().message == "presence checksum mismatch (corrupt record)");
 }
