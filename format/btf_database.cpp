@@ -1,6 +1,7 @@
 #include "format/btf_database.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -324,7 +325,7 @@ Result<TextureSamples> DatabaseReader::texture(size_t polygon, size_t t) {
     read = readPart(polygon, l.samples + (c * g.textures() + t) * n, std::span(parts).subspan(c * n, n));
   if (read && info_.hasAlpha) read = readPart(polygon, l.alpha + t * g.texels, std::span(parts).subspan(info_.channels * n, g.texels));
   if (!read) return inputError(file, where, "truncated record");
-  bytesRead_ += parts.size() + 4;
+  std::atomic_ref<uint64_t>(bytesRead_) += parts.size() + 4; // readers on several threads
   if (crc32(parts) != stored) return inputError(file, where, "texture " + std::to_string(t) + ": checksum mismatch (corrupt record)");
   out.values.resize(info_.channels * g.texels);
   for (size_t c = 0; c < info_.channels; ++c) {

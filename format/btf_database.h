@@ -94,7 +94,8 @@ public:
   bool readsParts() const { return version_ >= 3; }
   // The polygon's present flags (1 = captured), checked by the presence checksum (version 3).
   Result<std::vector<uint8_t>> presence(size_t polygon);
-  // Texture t of the polygon, checked by its checksum (version 3).
+  // Texture t of the polygon, checked by its checksum (version 3). Safe to call from several threads at once
+  // (version 3: pread on one descriptor; a version 2 database reads whole records and is not).
   Result<TextureSamples> texture(size_t polygon, size_t texture);
   // Bytes of the file these reads took (the record part read and its checksum).
   uint64_t bytesRead() const { return bytesRead_; }

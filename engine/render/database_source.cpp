@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "base/parallel.h"
 #include "engine/vk/device.h"
 
 namespace btfx::engine {
@@ -41,33 +42,41 @@ void DatabaseTextureSource::record(Frame& frame, std::span<const gpu::DecodeRequ
   const BufferRange staging = frame.allocate(requests.size() * bytesPerTexture);
   auto* out = static_cast<float*>(staging.mapped);
 
-  // One read per polygon: requests sorted by polygon, each polygon's record read once.
-  std::vector<size_t> order(requests.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return requests[a].polygon < requests[b].polygon; });
-  std::vector<VkBufferCopy> copies;
-  copies.reserve(requests.size());
-  format::PolygonTextures record;
-  uint32_t loaded = ~0u;
-  const bool parts = reader_->readsParts(); // one texture at a time; else each polygon's whole record once
-  for (size_t i : order) {
-    const gpu::DecodeRequest& r = requests[i];
-    const size_t texture = size_t(r.view) * g.lights() + r.light;
-    format::TextureSamples one;
-    if (parts) one = reader_->texture(r.polygon, texture).take();
-    else if (r.polygon != loaded) record = readRecord(r.polygon), loaded = r.polygon;
-    const float* values = parts ? one.values.data() : record.values.data() + texture * texels; // channel c at c * stride
-    const size_t stride = parts ? texels : textures * texels;
-    const float* alpha = parts ? (one.alpha.empty() ? nullptr : one.alpha.data())
-                               : (record.alpha.empty() ? nullptr : record.alpha.data() + texture * texels);
-    // The cache's RGBA texels (shaders/layout.h): colour in xyz, alpha in w (1: a record without alpha is opaque).
+  // The cache's RGBA texels (shaders/layout.h): colour in xyz, alpha in w (1: a record without alpha is opaque);
+  // channel c of the texture at values[c * stride].
+  const auto fill = [&](size_t i, const float* values, size_t stride, const float* alpha) {
     float* texture4 = out + i * floats * texels;
     for (size_t t = 0; t < texels; ++t) {
       float* texel = texture4 + t * floats;
       for (size_t c = 0; c < 3; ++c) texel[c] = c < colours ? values[c * stride + t] : 0.0f;
       texel[3] = alpha ? alpha[t] : 1.0f;
     }
-    copies.push_back({staging.offset + VkDeviceSize(i * bytesPerTexture), VkDeviceSize(r.slot) * bytesPerTexture, bytesPerTexture});
+  };
+  std::vector<VkBufferCopy> copies(requests.size());
+  for (size_t i = 0; i < requests.size(); ++i)
+    copies[i] = {staging.offset + VkDeviceSize(i * bytesPerTexture), VkDeviceSize(requests[i].slot) * bytesPerTexture, bytesPerTexture};
+  if (reader_->readsParts()) {
+    // Each texture by itself, several reads in flight: on a cold page cache each part is a read from disk,
+    // and the disk serves many at once. Frames of a few textures stay on this thread.
+    constexpr size_t kReadThreads = 8, kAlone = 64;
+    parallelFor(requests.size(), requests.size() < kAlone ? size_t(1) : kReadThreads, [&](size_t i) {
+      const gpu::DecodeRequest& r = requests[i];
+      const format::TextureSamples one = reader_->texture(r.polygon, size_t(r.view) * g.lights() + r.light).take();
+      fill(i, one.values.data(), texels, one.alpha.empty() ? nullptr : one.alpha.data());
+    });
+  } else {
+    // One read per polygon: requests sorted by polygon, each polygon's record read once.
+    std::vector<size_t> order(requests.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return requests[a].polygon < requests[b].polygon; });
+    format::PolygonTextures record;
+    uint32_t loaded = ~0u;
+    for (size_t i : order) {
+      const gpu::DecodeRequest& r = requests[i];
+      if (r.polygon != loaded) record = readRecord(r.polygon), loaded = r.polygon;
+      const size_t texture = size_t(r.view) * g.lights() + r.light;
+      fill(i, record.values.data() + texture * texels, textures * texels, record.alpha.empty() ? nullptr : record.alpha.data() + texture * texels);
+    }
   }
   vkCmdCopyBuffer(frame.cmd(), staging.buffer, cache.buffer().handle(), uint32_t(copies.size()), copies.data());
 }
