@@ -78,17 +78,22 @@ void GpuModel::layOut(const Device& device) {
   // The file in place: a mapped file, a device that imports host memory, texel rows as the shaders step them.
   const size_t page = size_t(sysconf(_SC_PAGESIZE));
   const size_t importAlign = std::max<size_t>(page, size_t(device.hostImportAlignment()));
-  const bool inPlace = device.hostImportAlignment() != 0 && file_->mappedBytes() > 0 && alignedRow(grid_.texels) == grid_.texels;
-  const size_t fileBytes = inPlace ? (file_->mappedBytes() + importAlign - 1) / importAlign * importAlign : 0;
+  bool inPlace = device.hostImportAlignment() != 0 && file_->mappedBytes() > 0 && alignedRow(grid_.texels) == grid_.texels;
   const size_t tensors = size_t(polygons_) * stride_;
-  table_.reserve(tensors);
-  placement_.reserve(tensors);
-  size_t q = 0, f = 0; // int16 values past the file's, and floats, so far
-  const auto anywhere = [&](size_t values) { // room for values in the decoded part
-    q = alignedRow(q); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
-    const size_t at = fileBytes / 2 + q;
-    q += values;
-    return uint32_t(at);
+  const auto roundUp = [&](size_t bytes) { return (bytes + importAlign - 1) / importAlign * importAlign; };
+  size_t fileBytes = 0, q = 0, f = 0; // the file's bytes in the range; int16 values past them, and floats, so far
+  // The table for the file in place or not.
+  const auto plan = [&](bool asStored) {
+    fileBytes = asStored ? roundUp(file_->mappedBytes()) : 0;
+    q = 0, f = 0, coefficientCount_ = 0;
+    table_.clear(), placement_.clear();
+    table_.reserve(tensors);
+    placement_.reserve(tensors);
+    const auto anywhere = [&](size_t values) { // room for values in the decoded part
+      q = alignedRow(q); // the texel mode starts aligned (layout.h BTFX_TEXEL_ROW_ALIGN)
+      const size_t at = fileBytes / 2 + q;
+      q += values;
+      return uint32_t(at);
   };
   for (size_t i = 0; i < tensors; ++i) {
     const size_t polygon = i / stride_, channel = i % stride_;
@@ -101,7 +106,7 @@ void GpuModel::layOut(const Device& device) {
     const GpuShape s = gpuShape(file_->shape(owner), grid_);
     const format::EntryPlacement where = file_->placement(owner), dcWhere = file_->placement(entry);
     // (A colour-mode polygon's factors are decoded: each channel's coefficients need its colour vectors.)
-    Placement at{inPlace && where.factorsAsStored && !colour, inPlace && dcWhere.dcAsStored};
+    Placement at{asStored && where.factorsAsStored && !colour, asStored && dcWhere.dcAsStored};
     gpu::ModelTensor e{};
     e.method = s.method;
     e.terms = s.terms;
@@ -116,15 +121,18 @@ void GpuModel::layOut(const Device& device) {
     table_.push_back(e);
     placement_.push_back(at);
   }
+  };
+  // lavapipe's maxMemoryAllocationSize (and one heap) is 2 GiB; past it vkAllocateMemory would fail less clearly.
+  constexpr size_t kMaxFactorBytes = size_t(2) << 30;
+  const auto decodedBytes = [&] { return roundUp(std::max<size_t>(q, 1) * sizeof(int16_t)); };
+  plan(inPlace);
+  if (inPlace && fileBytes + decodedBytes() > kMaxFactorBytes) plan(inPlace = false); // a file past the range: copied
   f = std::max<size_t>(f, 1); // buffers are never empty
   checkRange(device, table_.size() * sizeof(gpu::ModelTensor), "the tensor table");
   checkRange(device, f * sizeof(float), "the scales");
   checkRange(device, coefficientCount_ * sizeof(float), "the factored path's coefficients");
-  // lavapipe's maxMemoryAllocationSize (and one heap) is 2 GiB; past it vkAllocateMemory would fail less clearly.
-  constexpr size_t kMaxFactorBytes = size_t(2) << 30;
-  const size_t decodedBytes = (std::max<size_t>(q, 1) * sizeof(int16_t) + importAlign - 1) / importAlign * importAlign;
-  if (fileBytes + decodedBytes > kMaxFactorBytes)
-    throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(fileBytes + decodedBytes) +
+  if (fileBytes + decodedBytes() > kMaxFactorBytes)
+    throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(fileBytes + decodedBytes()) +
                                " bytes, more than the 2 GiB one allocation may hold"));
   // Until a polygon is resident its tensors decode to their constant: no terms, no DC.
   std::vector<gpu::ModelTensor> empty = table_;
@@ -134,11 +142,11 @@ void GpuModel::layOut(const Device& device) {
   const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
   if (inPlace) {
     // One range: reserved, then the file mapped over its start and anonymous memory after it.
-    void* base = mmap(nullptr, fileBytes + decodedBytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    void* base = mmap(nullptr, fileBytes + decodedBytes(), PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
     if (base == MAP_FAILED) throw Failure(runtimeError("cannot reserve address space for the model's factors"));
-    region_.base = base, region_.bytes = fileBytes + decodedBytes, region_.fileBytes = fileBytes;
+    region_.base = base, region_.bytes = fileBytes + decodedBytes(), region_.fileBytes = fileBytes;
     auto* decoded = static_cast<std::byte*>(base) + fileBytes;
-    if (!file_->mapInto(base) || mmap(decoded, decodedBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) != decoded)
+    if (!file_->mapInto(base) || mmap(decoded, decodedBytes(), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) != decoded)
       throw Failure(inputError(file_->file(), {}, "cannot map the model's factors"));
     quantized_ = Buffer::importHost(device, base, region_.bytes, usage);
   } else {
