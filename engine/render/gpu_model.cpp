@@ -94,33 +94,33 @@ void GpuModel::layOut(const Device& device) {
       const size_t at = fileBytes / 2 + q;
       q += values;
       return uint32_t(at);
-  };
-  for (size_t i = 0; i < tensors; ++i) {
-    const size_t polygon = i / stride_, channel = i % stride_;
-    const size_t entry = channel < channels_ ? polygon * channels_ + channel : size_t(polygons_) * channels_ + polygon;
-    const format::EntryShape& shape = file_->shape(entry);
-    const bool colour = shape.method == format::Method::Colour && shape.stored;
-    // A colour-mode polygon's channels are tpe3 tensors on the factors of its channel 0 entry
-    // (format/colour_terms.h), each with its own coefficients and DC.
-    const size_t owner = colour ? polygon * channels_ : entry;
-    const GpuShape s = gpuShape(file_->shape(owner), grid_);
-    const format::EntryPlacement where = file_->placement(owner), dcWhere = file_->placement(entry);
-    // (A colour-mode polygon's factors are decoded: each channel's coefficients need its colour vectors.)
-    Placement at{asStored && where.factorsAsStored && !colour, asStored && dcWhere.dcAsStored};
-    gpu::ModelTensor e{};
-    e.method = s.method;
-    e.terms = s.terms;
-    if (colour && channel > 0) e.factorOffset = table_[i - channel].factorOffset;
-    else e.factorOffset = at.factorsAsStored ? uint32_t(where.factors / 2) : anywhere(factorValues(s, grid_.texels));
-    e.scaleOffset = uint32_t(f);
-    f += size_t(s.terms) * (colour ? 4 : 1 + s.dims.size()); // alphas, then a scale per term and mode (colour: not its colour mode)
-    e.coefficientOffset = uint32_t(coefficientCount_);
-    coefficientCount_ += 3 * (size_t(e.terms) + 1);
-    e.constantValue = channel == channels_ && !shape.stored ? 1.0f : 0.0f; // an opaque polygon's alpha
-    e.dcOffset = !shape.stored || !shape.dc ? BTFX_NO_DC : at.dcAsStored ? uint32_t(dcWhere.dc / 2) : anywhere(grid_.textures());
-    table_.push_back(e);
-    placement_.push_back(at);
-  }
+    };
+    for (size_t i = 0; i < tensors; ++i) {
+      const size_t polygon = i / stride_, channel = i % stride_;
+      const size_t entry = channel < channels_ ? polygon * channels_ + channel : size_t(polygons_) * channels_ + polygon;
+      const format::EntryShape& shape = file_->shape(entry);
+      const bool colour = shape.method == format::Method::Colour && shape.stored;
+      // A colour-mode polygon's channels are tpe3 tensors on the factors of its channel 0 entry
+      // (format/colour_terms.h), each with its own coefficients and DC.
+      const size_t owner = colour ? polygon * channels_ : entry;
+      const GpuShape s = gpuShape(file_->shape(owner), grid_);
+      const format::EntryPlacement where = file_->placement(owner), dcWhere = file_->placement(entry);
+      // (A colour-mode polygon's factors are decoded: each channel's coefficients need its colour vectors.)
+      Placement at{asStored && where.factorsAsStored && !colour, asStored && dcWhere.dcAsStored};
+      gpu::ModelTensor e{};
+      e.method = s.method;
+      e.terms = s.terms;
+      if (colour && channel > 0) e.factorOffset = table_[i - channel].factorOffset;
+      else e.factorOffset = at.factorsAsStored ? uint32_t(where.factors / 2) : anywhere(factorValues(s, grid_.texels));
+      e.scaleOffset = uint32_t(f);
+      f += size_t(s.terms) * (colour ? 4 : 1 + s.dims.size()); // alphas, then a scale per term and mode (colour: not its colour mode)
+      e.coefficientOffset = uint32_t(coefficientCount_);
+      coefficientCount_ += 3 * (size_t(e.terms) + 1);
+      e.constantValue = channel == channels_ && !shape.stored ? 1.0f : 0.0f; // an opaque polygon's alpha
+      e.dcOffset = !shape.stored || !shape.dc ? BTFX_NO_DC : at.dcAsStored ? uint32_t(dcWhere.dc / 2) : anywhere(grid_.textures());
+      table_.push_back(e);
+      placement_.push_back(at);
+    }
   };
   // lavapipe's maxMemoryAllocationSize (and one heap) is 2 GiB; past it vkAllocateMemory would fail less clearly.
   constexpr size_t kMaxFactorBytes = size_t(2) << 30;
