@@ -1,13 +1,16 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "compress/colour_space.h"
 #include "compress/polygon_compressor.h"
 #include "format/colour_terms.h"
 #include "format/btf_database.h"
+#include "format/crc32.h"
 #include "format/model_file.h"
 #include "engine/render/btf_view.h"
 #include "engine/render/database_source.h"
@@ -263,6 +266,34 @@ TEST_CASE("a raw database renders through the same pass as its compressed model,
   const image::ImageData renormalised = engine::renderView(gpu.device(), holes, between);
   CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 0) == doctest::Approx(48).epsilon(0.02));
   CHECK(codeAt(renormalised, between, blend(1.0 / 3, 1.0 / 3, 1.0 / 3), 2) == doctest::Approx(128).epsilon(0.02));
+
+  // The same database as version 2 (whole records, no part checksums): the source reads whole records and
+  // draws the same picture, where version 3 reads only the presence flags and the textures it draws.
+  {
+    std::ifstream in(dir / "known.btfdb", std::ios::binary);
+    std::vector<char> v3((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    format::DatabaseReader reader = format::DatabaseReader::open(dir / "known.btfdb").take();
+    const size_t records = 128 + 12 * reader.info().mesh.vertexCount() + 12 * reader.info().polygonCount();
+    const size_t record3 = format::recordSize(reader.info(), 3), record2 = format::recordSize(reader.info(), 2);
+    std::vector<char> v2(v3.begin(), v3.begin() + ptrdiff_t(records));
+    const uint32_t version = 2;
+    std::memcpy(v2.data() + 8, &version, 4);
+    const auto* head = reinterpret_cast<const std::byte*>(v2.data());
+    const uint32_t headerCrc = format::crc32(std::span(head + 128, records - 128), format::crc32(std::span(head, 124)));
+    std::memcpy(v2.data() + 124, &headerCrc, 4);
+    for (size_t q = 0; q < reader.info().polygonCount(); ++q) {
+      const size_t at = v2.size();
+      v2.insert(v2.end(), v3.begin() + ptrdiff_t(records + q * record3), v3.begin() + ptrdiff_t(records + q * record3 + record2 - 4));
+      const uint32_t crc = format::crc32(std::as_bytes(std::span(v2.data() + at, record2 - 4)));
+      v2.resize(v2.size() + 4);
+      std::memcpy(v2.data() + v2.size() - 4, &crc, 4);
+    }
+    std::ofstream(dir / "known_v2.btfdb", std::ios::binary).write(v2.data(), std::streamsize(v2.size()));
+    engine::DatabaseTextureSource old(dir / "known_v2.btfdb");
+    const image::ImageData oldRaw = engine::renderView(gpu.device(), old, between);
+    CHECK(image::compareImages(oldRaw, raw, {0, 0.0}).maxDifference == 0);
+    CHECK(database.bytesRead() < old.bytesRead());
+  }
 
   // A raw database has no factors: the factored path refuses it.
   engine::BtfView factored = between;
