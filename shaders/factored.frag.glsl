@@ -12,7 +12,7 @@
 // Alpha modulates each sample's weight by a second expansion, which does not factor: this path draws
 // opaque (the decode path does the paper's alpha blend).
 layout(std430, set = 0, binding = 2) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
-layout(std430, set = 0, binding = 3) readonly buffer Coefficients { float coefficients[]; };
+layout(set = 0, binding = 3) uniform samplerBuffer coefficients; // [offset + k]: the three corners in xyz
 #define BTFX_SHADOW_ATLAS_BINDING 4
 #include "shadow.h"
 // Shadows other objects cast on this one under the draw's light (the captured textures hold its own).
@@ -30,11 +30,10 @@ void main() {
   for (uint ch = 0u; ch < min(pc.channels, 3u); ++ch) {
     ModelTensor e = tensors[inTriangle * pc.stride + ch];
     uint terms = e.terms, texels0 = e.factorOffset, o = e.coefficientOffset;
-    float sum = dot(inBary, vec3(coefficients[o + 3u * terms], coefficients[o + 3u * terms + 1u],
-                                 coefficients[o + 3u * terms + 2u]));
+    float sum = dot(inBary, texelFetch(coefficients, int(o + terms)).xyz);
     for (uint k = 0u; k < terms; ++k) {
-      uint c = o + 3u * k, t = texels0 + k * texelRowStride(pc.texels);
-      float coefficient = dot(inBary, vec3(coefficients[c], coefficients[c + 1u], coefficients[c + 2u]));
+      uint t = texels0 + k * texelRowStride(pc.texels);
+      float coefficient = dot(inBary, texelFetch(coefficients, int(o + k)).xyz);
       sum += coefficient *
              dot(p.weight, vec3(float(q.v[t + p.texel.x]), float(q.v[t + p.texel.y]), float(q.v[t + p.texel.z])));
     }

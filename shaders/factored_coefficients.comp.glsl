@@ -11,7 +11,7 @@ layout(local_size_x = BTFX_DECODE_GROUP) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Tensors { ModelTensor tensors[]; }; // [polygon * channels + c]
 layout(std430, set = 0, binding = 2) readonly buffer Conditions { TriangleConditions conditions[]; };
-layout(std430, set = 0, binding = 3) writeonly buffer Coefficients { float coefficients[]; };
+layout(set = 0, binding = 3, rgba32f) writeonly uniform imageBuffer coefficients; // [offset + k]: corners in xyz
 layout(push_constant) uniform Constants { FactorConstants pc; };
 
 void main() {
@@ -21,17 +21,18 @@ void main() {
   ModelTensor e = tensors[tensor];
   TriangleConditions tc = conditions[tensor / pc.channels];
   uint lights = pc.lightTheta * pc.lightPhi, terms = e.terms, out0 = e.coefficientOffset;
+  vec4 dc = vec4(0.0);
   for (uint corner = 0u; corner < 3u; ++corner) {
-    float dc = 0.0;
     for (uint n = 0u; n < 9u; ++n) {
       uint s = corner * 9u + n;
       float w = tc.weight[s];
-      if (w != 0.0) dc += w * textureDc(q, e, tc.texture[s]);
+      if (w != 0.0) dc[corner] += w * textureDc(q, e, tc.texture[s]);
     }
-    coefficients[out0 + 3u * terms + corner] = dc;
   }
+  imageStore(coefficients, int(out0 + terms), dc);
   for (uint k = 0u; k < terms; ++k) {
     float texelScale = f[e.scaleOffset + terms + k] * kInvQuant;
+    vec4 corners = vec4(0.0);
     for (uint corner = 0u; corner < 3u; ++corner) {
       float sum = 0.0;
       for (uint n = 0u; n < 9u; ++n) {
@@ -42,7 +43,8 @@ void main() {
         TermModes m = termModes(e, pc.texels, pc.views, pc.lightTheta, pc.lightPhi, texture / lights, texture % lights);
         sum += w * conditionFactor(q, m, k);
       }
-      coefficients[out0 + 3u * k + corner] = sum * texelScale;
+      corners[corner] = sum * texelScale;
     }
+    imageStore(coefficients, int(out0 + k), corners);
   }
 }

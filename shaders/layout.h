@@ -117,7 +117,7 @@ struct ModelTensor {
   uint scaleOffset;       // float: the K alphas, then K scales per mode, the texel mode's first
   uint dcOffset;          // int16: one DC value per texture; BTFX_NO_DC when the tensor has none
   float dcScale;          // DC = dcScale * q / 32767 (0 without DC)
-  uint coefficientOffset; // the tensor's 3 (K + 1) floats in the factored path's coefficient buffer
+  uint coefficientOffset; // the tensor's K + 1 RGBA texels in the factored path's coefficient buffer
   float constantValue;    // added to every value: 1 for the alpha of an opaque polygon, else 0
 };
 #define BTFX_NO_DC 0xffffffffu
@@ -171,9 +171,11 @@ struct TriangleConditions {
   float weight[28];
 };
 
-// Push constants of factored_coefficients.comp.glsl. It writes, per channel tensor, the coefficient of
-// term k at corner m, coefficients[offset + 3 k + m], with every factor but the texel mode's int16
-// values folded in, and the blended DC at [offset + 3 K + m]: a fragment then sums K terms.
+// Push constants of factored_coefficients.comp.glsl. It writes, per channel tensor, the coefficients of
+// term k at the three corners as one RGBA texel, coefficients[offset + k].xyz, with every factor but the
+// texel mode's int16 values folded in, and the blended DC at [offset + K]: a fragment then sums K terms,
+// one texel fetch per term (a texel buffer: on lavapipe one gather, where storage buffer reads at a
+// per-fragment offset are a loop over the lanes per component).
 struct FactorConstants {
   uint texels;
   uint channels;   // tensors per polygon (the stride)

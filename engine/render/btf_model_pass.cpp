@@ -50,8 +50,8 @@ BtfModelPass::BtfModelPass(const Device& device, TextureSource& source, RenderPa
       textureCache_(path == RenderPath::Decode ? cacheSlots : 1) {
   cache_ = TexelBuffer(device, path == RenderPath::Decode ? uint64_t(cacheSlots) * source.grid().texels : 1,
                        MemoryUse::DeviceLocal, "the texture cache");
-  const VkDeviceSize coefficientFloats = path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1;
-  coefficients_ = Buffer(device, coefficientFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal);
+  coefficients_ = TexelBuffer(device, path == RenderPath::Factored ? gpuModel_->coefficientCount() : 1, MemoryUse::DeviceLocal,
+                              "the factored path's coefficients");
   noAtlas_ = ShadowAtlas::emptyAtlas(device);
 }
 
@@ -171,7 +171,7 @@ FrameStats BtfModelPass::prepareFactored(Frame& frame, const FrameConditions& co
                                        gpuModel_->factorsLo(), gpuModel_->factorsHi()};
   factorPipeline_.bind(cmd);
   factorPipeline_.pushBuffers(cmd, {gpuModel_->tensors().descriptor(), gpuModel_->floats().descriptor(), samples_->descriptor(),
-                                    coefficients_.descriptor()});
+                                    coefficients_.view()});
   factorPipeline_.pushConstants(cmd, constants);
   const uint32_t tensors = gpuModel_->polygons() * gpuModel_->stride();
   vkCmdDispatch(cmd, (tensors + factorPipeline_.localSizeX() - 1) / factorPipeline_.localSizeX(), 1, 1);
@@ -202,7 +202,7 @@ void BtfModelPass::draw(Frame& frame, const glm::mat4& objectToClip, const DrawO
                                lookup.descriptor()});
   else
     pipeline.pushBuffers(cmd, {positions_->descriptor(), indexBuffer_.descriptor(), gpuModel_->tensors().descriptor(),
-                               coefficients_.descriptor(), atlas, lookup.descriptor()});
+                               coefficients_.view(), atlas, lookup.descriptor()});
   pipeline.pushConstants(cmd, constants);
   vkCmdDraw(cmd, uint32_t(indices_.size()), 1, 0, 0);
 }

@@ -89,7 +89,7 @@ public:
   size_t cachedTextures() const { return path_ == RenderPath::Decode ? textureCache_.resident() : 0; }
   uint32_t cacheSlots() const { return path_ == RenderPath::Decode ? textureCache_.slots() : 0; }
   // GPU memory the path keeps for decoded data: the texture cache, or the coefficient buffer.
-  VkDeviceSize workingBytes() const { return path_ == RenderPath::Decode ? cache_.buffer().size() : coefficients_.size(); }
+  VkDeviceSize workingBytes() const { return (path_ == RenderPath::Decode ? cache_ : coefficients_).buffer().size(); }
   // Device-local memory the path holds: the source's factors on the GPU (shared by every pass of the
   // source; none for a raw database) and the working set.
   VkDeviceSize gpuBytes() const { return (gpuModel_ ? gpuModel_->bytes() : 0) + workingBytes(); }
@@ -116,7 +116,8 @@ private:
   Pipeline pipeline_, factorPipeline_;
   mutable std::optional<Pipeline> additivePipeline_; // made on the first additive draw
   std::shared_ptr<Buffer> positions_;
-  Buffer indexBuffer_, coefficients_;
+  Buffer indexBuffer_;
+  TexelBuffer coefficients_; // factored path: K + 1 RGBA texels per channel tensor, the corners in xyz
   TexelBuffer noAtlas_; // bound where the draw has no shadow map
   // The per-triangle data of the last plan (samples or conditions), and the pool it comes from: a buffer
   // is free when only the pool holds it (frames keep what they draw with until they retire).

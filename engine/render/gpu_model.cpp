@@ -115,7 +115,7 @@ void GpuModel::layOut(const Device& device) {
       e.scaleOffset = uint32_t(f);
       f += size_t(s.terms) * (colour ? 4 : 1 + s.dims.size()); // alphas, then a scale per term and mode (colour: not its colour mode)
       e.coefficientOffset = uint32_t(coefficientCount_);
-      coefficientCount_ += 3 * (size_t(e.terms) + 1);
+      coefficientCount_ += size_t(e.terms) + 1;
       e.constantValue = channel == channels_ && !shape.stored ? 1.0f : 0.0f; // an opaque polygon's alpha
       e.dcOffset = !shape.stored || !shape.dc ? BTFX_NO_DC : at.dcAsStored ? uint32_t(dcWhere.dc / 2) : anywhere(grid_.textures());
       table_.push_back(e);
@@ -130,7 +130,6 @@ void GpuModel::layOut(const Device& device) {
   f = std::max<size_t>(f, 1); // buffers are never empty
   checkRange(device, table_.size() * sizeof(gpu::ModelTensor), "the tensor table");
   checkRange(device, f * sizeof(float), "the scales");
-  checkRange(device, coefficientCount_ * sizeof(float), "the factored path's coefficients");
   if (fileBytes + decodedBytes() > kMaxFactorBytes)
     throw Failure(runtimeError("model too large: its 16-bit factors need " + std::to_string(fileBytes + decodedBytes()) +
                                " bytes, more than the 2 GiB one allocation may hold"));

@@ -57,7 +57,7 @@ public:
   // BTFX_COLOUR_RGB or BTFX_COLOUR_LUM_CHROMA (layout.h): what the colour tensors hold.
   uint32_t colourSpace() const { return colourSpace_; }
   uint32_t polygons() const { return polygons_; }
-  // Floats the factored path's coefficient buffer needs: 3 (K + 1) per channel tensor (layout.h).
+  // RGBA texels the factored path's coefficient buffer needs: K + 1 per channel tensor (layout.h).
   size_t coefficientCount() const { return coefficientCount_; }
   // Bytes of the buffers as laid out (what a model every polygon of which is drawn takes; with the file read
   // in place, the file's bytes count).
