@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "bench/orbit.h"
 #include "bench/percentile.h"
+#include "format/model_file.h"
 #include "engine/render/btf_view.h"
 #include "engine/vk/device.h"
 #include "engine/vk/gpu_timer.h"
@@ -23,8 +25,8 @@ double meanTerms(const format::Model& model) {
 }
 
 // One row: warm-up frames, then timed frames of `path`, the camera still or orbiting.
-RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& source, const format::Model& model,
-                       engine::RenderPath path, bool moving, const Orbit& orbit, const RenderBenchOptions& o) {
+RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& source, double terms, engine::RenderPath path, bool moving,
+                       const Orbit& orbit, const RenderBenchOptions& o) {
   engine::BtfModelPass pass(device, source, path, engine::cacheSlotsFor(source, false));
   pass.setPrefetch({.enabled = o.prefetch});
   engine::RenderTarget target(device, uint32_t(o.width), uint32_t(o.height));
@@ -66,7 +68,7 @@ RenderBenchRow timeRow(const engine::Device& device, engine::TextureSource& sour
   RenderBenchRow r;
   r.path = engine::renderPathName(path);
   r.camera = moving ? "moving" : "still";
-  r.terms = meanTerms(model);
+  r.terms = terms;
   r.medianMs = percentile(ms, 0.5);
   r.p90Ms = percentile(ms, 0.9);
   r.p99Ms = percentile(ms, 0.99);
@@ -100,24 +102,69 @@ format::Model truncatedModel(const format::Model& model, size_t terms) {
   return m;
 }
 
-RenderBenchResult runRenderBench(const engine::Device& device, const format::Model& full, const RenderBenchOptions& options,
-                                 const std::function<void(const RenderBenchRow&)>& onRow) {
+namespace {
+
+// Every row of one source: each path of options.paths, a still and then a moving camera.
+// `afterFirst` (may be empty) runs after the first row.
+void timeRows(const engine::Device& device, engine::TextureSource& source, double terms, const Orbit& orbit,
+              const RenderBenchOptions& options, RenderBenchResult& result, const std::function<void(const RenderBenchRow&)>& onRow,
+              const std::function<void()>& afterFirst = {}) {
+  bool first = true;
+  for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored})
+    for (const bool moving : {false, true}) {
+      if (std::find(options.paths.begin(), options.paths.end(), engine::renderPathName(path)) == options.paths.end()) continue;
+      if (std::find(options.cameras.begin(), options.cameras.end(), moving ? "moving" : "still") == options.cameras.end()) continue;
+      result.rows.push_back(timeRow(device, source, terms, path, moving, orbit, options));
+      if (onRow) onRow(result.rows.back());
+      if (first && afterFirst) afterFirst();
+      first = false;
+    }
+}
+
+RenderBenchResult startResult(const engine::Device& device, const format::Model& info) {
   RenderBenchResult result;
   result.deviceName = device.name();
-  result.allTexturesMiB = double(full.polygonCount() * full.grid.textures() * full.channels * full.grid.texels) * 4.0 / (1 << 20);
+  result.allTexturesMiB = double(info.polygonCount() * info.grid.textures() * info.channels * info.grid.texels) * 4.0 / (1 << 20);
+  return result;
+}
+
+} // namespace
+
+RenderBenchResult runRenderBench(const engine::Device& device, const format::Model& full, const RenderBenchOptions& options,
+                                 const std::function<void(const RenderBenchRow&)>& onRow) {
+  RenderBenchResult result = startResult(device, full);
   const Orbit orbit(full.mesh);
   std::vector<size_t> termCounts{0}; // 0: the model as stored
   termCounts.insert(termCounts.end(), options.terms.begin(), options.terms.end());
   for (const size_t k : termCounts) {
     const format::Model model = k == 0 ? full : truncatedModel(full, k);
     engine::ModelTextureSource source(device, model);
-    for (const engine::RenderPath path : {engine::RenderPath::Decode, engine::RenderPath::Factored})
-      for (const bool moving : {false, true}) {
-        if (std::find(options.paths.begin(), options.paths.end(), engine::renderPathName(path)) == options.paths.end()) continue;
-        if (std::find(options.cameras.begin(), options.cameras.end(), moving ? "moving" : "still") == options.cameras.end()) continue;
-        result.rows.push_back(timeRow(device, source, model, path, moving, orbit, options));
-        if (onRow) onRow(result.rows.back());
-      }
+    timeRows(device, source, meanTerms(model), orbit, options, result, onRow);
+  }
+  return result;
+}
+
+RenderBenchResult runRenderBench(const engine::Device& device, const std::filesystem::path& path, const RenderBenchOptions& options,
+                                 const std::function<void(const RenderBenchRow&)>& onRow) {
+  auto file = format::ModelFile::open(path).take();
+  RenderBenchResult result = startResult(device, file->info());
+  const Orbit orbit(file->info().mesh);
+  double terms = 0; // mean over the colour tensors, as meanTerms counts
+  const size_t tensors = file->polygonCount() * file->info().channels;
+  for (size_t i = 0; i < tensors; ++i) terms += double(file->shape(i).terms);
+  terms /= double(std::max<size_t>(1, tensors));
+  std::optional<format::Model> full; // for the cut models, read whole once
+  if (!options.terms.empty()) full = file->decodeAll().take();
+  {
+    // The file, read as frames draw it: the first row's cold first frame reads what it draws, as a viewer's
+    // first frame does; the other rows time frames of a model read whole (frame rates, not loading).
+    engine::ModelTextureSource source(device, std::move(file));
+    timeRows(device, source, terms, orbit, options, result, onRow, [&] { source.gpuModel()->ensureAll(); });
+  }
+  for (const size_t k : options.terms) {
+    const format::Model model = truncatedModel(*full, k);
+    engine::ModelTextureSource source(device, model);
+    timeRows(device, source, meanTerms(model), orbit, options, result, onRow);
   }
   return result;
 }

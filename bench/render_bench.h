@@ -3,6 +3,7 @@
 // and a moving camera, optionally with every tensor cut to K terms (the factored path's cost grows with
 // K, the warm decode path's does not). A benchmark, not a test: it times.
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -56,6 +57,11 @@ struct RenderBenchResult {
 // a still and then a moving camera orbiting its bounding sphere. `onRow` (may be empty) sees each row as
 // it is measured.
 RenderBenchResult runRenderBench(const engine::Device& device, const format::Model& model, const RenderBenchOptions& options,
+                                 const std::function<void(const RenderBenchRow&)>& onRow = {});
+// The same for a model file: the model as stored is drawn from the file as its frames read it, so the first
+// row's cold first frame includes reading what it draws, as a viewer's does; then the whole file is read,
+// and the other rows (and the cut models, read whole) time frame rates, not loading.
+RenderBenchResult runRenderBench(const engine::Device& device, const std::filesystem::path& model, const RenderBenchOptions& options,
                                  const std::function<void(const RenderBenchRow&)>& onRow = {});
 
 // The model with every channel tensor cut to its first `terms` terms (the greedy expansion's terms come

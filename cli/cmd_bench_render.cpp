@@ -10,6 +10,7 @@
 #include "bench/scene_bench.h"
 #include "cli/command.h"
 #include "engine/vk/device.h"
+#include "format/model_file.h"
 #include "format/model_format.h"
 
 namespace btfx::cli {
@@ -68,7 +69,7 @@ Command addBenchRenderCommand(CLI::App& root) {
               }
               return;
             }
-            const format::Model model = format::readModel(o->model).take();
+            const std::unique_ptr<format::ModelFile> file = format::ModelFile::open(o->model).take(); // its header for the summary
             engine::DeviceOptions options;
             options.validation = o->validate;
             auto device = engine::Device::create(options).take();
@@ -79,8 +80,8 @@ Command addBenchRenderCommand(CLI::App& root) {
               std::fputs(bench::formatRenderBenchRow(r).c_str(), stdout);
               std::fflush(stdout);
             };
-            const bench::RenderBenchResult result = bench::runRenderBench(*device, model, render, print);
-            std::fputs(bench::formatRenderBenchSummary(o->model, model, render, result).c_str(), stdout);
+            const bench::RenderBenchResult result = bench::runRenderBench(*device, std::filesystem::path(o->model), render, print);
+            std::fputs(bench::formatRenderBenchSummary(o->model, file->info(), render, result).c_str(), stdout);
             device->throwOnValidationMessages();
             if (!o->csv.empty()) {
               const std::string csv = bench::formatRenderBenchCsv(result.rows);
