@@ -291,7 +291,7 @@ Result<std::vector<uint8_t>> DatabaseReader::presence(size_t polygon) {
   uint32_t stored = 0;
   if (!readPart(polygon, 0, flags) || !readPart(polygon, l.presenceChecksum, std::as_writable_bytes(std::span(&stored, 1))))
     return inputError(file, where, "truncated record");
-  bytesRead_ += l.samples + 4;
+  std::atomic_ref<uint64_t>(bytesRead_) += l.samples + 4;
   if (crc32(flags) != stored) return inputError(file, where, "presence checksum mismatch (corrupt record)");
   std::vector<uint8_t> present(info_.grid.textures());
   std::memcpy(present.data(), flags.data(), present.size());

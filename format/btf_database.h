@@ -92,7 +92,8 @@ public:
   uint32_t version() const { return version_; }
   // Whether presence() and texture() read parts (version 3); otherwise they read whole records.
   bool readsParts() const { return version_ >= 3; }
-  // The polygon's present flags (1 = captured), checked by the presence checksum (version 3).
+  // The polygon's present flags (1 = captured), checked by the presence checksum (version 3). Safe to call
+  // from several threads at once, as texture() is.
   Result<std::vector<uint8_t>> presence(size_t polygon);
   // Texture t of the polygon, checked by its checksum (version 3). Safe to call from several threads at once
   // (version 3: pread on one descriptor; a version 2 database reads whole records and is not).

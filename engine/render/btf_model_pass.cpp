@@ -105,6 +105,7 @@ FrameStats BtfModelPass::prepare(Frame& frame, const FrameConditions& conditions
     stats = {lastPlan_->texturesUsed, 0}; // the samples buffer and the cache hold the frame already
   } else {
     lastPlan_.reset(); // until this frame's plan is made: a failed plan is never reused
+    source_->willPlan(conditions.visible);
     const FrameConditions c = withPresence(conditions);
     stats = path_ == RenderPath::Decode ? prepareDecode(frame, c) : prepareFactored(frame, c);
     if (path_ == RenderPath::Decode && comparable(conditions))

@@ -33,6 +33,18 @@ bool DatabaseTextureSource::present(uint32_t polygon, uint32_t texture) {
   return it->second[texture] != 0;
 }
 
+void DatabaseTextureSource::willPlan(std::span<const uint8_t> visible) {
+  if (!reader_->readsParts()) return; // whole records: read as planning asks
+  std::vector<uint32_t> wanted;
+  for (uint32_t p = 0; p < mesh().triangleCount(); ++p)
+    if ((visible.empty() || visible[p]) && !presence_.count(p)) wanted.push_back(p);
+  if (wanted.size() < 64) return; // a few: as planning asks
+  std::vector<std::vector<uint8_t>> flags(wanted.size());
+  parallelFor(wanted.size(), size_t(8), [&](size_t i) { flags[i] = reader_->presence(wanted[i]).take(); });
+  for (size_t i = 0; i < wanted.size(); ++i) presence_.emplace(wanted[i], std::move(flags[i]));
+  recordsRead_ += wanted.size();
+}
+
 void DatabaseTextureSource::record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) {
   if (requests.empty()) return;
   const format::Grid& g = grid();

@@ -28,6 +28,7 @@ public:
   }
   bool hasMissing() const override { return true; }
   bool present(uint32_t polygon, uint32_t texture) override;
+  void willPlan(std::span<const uint8_t> visible) override;
   void record(Frame& frame, std::span<const gpu::DecodeRequest> requests, const TexelBuffer& cache) override;
   // Polygons whose presence was read so far (a measure of what the frames needed).
   size_t recordsRead() const { return recordsRead_; }

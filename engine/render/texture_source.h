@@ -37,6 +37,9 @@ public:
   // Whether texture (view * lights + light) of the polygon was captured; hasMissing() false: all were.
   virtual bool hasMissing() const = 0;
   virtual bool present(uint32_t polygon, uint32_t texture) = 0;
+  // Called before a frame is planned with the triangles it can show (empty: all): a source whose presence
+  // flags are read from a file reads those polygons' now, several at once.
+  virtual void willPlan(std::span<const uint8_t> visible) { (void)visible; }
   // Records into frame.cmd() what fills the requested slots of `cache`, with its writes finished at the
   // compute or transfer stage; what the GPU reads for it (the requests, staged texels) lives in the
   // frame's upload ring, so frames in flight never share it.
