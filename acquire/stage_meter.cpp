@@ -17,12 +17,13 @@ bool resetPeak() {
   return bool(f);
 }
 
-double vmHwmMiB() {
+// A "Vm...:" line of /proc/self/status (KiB), in MiB; 0 where it is absent.
+double statusMiB(const std::string& field) {
   std::ifstream f("/proc/self/status");
   std::string line;
   while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) {
-      std::istringstream in(line.substr(6));
+    if (line.rfind(field, 0) == 0) {
+      std::istringstream in(line.substr(field.size()));
       double kib = 0;
       in >> kib;
       return kib / 1024.0;
@@ -31,6 +32,8 @@ double vmHwmMiB() {
 }
 
 } // namespace
+
+double StageMeter::processResidentMiB() { return statusMiB("VmRSS:"); }
 
 double StageMeter::processPeakMiB() {
   rusage ru{};
@@ -55,7 +58,7 @@ void StageMeter::end() {
   StageMeasure& s = stages_.back();
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   s.cpuSeconds = processCpuSeconds() - cpuStart_;
-  const double hwm = vmHwmMiB();
+  const double hwm = statusMiB("VmHWM:");
   s.peakExact = reset_ && hwm > 0;
   s.peakMiB = s.peakExact ? hwm : processPeakMiB();
 }

@@ -23,6 +23,8 @@ public:
   const std::vector<StageMeasure>& stages() const { return stages_; }
   // The process's peak resident memory since the last reset (getrusage follows the reset), MiB.
   static double processPeakMiB();
+  // The process's resident memory now (VmRSS), MiB.
+  static double processResidentMiB();
   static double processCpuSeconds();
 
 private:

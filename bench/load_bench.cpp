@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "acquire/stage_meter.h"
 #include "bench/orbit.h"
 #include "engine/render/database_source.h"
 #include "engine/render/texture_source.h"
@@ -18,18 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
-
-// VmRSS and VmHWM of this process, MiB.
-std::pair<double, double> residentMiB() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  double rss = 0, peak = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) rss = std::stod(line.substr(6)) / 1024;
-    if (line.rfind("VmHWM:", 0) == 0) peak = std::stod(line.substr(6)) / 1024;
-  }
-  return {rss, peak};
-}
 
 bool isDatabase(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -95,7 +84,8 @@ LoadBenchResult runLoadBench(const std::filesystem::path& file, const LoadBenchO
   }
   r.bytesRead = db ? db->bytesRead() : model->file()->bytesRead();
   r.totalMs = msSince(start);
-  std::tie(r.rssMiB, r.peakRssMiB) = residentMiB();
+  r.rssMiB = acquire::StageMeter::processResidentMiB();
+  r.peakRssMiB = acquire::StageMeter::processPeakMiB();
   device->throwOnValidationMessages();
   return r;
 }

@@ -128,12 +128,21 @@ std::vector<size_t> ModelFile::entriesOf(size_t polygon) const {
   return out;
 }
 
-uint64_t ModelFile::polygonBytes(size_t polygon) const {
-  uint64_t n = 0;
+std::vector<ArraySpan> ModelFile::arraysOf(size_t polygon) const {
+  std::vector<ArraySpan> arrays;
   for (size_t i : entriesOf(polygon)) {
     const Entry& e = entries_[i];
-    n += e.storedFactors + e.scaleBytes + ((e.flags & kEntryHasDc) ? e.dcBytes : 0);
+    if (!e.shape.stored) continue;
+    arrays.push_back({e.factors, e.storedFactors});
+    arrays.push_back({e.scales, e.scaleBytes});
+    if (e.flags & kEntryHasDc) arrays.push_back({e.dc, e.dcBytes});
   }
+  return arrays;
+}
+
+uint64_t ModelFile::polygonBytes(size_t polygon) const {
+  uint64_t n = 0;
+  for (const ArraySpan& a : arraysOf(polygon)) n += a.bytes;
   return n;
 }
 
@@ -368,18 +377,9 @@ Result<std::optional<ModelChannel>> ModelFile::entry(size_t i, EntryParts parts)
   const std::vector<size_t> mdims = packedDims(t.method, g);
   const uint32_t terms = e.shape.terms;
   std::vector<std::byte> decoded;
-  if (!parts.factors) { // the scales only (and the DC): the factor codes are used where they lie
-    ByteReader s(payload.subspan(e.scales, e.scaleBytes));
-    t.terms.dims = mdims;
-    t.terms.bits = e.bits;
-    t.terms.q.resize(mdims.size());
-    t.terms.scales.resize(mdims.size());
-    s.getArray(t.terms.alpha, terms);
-    for (size_t m = 0; m < mdims.size(); ++m) s.getArray(t.terms.scales[m], terms);
-    if (!allFinite(t.terms.alpha)) return bad(file_, field, "coefficient not finite");
-    for (const auto& sc : t.terms.scales)
-      if (!allFinite(sc)) return bad(file_, field, "scale not finite");
-  } else if ((e.flags & kEntryCoded) && e.factorBytes > 0) {
+  // Without parts.factors the codes are left where they lie (a reader uses them in place); Tucker's are always read.
+  const bool factors = parts.factors || t.method == Method::Tucker;
+  if (factors && (e.flags & kEntryCoded) && e.factorBytes > 0) {
     decoded.resize(e.factorBytes);
     std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
     const size_t got = ZSTD_decompressDCtx(dctx.get(), decoded.data(), decoded.size(), payload.data() + e.factors + 4,
@@ -388,8 +388,7 @@ Result<std::optional<ModelChannel>> ModelFile::entry(size_t i, EntryParts parts)
   }
   const std::span<const std::byte> factorBlock = decoded.empty() ? payload.subspan(e.factors, e.factorBytes) : std::span<const std::byte>(decoded);
   ByteReader f(factorBlock), s(payload.subspan(e.scales, e.scaleBytes));
-  if (!parts.factors) {
-  } else if (t.method == Method::Tucker) {
+  if (t.method == Method::Tucker) {
     QuantizedTucker& k = t.tucker;
     k.dims = mdims;
     k.ranks.assign(e.shape.ranks.begin(), e.shape.ranks.end());
@@ -411,7 +410,8 @@ Result<std::optional<ModelChannel>> ModelFile::entry(size_t i, EntryParts parts)
     t.terms.bits = e.bits;
     t.terms.q.resize(mdims.size());
     t.terms.scales.resize(mdims.size());
-    if (e.bits == 16) {
+    if (!factors) {
+    } else if (e.bits == 16) {
       for (size_t m = 0; m < mdims.size(); ++m) f.getArray(t.terms.q[m], size_t(terms) * mdims[m]);
     } else {
       BitReader packed(factorBlock, e.bits);
@@ -463,15 +463,7 @@ Result<PolygonTensors> ModelFile::polygon(size_t p) const {
 }
 
 uint32_t ModelFile::arrayChecksum(size_t p) const {
-  std::vector<ArraySpan> arrays;
-  for (size_t i : entriesOf(p)) {
-    const Entry& e = entries_[i];
-    if (!e.shape.stored) continue;
-    arrays.push_back({e.factors, e.storedFactors});
-    arrays.push_back({e.scales, e.scaleBytes});
-    if (e.flags & kEntryHasDc) arrays.push_back({e.dc, e.dcBytes});
-  }
-  return polygonChecksum(bytes_.subspan(payloadOffset_, bytes_.size() - 4 - payloadOffset_), arrays);
+  return polygonChecksum(bytes_.subspan(payloadOffset_, bytes_.size() - 4 - payloadOffset_), arraysOf(p));
 }
 
 Result<Ok> ModelFile::check(size_t p) const {
@@ -489,13 +481,7 @@ void ModelFile::release(size_t p) const {
     const uint64_t begin = alignUp(payloadOffset_ + offset, page), end = (payloadOffset_ + offset + size) / page * page;
     if (end > begin) madvise(static_cast<std::byte*>(map_) + begin, end - begin, MADV_DONTNEED);
   };
-  for (size_t i : entriesOf(p)) {
-    const Entry& e = entries_[i];
-    if (!e.shape.stored) continue;
-    drop(e.factors, e.storedFactors);
-    drop(e.scales, e.scaleBytes);
-    if (e.flags & kEntryHasDc) drop(e.dc, e.dcBytes);
-  }
+  for (const ArraySpan& a : arraysOf(p)) drop(a.offset, a.bytes);
 }
 
 Result<Model> ModelFile::decodeAll() const {

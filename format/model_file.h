@@ -17,6 +17,7 @@
 
 #include "base/error.h"
 #include "format/model_format.h"
+#include "format/model_layout.h"
 
 namespace btfx::format {
 
@@ -113,6 +114,8 @@ private:
   Error parse();
   // The polygon's entries, colour then alpha.
   std::vector<size_t> entriesOf(size_t polygon) const;
+  // Its arrays as stored, in checksum order (layout::polygonChecksum).
+  std::vector<layout::ArraySpan> arraysOf(size_t polygon) const;
 
   std::string file_;
   std::span<const std::byte> bytes_;

@@ -194,9 +194,7 @@ void GpuModel::upload(uint32_t polygon) {
       }
       residentBytes_ += size_t(f - (floats.data() + e.scaleOffset)) * sizeof(float);
       if (!isColour || channel == 0) { // not a colour-mode channel sharing channel 0's factors
-        size_t values = e.terms * alignedRow(grid_.texels);
-        for (size_t mode = 1; mode < t.terms.dims.size(); ++mode) values += e.terms * t.terms.dims[mode];
-        residentBytes_ += values * sizeof(int16_t);
+        residentBytes_ += factorValues(GpuShape{e.method, e.terms, t.terms.dims}, grid_.texels) * sizeof(int16_t);
         if (!at.factorsAsStored) {
           int16_t* to = out.data() + e.factorOffset;
           for (size_t mode = 0; mode < t.terms.q.size(); ++mode) {
