@@ -5,6 +5,7 @@ add_library(btfx_compress STATIC
   expansion.cpp
   stopping_rule.cpp
   power_method.cpp
+  fused_contraction.cpp
   subspace.cpp
   svd_baseline.cpp
   symmetric_eigen.cpp

@@ -1,5 +1,7 @@
 #include "compress/power_method.h"
 
+#include "compress/fused_contraction.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -141,6 +143,10 @@ void contractFirstMode(const Tensor& t, const std::vector<double>& u, Tensor& m)
 // Inner solves run to a tighter tolerance than the outer loop so that the outer alpha is monotone.
 constexpr double kInnerToleranceFactor = 0.01;
 constexpr size_t kInnerMaxIterations = 100;
+// The fused search stops a term before its pass when sigma_k settles against a_{k-1} within this share of
+// the tolerance: at the full tolerance the earlier stop cost 0.4% more terms on the Table 2 data, at half
+// of it 0.1% (measured), for a tenth fewer passes.
+constexpr double kSigmaTolerance = 0.5;
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // Each explicit inner iteration costs a quarter of an implicit one, so it may run longer.
@@ -165,27 +171,51 @@ public:
       weighted_.noalias() = ys * w.asDiagonal();
       mp_.noalias() -= weighted_ * zs.transpose();
     }
-    Eigen::Map<Eigen::VectorXd> yv(y.data(), n1), zv(z.data(), n2);
+    return leadingPair(mp_, y, z, tolerance, floor, tmp1_, tmp2_);
+  }
+
+  // The same on a matrix given in float (the fused search's M): float products, double vectors out.
+  double runSingle(const float* m, size_t n1, size_t n2, std::vector<double>& y, std::vector<double>& z,
+                   double tolerance, double floor) {
+    using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    const Eigen::Map<const RowMatrixF> mf(m, Eigen::Index(n1), Eigen::Index(n2));
+    yF_ = Eigen::Map<const Eigen::VectorXd>(y.data(), Eigen::Index(n1)).cast<float>();
+    zF_ = Eigen::Map<const Eigen::VectorXd>(z.data(), Eigen::Index(n2)).cast<float>();
+    const double sigma = leadingPair(mf, yF_, zF_, tolerance, floor, tmp1F_, tmp2F_);
+    Eigen::Map<Eigen::VectorXd>(y.data(), Eigen::Index(n1)) = yF_.cast<double>();
+    Eigen::Map<Eigen::VectorXd>(z.data(), Eigen::Index(n2)) = zF_.cast<double>();
+    return sigma;
+  }
+
+private:
+  // Alternating power updates of the leading singular pair (y, z) of mp from z; returns sigma.
+  template <class Matrix, class VectorY, class VectorZ, class Vector>
+  static double leadingPair(const Matrix& mp, VectorY&& y, VectorZ&& z, double tolerance, double floor, Vector& tmp1,
+                            Vector& tmp2) {
+    auto&& yv = asVector(y, mp.rows());
+    auto&& zv = asVector(z, mp.cols());
     double sigma = 0, previous = 0;
     for (size_t it = 0; it < kMatrixMaxIterations; ++it) {
-      tmp1_.noalias() = mp_ * zv;
-      const double ny = tmp1_.norm();
+      tmp1.noalias() = mp * zv;
+      const double ny = tmp1.norm();
       if (!(ny > floor)) return 0;
-      yv = tmp1_ / ny;
-      tmp2_.noalias() = mp_.transpose() * yv;
-      sigma = tmp2_.norm();
+      yv = tmp1 / typename Vector::Scalar(ny);
+      tmp2.noalias() = mp.transpose() * yv;
+      sigma = tmp2.norm();
       if (!(sigma > floor)) return 0;
-      zv = tmp2_ / sigma;
+      zv = tmp2 / typename Vector::Scalar(sigma);
       if (std::abs(sigma - previous) <= tolerance * sigma) break;
       previous = sigma;
     }
     return sigma;
   }
+  static Eigen::Map<Eigen::VectorXd> asVector(std::vector<double>& v, Eigen::Index n) { return {v.data(), n}; }
+  static Eigen::VectorXf& asVector(Eigen::VectorXf& v, Eigen::Index) { return v; }
 
-private:
   RowMatrix mp_;
   Eigen::MatrixXd weighted_;
   Eigen::VectorXd tmp1_, tmp2_;
+  Eigen::VectorXf yF_, zF_, tmp1F_, tmp2F_;
 };
 
 // One term by alternating optimisation: u (mode 0) from the other modes' vectors, then every other
@@ -198,10 +228,103 @@ struct TermSearch {
   PowerStats& stats;
   std::vector<std::vector<double>> x;
   DeflatedMatrixPower matrixPower;
+  // An explicit float residual of order >= 3 (expandExplicit; e has no terms): each outer iteration is
+  // then one fused pass (contractBoth), and the previous term's deflation rides on the next term's first.
+  Tensor* residual = nullptr;
 
   TermSearch(const Tensor& tensor, const Expansion& expansion, const PowerOptions& o, PowerStats& s)
       : a(tensor), e(expansion), options(o), stats(s), x(tensor.order()) {
     for (size_t m = 0; m < a.order(); ++m) x[m].resize(a.dims[m]);
+  }
+
+  // Deflates the residual by alpha u (x) tail on the next pass over it (tail: the outer product of the
+  // other modes' vectors, alpha included).
+  void deflateLater(const std::vector<double>& u, const std::vector<double>& tail) {
+    pendingU_ = Eigen::Map<const Eigen::VectorXd>(u.data(), Eigen::Index(u.size())).cast<float>();
+    pendingTail_ = Eigen::Map<const Eigen::VectorXd>(tail.data(), Eigen::Index(tail.size())).cast<float>();
+    pending_ = true;
+  }
+
+  // One pass over the residual's rows (mode 0 against the rest) that sets x[0] to the normalised
+  // contraction u = R x_1 x[1] ... and m to R x_0 u: row i's second use (m += u_i row_i) finds it in L1,
+  // so an outer iteration reads the residual once where contractAllBut and contractFirstMode read it
+  // twice. Applies a pending deflation to each row first. Returns ||u||, or 0 when it is round-off.
+  double contractBoth(Tensor& m, double floor) {
+    const size_t n0 = a.dims[0], rest = a.size() / n0;
+    kron_.resize(rest);
+    kron_[0] = 1.0;
+    size_t len = 1;
+    for (size_t k = 1; k < a.order(); ++k) len = outerProductInPlace(kron_.data(), len, x[k]);
+    kronF_ = Eigen::Map<const Eigen::VectorXd>(kron_.data(), Eigen::Index(rest)).cast<float>();
+    accF_.resize(Eigen::Index(rest));
+    uF_.resize(Eigen::Index(n0));
+    contractRowsBoth(residual->single.data(), n0, rest, kronF_.data(), uF_.data(), accF_.data(),
+                     pending_ ? pendingU_.data() : nullptr, pending_ ? pendingTail_.data() : nullptr);
+    pending_ = false;
+    const double n = double(uF_.cast<double>().norm());
+    if (!(n > floor)) return 0;
+    for (size_t i = 0; i < n0; ++i) x[0][i] = double(uF_(Eigen::Index(i))) / n;
+    accF_ *= float(1.0 / n); // M, which the 3D inner solve reads in float; order 4 and up want a tensor
+    if (a.order() > 3) {
+      m.dims.assign(a.dims.begin() + 1, a.dims.end());
+      m.data.resize(rest);
+      Eigen::Map<Eigen::VectorXd>(m.data.data(), Eigen::Index(rest)) = accF_.cast<double>();
+    }
+    return n;
+  }
+
+  // The inner problem given u: the other modes of M = R x_0 u, into x[1..]. Returns M's leading
+  // singular value sigma = u . R (x) x[1..], which is this term's alpha for (u, x[1..]) already; 0 when a
+  // contraction is round-off.
+  double solveInner(Tensor& m, Expansion& inner, std::vector<std::vector<double>>& y, double floor) {
+    const size_t d = a.order();
+    for (size_t k = 1; k < d; ++k) y[k - 1] = x[k];
+    double sigma = 0;
+    const double tolerance = options.tolerance * kInnerToleranceFactor;
+    if (d == 3 && residual) {
+      sigma = matrixPower.runSingle(accF_.data(), a.dims[1], a.dims[2], y[0], y[1], tolerance, floor);
+    } else if (d == 3) {
+      sigma = matrixPower.run(m, inner, y[0], y[1], tolerance, floor);
+    } else {
+      Hopm solve(m, inner);
+      solve.refreshDots(y);
+      size_t innerIterations = 0;
+      bool innerConverged = false;
+      sigma = solve.run(y, 0, kInnerMaxIterations, tolerance, floor, innerIterations, innerConverged)
+                  .value_or(0.0);
+    }
+    if (sigma == 0) return 0;
+    for (size_t k = 1; k < d; ++k) x[k] = y[k - 1];
+    return sigma;
+  }
+
+  // The fused form of run's alternation, on the explicit residual: the same iterations, one pass each.
+  // alpha never falls: a_{k-1} <= sigma_k <= a_k (sigma_k is the inner solve's, a_k the next pass's). So
+  // where sigma_k already settles against a_{k-1}, the term stops before the pass, with u unchanged.
+  std::optional<double> runFused(double floor, bool& converged) {
+    Tensor m;
+    Expansion inner(std::vector<size_t>(a.dims.begin() + 1, a.dims.end()));
+    std::vector<std::vector<double>> y(x.begin() + 1, x.end());
+    double alpha = contractBoth(m, floor), previous = 0;
+    converged = false;
+    for (size_t it = 0; it < options.maxIterations && alpha > 0; ++it) {
+      ++stats.iterations;
+      const double sigma = solveInner(m, inner, y, floor);
+      if (sigma == 0) return std::nullopt;
+      if (std::abs(sigma - previous) <= kSigmaTolerance * options.tolerance * sigma) {
+        converged = true;
+        alpha = sigma;
+        break;
+      }
+      alpha = contractBoth(m, floor);
+      if (std::abs(alpha - previous) <= options.tolerance * alpha) {
+        converged = true;
+        break;
+      }
+      previous = alpha;
+    }
+    if (!(alpha > 0)) return std::nullopt;
+    return alpha;
   }
 
   // `term` numbers the start vectors (the expansion's size when deflation is implicit).
@@ -214,7 +337,9 @@ struct TermSearch {
       outer.refreshDots(x);
       bool converged = false;
       std::optional<double> alpha;
-      if (d <= 2) {
+      if (residual) {
+        alpha = runFused(floor, converged);
+      } else if (d <= 2) {
         alpha = outer.run(x, 0, options.maxIterations, options.tolerance, floor, stats.iterations, converged);
       } else {
         alpha = outer.update(x, 0, floor);
@@ -229,24 +354,10 @@ struct TermSearch {
           // The other modes given u: HOPM on M = (a - e) x_0 u, whose earlier terms weigh alpha_r (u_r . u).
           contractFirstMode(a, x[0], m);
           for (size_t r = 0; r < e.terms(); ++r) inner.alpha[r] = e.alpha[r] * dot(e.factor(0, r), x[0]);
-          for (size_t k = 1; k < d; ++k) y[k - 1] = x[k];
-          if (d == 3) {
-            if (matrixPower.run(m, inner, y[0], y[1], options.tolerance * kInnerToleranceFactor, floor) == 0) {
-              alpha = 0.0;
-              break;
-            }
-          } else {
-            Hopm solve(m, inner);
-            solve.refreshDots(y);
-            size_t innerIterations = 0;
-            bool innerConverged = false;
-            if (!solve.run(y, 0, kInnerMaxIterations, options.tolerance * kInnerToleranceFactor, floor,
-                           innerIterations, innerConverged)) {
-              alpha = 0.0;
-              break;
-            }
+          if (solveInner(m, inner, y, floor) == 0) {
+            alpha = 0.0;
+            break;
           }
-          for (size_t k = 1; k < d; ++k) x[k] = y[k - 1];
           outer.refreshDots(x);
           alpha = outer.update(x, 0, floor);
           if (std::abs(*alpha - previous) <= options.tolerance * *alpha) {
@@ -266,6 +377,11 @@ struct TermSearch {
     }
     return std::nullopt;
   }
+
+private:
+  bool pending_ = false;
+  Eigen::VectorXf pendingU_, pendingTail_, kronF_, accF_, uF_;
+  std::vector<double> kron_;
 };
 
 // ||a - e||^2 from inner products, for an expansion handed in with terms already in it.
@@ -327,24 +443,29 @@ double expandExplicit(const Tensor& a, double targetSquared, size_t maxTerms, co
   } else {
     r.single = a.single;
   }
+  // The residual is searched at a power-of-two scale near 1 / (the data's RMS): the fused pass's
+  // products of two residual-sized numbers then stay within float's range for HDR data of 1e-30 or 1e30
+  // (a power of two changes no rounding, so 8-bit data gives the same bits).
+  int exponent = 0;
+  if (aSquared > 0) std::frexp(std::sqrt(aSquared / double(a.size())), &exponent);
+  const double scale = std::ldexp(1.0, -exponent);
+  for (float& v : r.single) v *= float(scale);
   const Expansion none(a.dims); // deflation is in r
   TermSearch search(r, none, options, stats);
-  const size_t n0 = a.dims[0], rest = a.size() / n0;
-  Eigen::VectorXf tail; // alpha times the outer product of modes 1..d-1
-  std::vector<double> kron(rest);
-  using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::Map<RowMatrixF> rm(r.single.data(), Eigen::Index(n0), Eigen::Index(rest));
+  search.residual = &r;
+  const size_t rest = a.size() / a.dims[0];
+  std::vector<double> kron(rest); // alpha times the outer product of modes 1..d-1, at r's scale
   while (e.terms() < maxTerms && residual > targetSquared && residual > kRoundoffEnergy * aSquared) {
-    const std::optional<double> alpha = search.run(std::sqrt(std::max(residual, 0.0)), e.terms());
-    if (!alpha || *alpha * *alpha <= kNegligibleTerm * aSquared) break;
-    e.append(*alpha, search.x);
-    residual -= *alpha * *alpha;
-    kron[0] = *alpha;
+    const std::optional<double> scaled = search.run(std::sqrt(std::max(residual, 0.0)) * scale, e.terms());
+    if (!scaled) break;
+    const double alpha = *scaled / scale;
+    if (alpha * alpha <= kNegligibleTerm * aSquared) break;
+    e.append(alpha, search.x);
+    residual -= alpha * alpha;
+    kron[0] = *scaled;
     size_t len = 1;
     for (size_t m = 1; m < a.order(); ++m) len = outerProductInPlace(kron.data(), len, search.x[m]);
-    tail = Eigen::Map<const Eigen::VectorXd>(kron.data(), Eigen::Index(rest)).cast<float>();
-    const Eigen::VectorXf u = Eigen::Map<const Eigen::VectorXd>(search.x[0].data(), Eigen::Index(n0)).cast<float>();
-    rm.noalias() -= u * tail.transpose();
+    search.deflateLater(search.x[0], kron); // on the next term's first pass (none after the last term)
   }
   sortTerms(e);
   return std::max(residual, 0.0);

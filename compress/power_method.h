@@ -5,8 +5,11 @@
 // another so every step raises alpha), then deflated. A search in double never materialises the
 // residual: a contraction of R = A - sum_r alpha_r x_r is the contraction of A minus the earlier terms'
 // contributions, which need only inner products of short vectors. A float search of order >= 3 (the
-// tensor has its float copy, Tensor::single) keeps an explicit float residual instead, deflated by one
-// pass per term: its contractions then cost the same for the 50th term as for the first.
+// tensor has its float copy, Tensor::single) keeps an explicit float residual instead: its contractions
+// then cost the same for the 50th term as for the first. There each outer iteration is one pass over the
+// residual that gives both contractions (compress/fused_contraction.h), a term's deflation rides on the
+// next term's first pass, and the inner 3D solve runs in float; a term may stop before its last pass
+// (see runFused).
 #include <cstddef>
 #include <cstdint>
 

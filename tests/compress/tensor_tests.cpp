@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "compress/expansion.h"
+#include "compress/fused_contraction.h"
 #include "compress/tensor.h"
 #include "test_tensors.h"
 
@@ -56,4 +57,36 @@ TEST_CASE("squaredNorm keeps 1e-30 and 1e30 data in range and agrees with a floa
   }
   const double d = squaredNorm(v);
   CHECK(std::abs(double(f) - d) / d < 352512 * 0x1.0p-24);
+}
+
+TEST_CASE("the fused pass gives both contractions and the deflation, for any row and column count") {
+  // Rows not a multiple of the 4-row block, columns not a multiple of the 8 lanes: every tail runs.
+  for (const auto& [rows, cols] : {std::pair<size_t, size_t>{7, 29}, {4, 8}, {1, 3}, {9, 1800}}) {
+    uint64_t s = 3 + rows;
+    std::vector<float> r(rows * cols), k(cols), p(rows), q(cols), u(rows), m(cols);
+    for (float& v : r) v = float(test::pseudoRandom(s));
+    for (float& v : k) v = float(test::pseudoRandom(s));
+    for (float& v : p) v = float(test::pseudoRandom(s));
+    for (float& v : q) v = float(test::pseudoRandom(s));
+    std::vector<double> deflated(rows * cols);
+    for (size_t i = 0; i < rows; ++i)
+      for (size_t j = 0; j < cols; ++j) deflated[i * cols + j] = double(r[i * cols + j]) - double(p[i]) * double(q[j]);
+    contractRowsBoth(r.data(), rows, cols, k.data(), u.data(), m.data(), p.data(), q.data());
+    std::vector<double> mu(cols, 0.0);
+    for (size_t i = 0; i < rows; ++i) {
+      double ui = 0;
+      for (size_t j = 0; j < cols; ++j) {
+        CHECK(double(r[i * cols + j]) == doctest::Approx(deflated[i * cols + j]).epsilon(1e-6));
+        ui += deflated[i * cols + j] * double(k[j]);
+      }
+      CHECK(double(u[i]) == doctest::Approx(ui).epsilon(1e-4).scale(1.0));
+      for (size_t j = 0; j < cols; ++j) mu[j] += double(u[i]) * deflated[i * cols + j];
+    }
+    for (size_t j = 0; j < cols; ++j) CHECK(double(m[j]) == doctest::Approx(mu[j]).epsilon(1e-4).scale(1.0));
+    // Without a deflation the rows stay as they are and the same contractions come out.
+    const std::vector<float> before = r, uBefore = u;
+    contractRowsBoth(r.data(), rows, cols, k.data(), u.data(), m.data(), nullptr, nullptr);
+    CHECK(r == before);
+    for (size_t i = 0; i < rows; ++i) CHECK(u[i] == doctest::Approx(uBefore[i]).epsilon(1e-6));
+  }
 }
