@@ -21,7 +21,34 @@ using Matrix = Eigen::MatrixXd;
 // truncation is measured as ||A||^2 - ||core||^2, summed in double (projectLeadingSubspaces).
 // The copy is of the data times `scale`, a power of two that keeps squares within float's range (HDR
 // samples of 1e-30 or 1e30); a power of two changes no rounding, so 8-bit data gives the same bits.
-Eigen::MatrixXf modeGram(const Tensor& t, size_t m, double scale, std::vector<float>& single) {
+// The first mode's unfolding (one n x after row-major matrix) without its all-zero columns: a raw
+// database's missing textures are zero after DC separation (61% of the default-rig post box's), and
+// neither the Gram nor the projection needs them. `columns` lists the kept ones; empty when all are kept.
+struct CompactUnfolding {
+  std::vector<uint32_t> columns;
+  RowMatrixF matrix; // n x columns.size()
+};
+
+// Only worth a copy when a quarter or more of the columns are zero.
+constexpr double kCompactShare = 0.75;
+
+void compactZeroColumns(const std::vector<float>& single, size_t n, size_t after, CompactUnfolding& c) {
+  c.columns.clear();
+  std::vector<uint8_t> nonzero(after, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < after; ++j) nonzero[j] |= single[i * after + j] != 0.0f;
+  for (size_t j = 0; j < after; ++j)
+    if (nonzero[j]) c.columns.push_back(uint32_t(j));
+  if (double(c.columns.size()) > kCompactShare * double(after)) {
+    c.columns.clear();
+    return;
+  }
+  c.matrix.resize(Eigen::Index(n), Eigen::Index(c.columns.size()));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < c.columns.size(); ++k) c.matrix(Eigen::Index(i), Eigen::Index(k)) = single[i * after + c.columns[k]];
+}
+
+Eigen::MatrixXf modeGram(const Tensor& t, size_t m, double scale, std::vector<float>& single, CompactUnfolding& compact) {
   const size_t n = t.dims[m];
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
@@ -29,7 +56,11 @@ Eigen::MatrixXf modeGram(const Tensor& t, size_t m, double scale, std::vector<fl
   single.resize(t.data.size());
   for (size_t i = 0; i < single.size(); ++i) single[i] = float(t.data[i] * scale);
   Eigen::MatrixXf g = Eigen::MatrixXf::Zero(Eigen::Index(n), Eigen::Index(n));
-  if (after == 1) { // the last mode: the unfolding is one (before x n) row-major matrix X, G = X^T X
+  compact.columns.clear();
+  if (before == 1 && after > 1) compactZeroColumns(single, n, after, compact);
+  if (!compact.columns.empty()) {
+    g.selfadjointView<Eigen::Lower>().rankUpdate(compact.matrix);
+  } else if (after == 1) { // the last mode: the unfolding is one (before x n) row-major matrix X, G = X^T X
     Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
     g.selfadjointView<Eigen::Lower>().rankUpdate(x.transpose());
   } else {
@@ -45,7 +76,8 @@ Eigen::MatrixXf modeGram(const Tensor& t, size_t m, double scale, std::vector<fl
 // t's float copy `single` (modeGram's), into double. The core's entries then carry float round-off,
 // about 1e-7 of the data's scale: the truncation, measured from the core, is off by about 1e-7 of
 // ||A||^2, far below any rule's target; the rule is checked on the exact residual (channel_compressor).
-Tensor projectMode(const Tensor& t, const std::vector<float>& single, double scale, size_t m, const Matrix& basis) {
+Tensor projectMode(const Tensor& t, const std::vector<float>& single, const CompactUnfolding& compact, double scale,
+                   size_t m, const Matrix& basis) {
   const size_t n = t.dims[m], r = size_t(basis.cols());
   size_t before = 1, after = 1;
   for (size_t k = 0; k < m; ++k) before *= t.dims[k];
@@ -55,6 +87,13 @@ Tensor projectMode(const Tensor& t, const std::vector<float>& single, double sca
   Tensor out(dims);
   const Eigen::MatrixXf b = basis.cast<float>();
   thread_local RowMatrixF product;
+  if (!compact.columns.empty()) { // the zero columns project to zero (out starts at zero)
+    product.noalias() = b.transpose() * compact.matrix;
+    for (size_t i = 0; i < r; ++i)
+      for (size_t k = 0; k < compact.columns.size(); ++k)
+        out.data[i * after + compact.columns[k]] = double(product(Eigen::Index(i), Eigen::Index(k))) / scale;
+    return out;
+  }
   if (after == 1) { // the last mode: one (before x n) by (n x r) product instead of `before` tiny ones
     Eigen::Map<const RowMatrixF> x(single.data(), Eigen::Index(before), Eigen::Index(n));
     product.noalias() = x * b;
@@ -82,6 +121,7 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   const double perMode = budgetSquared / double(a.order());
   const double aSquared = squaredNorm(a.data);
   std::vector<float> single;
+  CompactUnfolding compact;
   // A power of two near 1 / (the data's RMS): the float copies' squares then stay near 1 whatever the
   // data's scale. Projection keeps ||core|| <= ||A||, so one scale serves every mode.
   int exponent = 0;
@@ -100,11 +140,11 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
       const size_t rank = std::max<size_t>(n - discard, 1);
       return double(rank) > keepFraction * double(n) ? 0 : Eigen::Index(rank);
     };
-    const SymmetricEigen eig = symmetricEigenSingle(modeGram(*current, m, scale, single), chooseRank);
+    const SymmetricEigen eig = symmetricEigenSingle(modeGram(*current, m, scale, single, compact), chooseRank);
     const size_t rank = size_t(eig.vectors.cols());
     if (rank == 0) continue;
     p.truncationSquared += tail;
-    p.core = projectMode(*current, single, scale, m, eig.vectors);
+    p.core = projectMode(*current, single, compact, scale, m, eig.vectors);
     current = &p.core;
     p.bases[m].resize(n * rank);
     Eigen::Map<RowMatrix>(p.bases[m].data(), Eigen::Index(n), Eigen::Index(rank)) = eig.vectors;

@@ -84,3 +84,52 @@ TEST_CASE("the projection finds a low multilinear rank and measures its truncati
     CHECK((b.transpose() * b - Eigen::MatrixXd::Identity(Eigen::Index(ranks[m]), Eigen::Index(ranks[m]))).cwiseAbs().maxCoeff() < 1e-13);
   }
 }
+
+TEST_CASE("the first mode's projection skips all-zero columns (missing textures) and loses nothing by it") {
+  // Mode 0 of rank 5 against 24 x 30 full-rank columns, 60% of which are exactly zero, as a raw
+  // database's missing textures are after DC separation. The projection must find the same rank and
+  // subspace, keep the zero columns zero, and measure its truncation as before.
+  uint64_t s = 71;
+  const std::vector<size_t> dims = {40, 24, 30};
+  const size_t rest = dims[1] * dims[2], rank = 5;
+  const std::vector<std::vector<double>> basis = test::orthonormal(dims[0], rank, s);
+  std::vector<uint8_t> zero(rest);
+  for (size_t j = 0; j < rest; ++j) zero[j] = test::pseudoRandom(s) < 0.2; // uniform in [-1, 1): 60% zero
+  Tensor a(dims);
+  for (size_t j = 0; j < rest; ++j) {
+    if (zero[j]) continue;
+    for (size_t i = 0; i < rank; ++i) {
+      const double c = test::pseudoRandom(s) * double(rank - i);
+      for (size_t p = 0; p < dims[0]; ++p) a.data[p * rest + j] += c * basis[i][p];
+    }
+  }
+  const double signal = squaredNorm(a.data);
+  for (size_t p = 0; p < dims[0]; ++p)
+    for (size_t j = 0; j < rest; ++j)
+      if (!zero[j]) a.data[p * rest + j] += 1e-4 * std::sqrt(signal / double(a.size())) * test::pseudoRandom(s);
+  const double total = squaredNorm(a.data);
+  const SubspaceProjection p = projectLeadingSubspaces(a, 1e-6 * total);
+  REQUIRE(p.core.dims[0] == rank);
+  CHECK(p.bases[1].empty());
+  CHECK(p.bases[2].empty());
+  for (size_t i = 0; i < rank; ++i)
+    for (size_t j = 0; j < rest; ++j)
+      if (zero[j]) CHECK(p.core.data[i * rest + j] == 0.0);
+  // The found subspace is the true one: B_true^T B_found has singular values 1 (to float accuracy).
+  Eigen::MatrixXd truth = Eigen::MatrixXd::Zero(Eigen::Index(dims[0]), Eigen::Index(rank));
+  for (size_t i = 0; i < rank; ++i)
+    for (size_t q = 0; q < dims[0]; ++q) truth(Eigen::Index(q), Eigen::Index(i)) = basis[i][q];
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> found(
+      p.bases[0].data(), Eigen::Index(dims[0]), Eigen::Index(rank));
+  const Eigen::MatrixXd overlap = truth.transpose() * found;
+  CHECK((overlap.transpose() * overlap - Eigen::MatrixXd::Identity(Eigen::Index(rank), Eigen::Index(rank))).cwiseAbs().maxCoeff() < 1e-6);
+  // The truncation is the energy outside the subspace, measured in double.
+  double outside = 0;
+  for (size_t j = 0; j < rest; ++j) {
+    Eigen::VectorXd column = Eigen::VectorXd::Zero(Eigen::Index(dims[0]));
+    for (size_t q = 0; q < dims[0]; ++q) column(Eigen::Index(q)) = a.data[q * rest + j];
+    outside += (column - found * (found.transpose() * column)).squaredNorm();
+  }
+  CHECK(outside < 1e-6 * total);
+  CHECK(std::abs(p.truncationSquared - outside) < 1e-6 * total);
+}
