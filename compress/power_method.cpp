@@ -147,6 +147,10 @@ constexpr size_t kInnerMaxIterations = 100;
 // the tolerance: at the full tolerance the earlier stop cost 0.4% more terms on the Table 2 data, at half
 // of it 0.1% (measured), for a tenth fewer passes.
 constexpr double kSigmaTolerance = 0.5;
+// The fused search's momentum on u between outer iterations: 0.4 took the Table 2 data from 6.0 to 5.3
+// iterations a term at the same terms (51.47 -> 51.48), and the post box database from 5.6 to 5.0
+// (12.60 -> 12.58 terms); 0.6 and 0.8 cost 0.2-0.5% more terms (measured).
+constexpr double kMomentum = 0.4;
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // Each explicit inner iteration costs a quarter of an implicit one, so it may run longer.
@@ -305,6 +309,7 @@ struct TermSearch {
     Tensor m;
     Expansion inner(std::vector<size_t>(a.dims.begin() + 1, a.dims.end()));
     std::vector<std::vector<double>> y(x.begin() + 1, x.end());
+    Eigen::Map<Eigen::VectorXd> u(x[0].data(), Eigen::Index(x[0].size()));
     double alpha = contractBoth(m, floor), previous = 0;
     converged = false;
     for (size_t it = 0; it < options.maxIterations && alpha > 0; ++it) {
@@ -322,6 +327,20 @@ struct TermSearch {
         break;
       }
       previous = alpha;
+      // Momentum: u moves on past u_k along u_k - u_{k-1}. M = R x_0 u is linear in u, so the
+      // extrapolated M is the same combination of the two passes' M: no extra pass.
+      if (it > 0) {
+        extrapolatedU_ = (1 + kMomentum) * u - kMomentum * previousU_;
+        const double n = extrapolatedU_.norm();
+        previousU_ = u;
+        u = extrapolatedU_ / n;
+        extrapolatedM_ = (float(1 + kMomentum) * accF_ - float(kMomentum) * previousM_) * float(1.0 / n);
+        previousM_ = accF_;
+        accF_ = extrapolatedM_;
+      } else {
+        previousU_ = u;
+        previousM_ = accF_;
+      }
     }
     if (!(alpha > 0)) return std::nullopt;
     return alpha;
@@ -380,7 +399,8 @@ struct TermSearch {
 
 private:
   bool pending_ = false;
-  Eigen::VectorXf pendingU_, pendingTail_, kronF_, accF_, uF_;
+  Eigen::VectorXf pendingU_, pendingTail_, kronF_, accF_, uF_, previousM_, extrapolatedM_;
+  Eigen::VectorXd previousU_, extrapolatedU_;
   std::vector<double> kron_;
 };
 

@@ -8,8 +8,8 @@
 // tensor has its float copy, Tensor::single) keeps an explicit float residual instead: its contractions
 // then cost the same for the 50th term as for the first. There each outer iteration is one pass over the
 // residual that gives both contractions (compress/fused_contraction.h), a term's deflation rides on the
-// next term's first pass, and the inner 3D solve runs in float; a term may stop before its last pass
-// (see runFused).
+// next term's first pass, the inner 3D solve runs in float, u carries momentum between iterations, and
+// a term may stop before its last pass (see runFused).
 #include <cstddef>
 #include <cstdint>
 
