@@ -1,6 +1,8 @@
 #include "compress/channel_compressor.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <string>
 
@@ -54,6 +56,11 @@ Expansion expandTpe(const Tensor& ac, const SubspaceProjection* p, double target
 } // namespace
 
 void checkFiniteSamples(std::span<const float> values, const char* where) {
+  // A float is NaN or infinite exactly when its exponent bits are all set: one branch-free pass (an
+  // integer reduction the compiler vectorises), then a search for the first culprit only if there is one.
+  uint32_t nonFinite = 0;
+  for (const float v : values) nonFinite |= uint32_t((std::bit_cast<uint32_t>(v) & 0x7f800000u) == 0x7f800000u);
+  if (!nonFinite) return;
   for (size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
       throw Failure(inputError(where, "sample " + std::to_string(i),
