@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include <Eigen/Core>
@@ -15,12 +16,6 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Matrix = Eigen::MatrixXd;
 
-// Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T, formed in float
-// (twice the SIMD width of double) from the float copy `single` of the data (made here, for
-// projectMode too). It only picks the bases: their eigenvectors are orthonormalised in double, and the
-// truncation is measured as ||A||^2 - ||core||^2, summed in double (projectLeadingSubspaces).
-// The copy is of the data times `scale`, a power of two that keeps squares within float's range (HDR
-// samples of 1e-30 or 1e30); a power of two changes no rounding, so 8-bit data gives the same bits.
 // The first mode's unfolding (one n x after row-major matrix) without its all-zero columns: a raw
 // database's missing textures are zero after DC separation (61% of the default-rig post box's), and
 // neither the Gram nor the projection needs them. `columns` lists the kept ones; empty when all are kept.
@@ -48,6 +43,14 @@ void compactZeroColumns(const std::vector<float>& single, size_t n, size_t after
     for (size_t k = 0; k < c.columns.size(); ++k) c.matrix(Eigen::Index(i), Eigen::Index(k)) = single[i * after + c.columns[k]];
 }
 
+// Gram matrix of the mode-m unfolding: G = sum over other indices of fibre * fibre^T, formed in float
+// (twice the SIMD width of double) from the float copy `single` of the data (made here, for
+// projectMode too). It only picks the bases: their eigenvectors are orthonormalised in double, and the
+// truncation is measured as ||A||^2 - ||core||^2, summed in double (projectLeadingSubspaces).
+// The copy is of the data times `scale`, a power of two that keeps squares within float's range (HDR
+// samples of 1e-30 or 1e30); a power of two changes no rounding, so 8-bit data gives the same bits.
+// For the first mode, `compact` receives the unfolding without its zero columns where that pays, and
+// projectMode then reads it.
 Eigen::MatrixXf modeGram(const Tensor& t, size_t m, double scale, std::vector<float>& single, CompactUnfolding& compact) {
   const size_t n = t.dims[m];
   size_t before = 1, after = 1;
