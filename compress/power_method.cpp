@@ -175,7 +175,8 @@ public:
       weighted_.noalias() = ys * w.asDiagonal();
       mp_.noalias() -= weighted_ * zs.transpose();
     }
-    return leadingPair(mp_, y, z, tolerance, floor, tmp1_, tmp2_);
+    return leadingPair<double>(mp_, Eigen::Map<Eigen::VectorXd>(y.data(), n1), Eigen::Map<Eigen::VectorXd>(z.data(), n2),
+                               tolerance, floor, tmp1_, tmp2_);
   }
 
   // The same on a matrix given in float (the fused search's M): float products, double vectors out.
@@ -185,7 +186,7 @@ public:
     const Eigen::Map<const RowMatrixF> mf(m, Eigen::Index(n1), Eigen::Index(n2));
     yF_ = Eigen::Map<const Eigen::VectorXd>(y.data(), Eigen::Index(n1)).cast<float>();
     zF_ = Eigen::Map<const Eigen::VectorXd>(z.data(), Eigen::Index(n2)).cast<float>();
-    const double sigma = leadingPair(mf, yF_, zF_, tolerance, floor, tmp1F_, tmp2F_);
+    const double sigma = leadingPair<float>(mf, yF_, zF_, tolerance, floor, tmp1F_, tmp2F_);
     Eigen::Map<Eigen::VectorXd>(y.data(), Eigen::Index(n1)) = yF_.cast<double>();
     Eigen::Map<Eigen::VectorXd>(z.data(), Eigen::Index(n2)) = zF_.cast<double>();
     return sigma;
@@ -193,28 +194,26 @@ public:
 
 private:
   // Alternating power updates of the leading singular pair (y, z) of mp from z; returns sigma.
-  template <class Matrix, class VectorY, class VectorZ, class Vector>
-  static double leadingPair(const Matrix& mp, VectorY&& y, VectorZ&& z, double tolerance, double floor, Vector& tmp1,
-                            Vector& tmp2) {
-    auto&& yv = asVector(y, mp.rows());
-    auto&& zv = asVector(z, mp.cols());
+  template <class Scalar>
+  static double leadingPair(const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>& mp,
+                            Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> yv,
+                            Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> zv, double tolerance, double floor,
+                            Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& tmp1, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& tmp2) {
     double sigma = 0, previous = 0;
     for (size_t it = 0; it < kMatrixMaxIterations; ++it) {
       tmp1.noalias() = mp * zv;
       const double ny = tmp1.norm();
       if (!(ny > floor)) return 0;
-      yv = tmp1 / typename Vector::Scalar(ny);
+      yv = tmp1 / Scalar(ny);
       tmp2.noalias() = mp.transpose() * yv;
       sigma = tmp2.norm();
       if (!(sigma > floor)) return 0;
-      zv = tmp2 / typename Vector::Scalar(sigma);
+      zv = tmp2 / Scalar(sigma);
       if (std::abs(sigma - previous) <= tolerance * sigma) break;
       previous = sigma;
     }
     return sigma;
   }
-  static Eigen::Map<Eigen::VectorXd> asVector(std::vector<double>& v, Eigen::Index n) { return {v.data(), n}; }
-  static Eigen::VectorXf& asVector(Eigen::VectorXf& v, Eigen::Index) { return v; }
 
   RowMatrix mp_;
   Eigen::MatrixXd weighted_;
@@ -466,9 +465,7 @@ double expandExplicit(const Tensor& a, double targetSquared, size_t maxTerms, co
   // The residual is searched at a power-of-two scale near 1 / (the data's RMS): the fused pass's
   // products of two residual-sized numbers then stay within float's range for HDR data of 1e-30 or 1e30
   // (a power of two changes no rounding, so 8-bit data gives the same bits).
-  int exponent = 0;
-  if (aSquared > 0) std::frexp(std::sqrt(aSquared / double(a.size())), &exponent);
-  const double scale = std::ldexp(1.0, -exponent);
+  const double scale = unitRmsScale(aSquared, a.size());
   for (float& v : r.single) v *= float(scale);
   const Expansion none(a.dims); // deflation is in r
   TermSearch search(r, none, options, stats);

@@ -127,9 +127,7 @@ SubspaceProjection projectLeadingSubspaces(const Tensor& a, double budgetSquared
   CompactUnfolding compact;
   // A power of two near 1 / (the data's RMS): the float copies' squares then stay near 1 whatever the
   // data's scale. Projection keeps ||core|| <= ||A||, so one scale serves every mode.
-  int exponent = 0;
-  if (aSquared > 0) std::frexp(std::sqrt(aSquared / double(a.size())), &exponent);
-  const double scale = std::ldexp(1.0, -exponent), scaleSquared = scale * scale;
+  const double scale = unitRmsScale(aSquared, a.size()), scaleSquared = scale * scale;
   for (size_t m : order) {
     const size_t n = a.dims[m];
     if (n < 8) continue; // too small for a projection to pay

@@ -23,6 +23,12 @@ double squaredNorm(std::span<const double> values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size())).squaredNorm();
 }
 
+double unitRmsScale(double squared, size_t count) {
+  int exponent = 0;
+  if (squared > 0 && count > 0) std::frexp(std::sqrt(squared / double(count)), &exponent);
+  return std::ldexp(1.0, -exponent);
+}
+
 double dot(std::span<const double> a, std::span<const double> b) {
   assert(a.size() == b.size());
   return Eigen::Map<const Eigen::VectorXd>(a.data(), Eigen::Index(a.size()))

@@ -32,6 +32,11 @@ size_t elementCount(std::span<const size_t> dims);
 // 1e-30 and 1e30 data in range.
 double squaredNorm(std::span<const double> values);
 
+// A power of two near 1 / RMS for `count` values of summed square `squared` (1 when it is 0): float
+// copies scaled by it keep their squares and products near 1 whatever the data's scale (HDR samples of
+// 1e-30 or 1e30), and scaling by a power of two changes no rounding.
+double unitRmsScale(double squared, size_t count);
+
 // Contracts `a` with one unit vector per mode except `mode`:
 //   out[i] = sum over all other indices of a[..., i, ...] * prod_{m != mode} x[m][i_m].
 // x[m] must hold dims[m] values for every m != mode (x[mode] is ignored); out receives dims[mode]
